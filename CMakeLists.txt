@@ -1,0 +1,84 @@
+cmake_minimum_required(VERSION 3.22)
+project(quadtune VERSION 0.1.0 LANGUAGES CXX)
+
+# quadtune: a benchmark suite for optimizers that tune a quadrotor's decentralized PID.
+# Layers (see DESIGN.md section 2): plant/ <- controllers/ <- benchmarks/.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(QUADTUNE_WERROR "Treat compiler warnings as errors" OFF)
+option(QUADTUNE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(QUADTUNE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(QUADTUNE_BUILD_BENCHMARKS "Build the Google Benchmark binary quadtune-bench" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+
+# Flags shared by every quadtune target.
+add_library(quadtune_flags INTERFACE)
+target_compile_options(quadtune_flags INTERFACE -Wall -Wextra
+  # Math functions never set errno, so sqrt() compiles to one instruction. Results are unchanged.
+  -fno-math-errno)
+if(QUADTUNE_WERROR)
+  target_compile_options(quadtune_flags INTERFACE -Werror)
+endif()
+if(QUADTUNE_SANITIZE)
+  target_compile_options(quadtune_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                  -fno-sanitize-recover=all)
+  target_link_options(quadtune_flags INTERFACE -fsanitize=address,undefined)
+endif()
+
+include(cmake/GitRevision.cmake)
+
+add_library(quadtune
+  plant/trajectory.cpp
+  plant/reference_table.cpp
+  controllers/gains.cpp
+  benchmarks/model_settings.cpp
+  benchmarks/tuning_problem.cpp
+  benchmarks/problem_registry.cpp
+  ${QUADTUNE_GIT_REVISION_SOURCE})
+add_library(quadtune::quadtune ALIAS quadtune)
+add_dependencies(quadtune quadtune_git_revision)
+target_include_directories(quadtune PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/quadtune>)
+target_link_libraries(quadtune PUBLIC nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:quadtune_flags>)
+target_compile_features(quadtune PUBLIC cxx_std_20)
+
+add_executable(quadtune_cli
+  benchmarks/cli/main.cpp
+  benchmarks/cli/list_command.cpp
+  benchmarks/cli/simulate_command.cpp
+  benchmarks/cli/usage_error.cpp)
+set_target_properties(quadtune_cli PROPERTIES OUTPUT_NAME quadtune)
+target_link_libraries(quadtune_cli PRIVATE quadtune quadtune_flags CLI11::CLI11 fmt::fmt)
+
+if(QUADTUNE_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(quadtune-bench benchmarks/bench/quadtune_bench.cpp)
+  target_link_libraries(quadtune-bench PRIVATE quadtune quadtune_flags benchmark::benchmark)
+endif()
+
+if(QUADTUNE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+include(GNUInstallDirs)
+install(TARGETS quadtune quadtune_cli
+  EXPORT quadtuneTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY plant controllers benchmarks
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quadtune
+  FILES_MATCHING PATTERN "*.h")

@@ -1,0 +1,62 @@
+#include "benchmarks/tuning_problem.h"
+
+#include <numeric>
+#include <stdexcept>
+
+#include "benchmarks/fitness.h"
+#include "benchmarks/quadrotor_simulation.h"
+
+namespace quadtune {
+
+QuadrotorTuningProblem::QuadrotorTuningProblem(TuningProblemDefinition definition,
+                                               const ModelSettings& settings)
+    : definition_(std::move(definition)), settings_(settings) {
+  if (const std::string error = validate(settings_); !error.empty())
+    throw std::invalid_argument(error);
+  const int count = gain_count(definition_.layout);
+  if (definition_.tuned_gains.empty()) {
+    definition_.tuned_gains.resize(static_cast<std::size_t>(count));
+    std::iota(definition_.tuned_gains.begin(), definition_.tuned_gains.end(), 0);
+  }
+  table_ = std::make_shared<const ReferenceTable>(make_scenario(definition_.scenario),
+                                                  settings_.plant.prefilter, settings_.plant.dt);
+  base_gains_ = paper_gains(definition_.layout);
+  const std::vector<double> upper = gain_upper_bounds(definition_.layout, settings_.box);
+  for (int index : definition_.tuned_gains) {
+    lower_.push_back(0.0);
+    upper_.push_back(upper[static_cast<std::size_t>(index)]);
+  }
+}
+
+std::vector<double> QuadrotorTuningProblem::full_gains(std::span<const double> x) const {
+  if (x.size() != dimension())
+    throw std::invalid_argument("problem " + name() + " takes " + std::to_string(dimension()) +
+                                " gains, got " + std::to_string(x.size()));
+  std::vector<double> k = base_gains_;
+  for (std::size_t i = 0; i < x.size(); ++i)
+    k[static_cast<std::size_t>(definition_.tuned_gains[i])] = x[i];
+  return k;
+}
+
+std::vector<double> QuadrotorTuningProblem::paper_point() const {
+  std::vector<double> x;
+  for (int index : definition_.tuned_gains)
+    x.push_back(base_gains_[static_cast<std::size_t>(index)]);
+  return x;
+}
+
+SimulationResult<double> QuadrotorTuningProblem::simulate(std::span<const double> x) const {
+  const std::vector<double> k = full_gains(x);
+  return simulate_quadrotor(settings_, *table_,
+                            expand_gains(definition_.layout, std::span<const double>(k)));
+}
+
+double QuadrotorTuningProblem::fitness_of(const SimulationResult<double>& run) const {
+  return fitness(run, definition_.fitness_loops, settings_.divergence_penalty);
+}
+
+double QuadrotorTuningProblem::operator()(std::span<const double> x) const {
+  return fitness_of(simulate(x));
+}
+
+}  // namespace quadtune

@@ -1,0 +1,64 @@
+#pragma once
+
+// A tuning problem: gains in, J out (MODEL.md section 7). It owns the scenario's shared reference
+// table, so evaluations cost only the 18-state closed loop.
+
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "benchmarks/model_settings.h"
+#include "plant/reference_table.h"
+#include "plant/simulator.h"
+#include "plant/trajectory.h"
+
+namespace quadtune {
+
+struct TuningProblemDefinition {
+  std::string name;
+  std::string description;
+  GainLayout layout = GainLayout::kShared12;
+  // Indices into the layout's gain vector that the optimizer tunes; empty means all of them. The
+  // others stay at the paper's values.
+  std::vector<int> tuned_gains;
+  std::vector<int> fitness_loops;  // J = sum of J_i over these loops
+  std::string scenario = "step";
+};
+
+class QuadrotorTuningProblem {
+ public:
+  // Throws std::invalid_argument if the settings are invalid or the scenario is unknown.
+  QuadrotorTuningProblem(TuningProblemDefinition definition, const ModelSettings& settings);
+
+  const std::string& name() const { return definition_.name; }
+  const TuningProblemDefinition& definition() const { return definition_; }
+  const ModelSettings& settings() const { return settings_; }
+  std::size_t dimension() const { return lower_.size(); }
+  const std::vector<double>& lower_bounds() const { return lower_; }
+  const std::vector<double>& upper_bounds() const { return upper_; }
+
+  // J at x (dimension() values); never NaN, a diverged run gets the finite penalty.
+  double operator()(std::span<const double> x) const;
+
+  // The closed-loop run behind J at x.
+  SimulationResult<double> simulate(std::span<const double> x) const;
+
+  // The fitness of a run of this problem.
+  double fitness_of(const SimulationResult<double>& run) const;
+
+  // x completed with the untuned gains, in the problem's layout.
+  std::vector<double> full_gains(std::span<const double> x) const;
+
+  // The paper's gains restricted to the tuned ones: the paper's point in this problem's space.
+  std::vector<double> paper_point() const;
+
+ private:
+  TuningProblemDefinition definition_;
+  ModelSettings settings_;
+  std::shared_ptr<const ReferenceTable> table_;
+  std::vector<double> base_gains_;
+  std::vector<double> lower_, upper_;
+};
+
+}  // namespace quadtune

@@ -1,0 +1,60 @@
+#pragma once
+
+// The filtered references at every RK4 stage of a scenario, computed once and shared.
+//
+// The closed loop of MODEL.md section 5 is block-triangular: the 20 prefilter states see only the
+// raw references, never the plant. So RK4 on the filter alone yields exactly the filtered
+// references that the 38-state integration would feed the controller, and every candidate and
+// every evaluation can share them (DESIGN.md section 8). Each evaluation then integrates 18
+// states, not 38.
+
+#include <cstddef>
+#include <vector>
+
+#include "plant/prefilter.h"
+#include "plant/trajectory.h"
+
+namespace quadtune {
+
+// What the controller sees of one channel set: the filtered x, y, z, psi references (q_5) and
+// their derivatives (q_5').
+struct FilteredReference {
+  double value[kReferenceChannels];
+  double rate[kReferenceChannels];
+};
+
+// The prefilter's state at one instant: its filtered output and the raw reference feeding it.
+FilteredReference filtered_reference_of(const PrefilterSettings& filter, const double* q);
+
+class ReferenceTable {
+ public:
+  // Integrates the prefilter over `trajectory` with RK4 at step dt (MODEL.md sections 3 and 5).
+  ReferenceTable(const Trajectory& trajectory, const PrefilterSettings& filter, double dt);
+
+  long steps() const { return steps_; }  // K = T / dt
+  double dt() const { return dt_; }
+  double duration() const { return duration_; }
+
+  // The reference at stage `stage` (Rk4Stage) of step n, 0 <= n < steps(). Stage kStageStart of
+  // step n is node n; node(steps()) is the final state.
+  const FilteredReference& at(long step, int stage) const {
+    return entries_[static_cast<std::size_t>(4 * step + stage)];
+  }
+  const FilteredReference& node(long n) const { return at(n, 0); }
+
+  // The raw (unfiltered) reference at node n, for recording.
+  RawReference raw_at_node(long n) const { return raw_nodes_[static_cast<std::size_t>(n)]; }
+
+ private:
+  long steps_;
+  double dt_;
+  double duration_;
+  std::vector<FilteredReference> entries_;  // 4 per step, then the final node
+  std::vector<RawReference> raw_nodes_;
+};
+
+// The number of RK4 steps of length dt that cover T seconds; throws std::invalid_argument unless
+// dt > 0 and finite and T/dt is a whole number of steps (to 1e-9).
+long step_count(double duration, double dt);
+
+}  // namespace quadtune

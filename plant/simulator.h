@@ -1,0 +1,91 @@
+#pragma once
+
+// Runs a closed loop over a scenario and samples the fitness (MODEL.md sections 5 and 7).
+//
+// The templated step (ClosedLoop::derivative, rk4_advance) has no branch on a state value; the
+// divergence check and the early stop live here, outside it, and read values through
+// ScalarTraits. A batched driver freezes diverged lanes instead of stopping.
+
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "plant/closed_loop.h"
+
+namespace quadtune {
+
+template <class T>
+struct SimulationResult {
+  // RMS of each tracked error over the samples j = 1..K (MODEL.md section 7). For a diverged run,
+  // over the samples before the failing step (empty when it failed at the first step).
+  std::vector<T> rmse;
+  bool diverged = false;
+  double failure_time = 0.0;  // t_f: the time of the step that diverged, s
+  long steps = 0;             // RK4 steps completed (the failing one included)
+  long planned_steps = 0;     // K = T / dt
+  double duration = 0.0;      // T, s
+};
+
+// Called at every node: n, t_n, the closed-loop state, its evaluation and the filtered reference.
+struct NoRecorder {
+  template <class... Args>
+  void operator()(const Args&...) const {}
+};
+
+// Whether a closed-loop state has diverged (MODEL.md section 5).
+template <class State>
+bool has_diverged(const State& y, double divergence_angle) {
+  using Traits = ScalarTraits<typename State::value_type>;
+  for (const auto& v : y)
+    if (!std::isfinite(Traits::value(v))) return true;
+  return std::abs(Traits::value(y[kPhi])) > divergence_angle ||
+         std::abs(Traits::value(y[kTheta])) > divergence_angle;
+}
+
+template <class Integrator, class Recorder = NoRecorder>
+auto run_simulation(const Integrator& integrator, double divergence_angle,
+                    Recorder&& record = Recorder{}) {
+  using State = typename Integrator::State;
+  using T = typename State::value_type;
+  constexpr int kTracked = Integrator::Loop::kTrackedCount;
+
+  SimulationResult<T> result;
+  result.planned_steps = integrator.steps();
+  result.duration = static_cast<double>(integrator.steps()) * integrator.dt();
+
+  State y{};  // every state starts at zero (MODEL.md section 5)
+  State k1;
+  auto evaluation = integrator.evaluate_node(0, y, k1);
+  record(0L, 0.0, Integrator::closed_loop_part(y), evaluation, integrator.reference_at_node(0, y));
+
+  std::array<T, kTracked> sum_of_squares;
+  sum_of_squares.fill(T(0.0));
+  long samples = 0;
+  for (long n = 0; n < integrator.steps(); ++n) {
+    integrator.advance(n, y, k1);
+    evaluation = integrator.evaluate_node(n + 1, y, k1);
+    result.steps = n + 1;
+    if (has_diverged(y, divergence_angle)) {
+      result.diverged = true;
+      result.failure_time = static_cast<double>(n + 1) * integrator.dt();
+      break;
+    }
+    // The sample at t_{n+1} uses the state just reached, and for phi and theta the commands the
+    // controller computes from it.
+    for (int i = 0; i < kTracked; ++i)
+      sum_of_squares[i] =
+          sum_of_squares[i] + evaluation.control.error[i] * evaluation.control.error[i];
+    ++samples;
+    record(n + 1, static_cast<double>(n + 1) * integrator.dt(), Integrator::closed_loop_part(y),
+           evaluation, integrator.reference_at_node(n + 1, y));
+  }
+
+  if (samples > 0) {
+    using std::sqrt;
+    const double inv_samples = 1.0 / static_cast<double>(samples);
+    for (const T& s : sum_of_squares) result.rmse.push_back(sqrt(s * inv_samples));
+  }
+  return result;
+}
+
+}  // namespace quadtune
