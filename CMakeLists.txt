@@ -43,9 +43,19 @@ add_library(quadtune
   plant/trajectory.cpp
   plant/reference_table.cpp
   controllers/gains.cpp
+  optimizers/problem.cpp
+  optimizers/summary.cpp
+  optimizers/context.cpp
+  optimizers/minimize.cpp
+  optimizers/registry.cpp
+  optimizers/observers.cpp
+  optimizers/test_functions.cpp
+  optimizers/builtin_optimizers.cpp
+  optimizers/random_search.cpp
   benchmarks/model_settings.cpp
   benchmarks/tuning_problem.cpp
   benchmarks/problem_registry.cpp
+  benchmarks/result_record.cpp
   ${QUADTUNE_GIT_REVISION_SOURCE})
 add_library(quadtune::quadtune ALIAS quadtune)
 add_dependencies(quadtune quadtune_git_revision)
@@ -55,13 +65,21 @@ target_include_directories(quadtune PUBLIC
 target_link_libraries(quadtune PUBLIC nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:quadtune_flags>)
 target_compile_features(quadtune PUBLIC cxx_std_20)
 
-add_executable(quadtune_cli
-  benchmarks/cli/main.cpp
+# The command line as a library (quadtune::run_cli), so that out-of-tree programs can offer every
+# subcommand for optimizers of their own.
+add_library(quadtune_cli_library
+  benchmarks/cli/cli.cpp
   benchmarks/cli/list_command.cpp
   benchmarks/cli/simulate_command.cpp
-  benchmarks/cli/usage_error.cpp)
+  benchmarks/cli/tune_command.cpp)
+add_library(quadtune::cli ALIAS quadtune_cli_library)
+set_target_properties(quadtune_cli_library PROPERTIES OUTPUT_NAME quadtune_cli EXPORT_NAME cli)
+target_link_libraries(quadtune_cli_library PUBLIC quadtune
+  PRIVATE $<BUILD_INTERFACE:quadtune_flags> CLI11::CLI11 fmt::fmt)
+
+add_executable(quadtune_cli benchmarks/cli/main.cpp)
 set_target_properties(quadtune_cli PROPERTIES OUTPUT_NAME quadtune)
-target_link_libraries(quadtune_cli PRIVATE quadtune quadtune_flags CLI11::CLI11 fmt::fmt)
+target_link_libraries(quadtune_cli PRIVATE quadtune_cli_library quadtune_flags)
 
 if(QUADTUNE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)

@@ -3,6 +3,8 @@
 #include <stdexcept>
 
 #include "benchmarks/fitness.h"
+#include "benchmarks/quadrotor_simulation.h"
+#include "optimizers/test_functions.h"
 
 namespace quadtune {
 
@@ -59,7 +61,40 @@ QuadrotorTuningProblem make_quadrotor_problem(std::string_view name,
   std::string valid;
   for (const TuningProblemDefinition& d : quadrotor_problem_definitions())
     valid += (valid.empty() ? "" : ", ") + d.name;
-  throw std::invalid_argument("unknown problem '" + std::string(name) + "' (valid: " + valid + ")");
+  throw std::invalid_argument("unknown problem '" + std::string(name) + "' (valid: " + valid +
+                              ", sphere:N, rosenbrock:N, rastrigin:N, ackley:N)");
+}
+
+Problem as_generic_problem(std::shared_ptr<const QuadrotorTuningProblem> problem) {
+  Problem p;
+  p.name = problem->name();
+  p.lower = problem->lower_bounds();
+  p.upper = problem->upper_bounds();
+  p.objective = [problem](std::span<const double> x) { return (*problem)(x); };
+  return p;
+}
+
+Problem make_problem(std::string_view name, const ModelSettings& settings) {
+  if (is_test_function_name(name)) return make_test_function(name);
+  return as_generic_problem(
+      std::make_shared<const QuadrotorTuningProblem>(make_quadrotor_problem(name, settings)));
+}
+
+std::vector<std::pair<std::string, double>> generalisation(
+    const QuadrotorTuningProblem& problem, std::span<const double> x,
+    const std::vector<std::string>& scenarios) {
+  const std::vector<double> k = problem.full_gains(x);
+  const LoopGains<double> gains =
+      expand_gains(problem.definition().layout, std::span<const double>(k));
+  const ModelSettings& settings = problem.settings();
+  std::vector<std::pair<std::string, double>> out;
+  for (const std::string& scenario : scenarios) {
+    const ReferenceTable table(make_scenario(scenario), settings.plant.prefilter,
+                               settings.plant.dt);
+    out.emplace_back(scenario, fitness(simulate_quadrotor(settings, table, gains),
+                                       kJointFitnessLoops, settings.divergence_penalty));
+  }
+  return out;
 }
 
 }  // namespace quadtune

@@ -1,1 +1,173 @@
+// `quadtune simulate --scenario S --gains G [--json] [--csv FILE]` (DESIGN.md section 5).
 
+#include <fmt/core.h>
+#include <fmt/os.h>
+
+#include <unistd.h>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "benchmarks/cli/command.h"
+#include "benchmarks/fitness.h"
+#include "benchmarks/model_settings.h"
+#include "benchmarks/quadrotor_simulation.h"
+#include "benchmarks/version.h"
+
+namespace quadtune::cli {
+namespace {
+
+struct SimulateOptions {
+  std::string scenario;
+  std::string gains = "paper";
+  std::string dt;
+  std::vector<std::string> settings;
+  bool json = false;
+  std::string csv_path;
+};
+
+constexpr const char* kCsvHeader =
+    "t,x,y,z,vx,vy,vz,phi,theta,psi,phi_rate,theta_rate,psi_rate,"
+    "x_d,y_d,z_d,psi_d,x_f,y_f,z_f,psi_f,phi_c,theta_c,u1,u2,u3,u4";
+
+// Writes the CSV beside its final path and renames it into place only once complete, so that a
+// failed run never leaves a half-written file.
+class CsvTimeSeries {
+ public:
+  explicit CsvTimeSeries(std::string path)
+      : path_(std::move(path)), temporary_(path_ + ".partial." + std::to_string(::getpid())) {
+    file_ = std::fopen(temporary_.c_str(), "w");
+    if (!file_) throw UsageError("cannot write CSV file '" + path_ + "': " + std::strerror(errno));
+    fmt::print(file_, "{}\n", kCsvHeader);
+  }
+  CsvTimeSeries(const CsvTimeSeries&) = delete;
+  CsvTimeSeries& operator=(const CsvTimeSeries&) = delete;
+  ~CsvTimeSeries() {
+    if (file_) {
+      std::fclose(file_);
+      std::remove(temporary_.c_str());
+    }
+  }
+
+  template <class State, class Evaluation>
+  void write_row(double t, const State& y, const Evaluation& e, const RawReference& raw,
+                 const FilteredReference& ref) {
+    fmt::print(file_, "{}", t);
+    for (int i = 0; i < kPlantStateSize; ++i) fmt::print(file_, ",{}", y[i]);
+    fmt::print(file_, ",{},{},{},{}", raw.x, raw.y, raw.z, raw.psi);
+    for (double v : ref.value) fmt::print(file_, ",{}", v);
+    fmt::print(file_, ",{},{},{},{},{},{}\n", e.control.phi_command, e.control.theta_command,
+               e.body.u1, e.body.u2, e.body.u3, e.body.u4);
+  }
+
+  void commit() {
+    const bool write_failed = std::ferror(file_) != 0;
+    const bool close_failed = std::fclose(file_) != 0;
+    file_ = nullptr;
+    if (write_failed || close_failed || std::rename(temporary_.c_str(), path_.c_str()) != 0) {
+      const std::string reason = std::strerror(errno);
+      std::remove(temporary_.c_str());
+      throw UsageError("cannot write CSV file '" + path_ + "': " + reason);
+    }
+  }
+
+ private:
+  std::string path_;
+  std::string temporary_;
+  std::FILE* file_ = nullptr;
+};
+
+nlohmann::json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nullptr;
+}
+
+int run_simulate(const SimulateOptions& options) {
+  ModelSettings settings;
+  for (const std::string& assignment : options.settings)
+    apply_setting_assignment(settings, assignment);
+  if (!options.dt.empty()) set_setting(settings, "dt", options.dt);
+
+  const Trajectory trajectory = make_scenario(options.scenario);
+  const std::vector<double> gains = parse_gains(options.gains, GainLayout::kShared12);
+  const ReferenceTable table(trajectory, settings.plant.prefilter, settings.plant.dt);
+  const LoopGains<double> loop_gains =
+      expand_gains(GainLayout::kShared12, std::span<const double>(gains));
+
+  std::unique_ptr<CsvTimeSeries> csv;
+  if (!options.csv_path.empty()) csv = std::make_unique<CsvTimeSeries>(options.csv_path);
+  SimulationResult<double> run;
+  if (csv) {
+    run = simulate_quadrotor(
+        settings, table, loop_gains,
+        [&](long n, double t, const auto& y, const auto& e, const FilteredReference& ref) {
+          csv->write_row(t, y, e, table.raw_at_node(n), ref);
+        });
+    csv->commit();
+  } else {
+    run = simulate_quadrotor(settings, table, loop_gains);
+  }
+  const double j = fitness(run, kJointFitnessLoops, settings.divergence_penalty);
+
+  if (options.json) {
+    nlohmann::ordered_json rmse = nlohmann::ordered_json::object();
+    for (int loop = 0; loop < kLoopCount; ++loop)
+      rmse[loop_name(loop)] = run.rmse.empty() ? nullptr : number_or_null(run.rmse[loop]);
+    const nlohmann::ordered_json out = {
+        {"scenario", options.scenario},
+        {"J", j},
+        {"rmse", rmse},
+        {"diverged", run.diverged},
+        {"t_fail", run.diverged ? nlohmann::json(run.failure_time) : nlohmann::json(nullptr)},
+        {"steps", run.steps},
+        {"planned_steps", run.planned_steps},
+        {"T", run.duration},
+        {"dt", settings.plant.dt},
+        {"gains", gains},
+        {"version", git_revision()},
+    };
+    fmt::print("{}\n", out.dump());
+    return 0;
+  }
+  if (run.diverged) {
+    fmt::print("{:<8} diverged at t = {:.3f} s of {} s: J = {:.6g}\n", options.scenario,
+               run.failure_time, run.duration, j);
+  } else {
+    fmt::print("{:<8} J = {:.6g}  (J_x {:.6g}, J_y {:.6g}, J_z {:.6g}, J_psi {:.6g})\n",
+               options.scenario, j, run.rmse[kLoopX], run.rmse[kLoopY], run.rmse[kLoopZ],
+               run.rmse[kLoopPsi]);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app, CommandAction& action) {
+  auto options = std::make_shared<SimulateOptions>();
+  CLI::App* sim = app.add_subcommand(
+      "simulate", "Simulate the closed loop for one gain vector on one scenario and print its J");
+  std::string scenarios;
+  for (const std::string& s : scenario_names()) scenarios += (scenarios.empty() ? "" : ", ") + s;
+  sim->add_option("--scenario", options->scenario, "Scenario: " + scenarios)->required();
+  sim->add_option("--gains", options->gains,
+                  "'paper' or 12 comma-separated gains [Kp Ki Kd for xy, z, phitheta, psi]; "
+                  "write --gains=-1,... for a leading minus")
+      ->capture_default_str();
+  sim->add_option("--dt", options->dt, "RK4 step in seconds (default 0.001)");
+  sim->add_option("--set", options->settings,
+                  "Model setting name=value, repeatable (see `quadtune list`)");
+  sim->add_flag("--json", options->json,
+                "Print one JSON object: scenario, J, rmse{x,y,z,phi,theta,psi}, diverged, "
+                "t_fail, steps");
+  sim->add_option("--csv", options->csv_path,
+                  std::string("Write the time series to FILE, columns: ") + kCsvHeader +
+                      " (_d raw reference, _f prefiltered, _c attitude command, u acting inputs)");
+  sim->callback([&action, options] { action = [options] { return run_simulate(*options); }; });
+}
+
+}  // namespace quadtune::cli

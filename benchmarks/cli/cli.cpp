@@ -1,0 +1,54 @@
+#include "benchmarks/cli/cli.h"
+
+#include <iostream>
+#include <string>
+
+#include "benchmarks/cli/command.h"
+
+namespace quadtune {
+
+int run_cli(int argc, char** argv, const OptimizerRegistry& registry) {
+  using namespace cli;
+  CLI::App app{"quadtune: a benchmark suite for optimizers that tune a quadrotor's PID gains"};
+  app.require_subcommand(1);
+  CommandAction action;
+  add_list_command(app, action, registry);
+  add_simulate_command(app, action);
+  add_tune_command(app, action, registry);
+
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string valid;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+      known = known || sub->get_name() == argv[1];
+      valid += (valid.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      std::cerr << "quadtune: unknown command '" << argv[1] << "' (valid: " << valid << ")\n";
+      return kExitUsage;
+    }
+  }
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    std::cerr << "quadtune: " << e.what() << " (see --help)\n";
+    return kExitUsage;
+  }
+
+  try {
+    return action();
+  } catch (const UsageError& e) {
+    std::cerr << "quadtune: " << e.what() << '\n';
+    return kExitUsage;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "quadtune: " << e.what() << '\n';
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    std::cerr << "quadtune: error: " << e.what() << '\n';
+    return 1;
+  }
+}
+
+}  // namespace quadtune

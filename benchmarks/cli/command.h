@@ -1,0 +1,30 @@
+#pragma once
+
+// The `quadtune` subcommands. Each add_*_command registers its CLI11 subcommand and, when that
+// subcommand is chosen, stores what to run in `action`. Bad input is reported as one line on
+// stderr with exit status 2 (DESIGN.md section 5): a command signals it by throwing UsageError or
+// std::invalid_argument.
+
+#include <functional>
+#include <stdexcept>
+
+#include <CLI/CLI.hpp>
+
+#include "optimizers/registry.h"
+
+namespace quadtune::cli {
+
+inline constexpr int kExitUsage = 2;
+
+using CommandAction = std::function<int()>;
+
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+void add_list_command(CLI::App& app, CommandAction& action, const OptimizerRegistry& registry);
+void add_simulate_command(CLI::App& app, CommandAction& action);
+void add_tune_command(CLI::App& app, CommandAction& action, const OptimizerRegistry& registry);
+
+}  // namespace quadtune::cli

@@ -1,0 +1,30 @@
+#pragma once
+
+// The result record of DESIGN.md section 6: one JSON object per run, one line in results.jsonl.
+// Readers must ignore fields they do not know; the required ones are
+//   optimizer, options, problem, seed, budget, evaluations, gradient_evaluations, best_f, best_x,
+//   termination, wall_s, history, generalisation (quadrotor problems only), version, host.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "optimizers/summary.h"
+
+namespace quadtune {
+
+using ScenarioScores = std::vector<std::pair<std::string, double>>;
+
+struct RecordExtras {
+  ScenarioScores generalisation;   // empty for test functions: the field is then omitted
+  std::vector<double> best_gains;  // the full gain vector, for quadrotor problems
+};
+
+nlohmann::ordered_json result_record(const Summary& summary, const RecordExtras& extras = {});
+
+// This machine's host name, for provenance.
+std::string host_name();
+
+}  // namespace quadtune

@@ -1,0 +1,90 @@
+#pragma once
+
+// What an algorithm sees of a run: the problem's box, a budgeted evaluator, its own generator and
+// the observers. The budget is counted here, not trusted to each algorithm (pagmo2's
+// problem::get_fevals): an algorithm can never evaluate more points than it was given. The best
+// point and the best-so-far history are recorded here too, at every improvement, so no algorithm
+// has to report them.
+//
+// When the budget is spent, evaluate() throws BudgetExhausted; when an observer asks to stop, it
+// throws StopRequested. Neither derives from std::exception, so an algorithm's own error handling
+// cannot swallow them; minimize() catches them and ends the run.
+
+#include <chrono>
+#include <cstddef>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "optimizers/observer.h"
+#include "optimizers/problem.h"
+#include "optimizers/random.h"
+#include "optimizers/summary.h"
+
+namespace quadtune {
+
+struct RunInterrupted {};
+struct BudgetExhausted : RunInterrupted {};
+struct StopRequested : RunInterrupted {};
+
+class Context {
+ public:
+  Context(const Problem& problem, std::size_t budget, std::uint64_t seed,
+          std::span<Observer* const> observers);
+
+  const Problem& problem() const { return problem_; }
+  std::size_t dimension() const { return problem_.dimension(); }
+  const std::vector<double>& lower() const { return problem_.lower; }
+  const std::vector<double>& upper() const { return problem_.upper; }
+  // The problem's suggested start, or the centre of the box.
+  const std::vector<double>& start() const { return start_; }
+  Random& random() { return random_; }
+
+  std::size_t budget() const { return budget_; }
+  std::size_t evaluations() const { return evaluations_; }
+  std::size_t remaining() const { return budget_ - evaluations_; }
+
+  // f(x); counts one evaluation. A NaN objective is recorded as +infinity, so that no algorithm
+  // ever compares against NaN.
+  double evaluate(std::span<const double> x);
+  // f at every point, as one batch (the problem's batch objective). If fewer evaluations remain
+  // than points, the first remaining() points are evaluated and recorded, then BudgetExhausted
+  // is thrown.
+  void evaluate(const PointSet& points, std::span<double> values);
+  // The residuals and the true objective at x; counts one evaluation, and records the objective.
+  // Returns false where the residuals are undefined.
+  bool evaluate_residuals(std::span<const double> x, std::span<double> residuals, double& f);
+
+  void add_gradient_evaluations(std::size_t count) { gradient_evaluations_ += count; }
+  void add_restart() { ++restarts_; }
+  // Marks the end of a generation (or iteration) for the observers; may throw StopRequested.
+  void end_generation();
+
+  double best_f() const { return best_f_; }
+  const std::vector<double>& best_x() const { return best_x_; }
+  double elapsed_seconds() const;
+
+  // Moves what was recorded into `summary`.
+  void fill(Summary& summary);
+
+ private:
+  double record(std::span<const double> x, double f);  // returns f, or +inf for NaN
+  Progress progress() const;
+
+  const Problem& problem_;
+  std::size_t budget_;
+  std::size_t evaluations_ = 0;
+  std::size_t gradient_evaluations_ = 0;
+  std::size_t restarts_ = 0;
+  std::size_t generations_ = 0;
+  Random random_;
+  std::span<Observer* const> observers_;
+  std::vector<double> start_;
+  std::vector<double> best_x_;
+  double best_f_;
+  std::vector<HistoryPoint> history_;
+  bool stop_requested_ = false;
+  std::chrono::steady_clock::time_point started_;
+};
+
+}  // namespace quadtune

@@ -1,0 +1,26 @@
+#pragma once
+
+// Runs one optimizer on one problem under a budget and a seed, and returns its Summary.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "optimizers/observer.h"
+#include "optimizers/optimizer.h"
+#include "optimizers/problem.h"
+#include "optimizers/summary.h"
+
+namespace quadtune {
+
+struct RunSettings {
+  std::size_t budget = 1000;  // objective evaluations, finite differences included
+  std::uint64_t seed = 1;
+  std::vector<Observer*> observers;  // not owned
+};
+
+// Never throws for a numerical failure or an algorithm's exception: the Summary says kFailed,
+// with the best point seen. Throws std::invalid_argument for an invalid problem.
+Summary minimize(const Optimizer& optimizer, const Problem& problem, const RunSettings& settings);
+
+}  // namespace quadtune

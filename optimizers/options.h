@@ -1,0 +1,133 @@
+#pragma once
+
+// Reflection for an algorithm's Options struct, so that every option is settable by name from the
+// command line and JSON (`name.key=value`) and listed with its default, with no per-algorithm
+// parsing code. An Options struct lists its fields once:
+//
+//   struct Options {
+//     int population = 30;   // particles
+//     template <class Visitor> void visit(Visitor& v) {
+//       v("population", population, "number of particles");
+//     }
+//     std::string validate() const;   // "" when valid, else a one-line reason
+//   };
+//
+// Supported field types: int, std::size_t, double, bool and std::string.
+
+#include <charconv>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace quadtune {
+
+struct OptionDoc {
+  std::string key;
+  std::string default_value;  // as JSON text
+  std::string description;
+};
+
+namespace detail {
+
+template <class Field>
+void parse_option_value(std::string_view key, std::string_view text, Field& field) {
+  auto fail = [&](const char* expected) {
+    throw std::invalid_argument("option " + std::string(key) + " expects " + expected + ", got '" +
+                                std::string(text) + "'");
+  };
+  if constexpr (std::is_same_v<Field, bool>) {
+    if (text == "true" || text == "1" || text == "on")
+      field = true;
+    else if (text == "false" || text == "0" || text == "off")
+      field = false;
+    else
+      fail("true or false");
+  } else if constexpr (std::is_same_v<Field, std::string>) {
+    field = std::string(text);
+  } else if constexpr (std::is_integral_v<Field>) {
+    Field value{};
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (text.empty() || error != std::errc() || end != text.data() + text.size())
+      fail(std::is_signed_v<Field> ? "an integer" : "a non-negative integer");
+    field = value;
+  } else {
+    static_assert(std::is_floating_point_v<Field>, "unsupported option type");
+    Field value{};
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (text.empty() || error != std::errc() || end != text.data() + text.size()) fail("a number");
+    if (!std::isfinite(value)) fail("a finite number");
+    field = value;
+  }
+}
+
+struct OptionSetter {
+  std::string_view key;
+  std::string_view text;
+  bool found = false;
+  template <class Field>
+  void operator()(const char* name, Field& field, const char*) {
+    if (key != name) return;
+    parse_option_value(key, text, field);
+    found = true;
+  }
+};
+
+struct OptionJsonWriter {
+  nlohmann::ordered_json& out;
+  template <class Field>
+  void operator()(const char* name, Field& field, const char*) {
+    out[name] = field;
+  }
+};
+
+struct OptionDocWriter {
+  std::vector<OptionDoc>& docs;
+  template <class Field>
+  void operator()(const char* name, Field& field, const char* description) {
+    docs.push_back({name, nlohmann::json(field).dump(), description});
+  }
+};
+
+}  // namespace detail
+
+// Sets option `key` of `options` from text; throws std::invalid_argument naming the valid keys
+// when the key is unknown, or the expected type when the value does not parse.
+template <class Options>
+void set_option(Options& options, std::string_view key, std::string_view text) {
+  detail::OptionSetter setter{key, text};
+  options.visit(setter);
+  if (setter.found) return;
+  std::vector<OptionDoc> docs;
+  detail::OptionDocWriter writer{docs};
+  options.visit(writer);
+  std::string valid;
+  for (const OptionDoc& d : docs) valid += (valid.empty() ? "" : ", ") + d.key;
+  throw std::invalid_argument("unknown option '" + std::string(key) +
+                              "' (valid: " + (valid.empty() ? "none" : valid) + ")");
+}
+
+// Every option by name, in declaration order.
+template <class Options>
+nlohmann::ordered_json options_to_json(const Options& options) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  Options copy = options;  // visit() takes fields by reference
+  detail::OptionJsonWriter writer{out};
+  copy.visit(writer);
+  return out;
+}
+
+template <class Options>
+std::vector<OptionDoc> option_docs(const Options& options) {
+  std::vector<OptionDoc> docs;
+  Options copy = options;
+  detail::OptionDocWriter writer{docs};
+  copy.visit(writer);
+  return docs;
+}
+
+}  // namespace quadtune

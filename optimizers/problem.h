@@ -1,0 +1,54 @@
+#pragma once
+
+// The generic problem every optimizer sees (DESIGN.md section 2): a box, an objective, optionally
+// a batch objective, a residual vector and a suggested start. It knows nothing of quadrotors, so
+// the same algorithms run on sphere, Rastrigin, the quadrotor or a user's own problem.
+
+#include <cstddef>
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace quadtune {
+
+// `count` points of `dimension` coordinates each, stored one after another.
+struct PointSet {
+  std::span<const double> coordinates;
+  std::size_t dimension = 0;
+
+  std::size_t size() const { return dimension == 0 ? 0 : coordinates.size() / dimension; }
+  std::span<const double> operator[](std::size_t i) const {
+    return coordinates.subspan(i * dimension, dimension);
+  }
+};
+
+struct Problem {
+  using Objective = std::function<double(std::span<const double> x)>;
+  // Writes f(points[i]) into values[i] for every point; values.size() == points.size().
+  using BatchObjective = std::function<void(const PointSet& points, std::span<double> values)>;
+  // Fills `residuals` (residual_count values) at x and returns the true objective at x. Returns
+  // false where the residuals are undefined (a diverged simulation); the objective is still set.
+  using Residuals = std::function<bool(std::span<const double> x, std::span<double> residuals,
+                                       double& objective)>;
+
+  std::string name;
+  std::vector<double> lower;  // the box; lower[i] < upper[i]
+  std::vector<double> upper;
+  Objective objective;
+  BatchObjective batch_objective;  // optional: defaults to a loop over `objective`
+  std::size_t residual_count = 0;  // 0 when there is no residual form
+  Residuals residuals;             // optional
+  std::vector<double> start;       // optional suggested start, inside the box
+
+  std::size_t dimension() const { return lower.size(); }
+  bool has_residuals() const { return residual_count > 0 && static_cast<bool>(residuals); }
+};
+
+// An empty string when the problem is usable, or a one-line reason why not.
+std::string validate(const Problem& problem);
+
+// The batch objective of `problem`, or a loop over its objective when it has none.
+void evaluate_batch(const Problem& problem, const PointSet& points, std::span<double> values);
+
+}  // namespace quadtune

@@ -1,0 +1,99 @@
+#pragma once
+
+// Optimizers by name. Options are set as `key=value` text, from `--option name.key=value` on the
+// command line or from JSON, and validated before a run starts.
+//
+// Adding an optimizer to quadtune: one source file in optimizers/, one `add<...>()` line in
+// builtin_optimizers.cpp, and one entry in tests/optimizer_cases.h. Out of tree:
+//
+//   quadtune::OptimizerRegistry registry = quadtune::builtin_optimizers();
+//   registry.add<MyOptimizer>();
+
+#include <functional>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "optimizers/optimizer.h"
+#include "optimizers/options.h"
+
+namespace quadtune {
+
+using OptionAssignment = std::pair<std::string, std::string>;  // key, value text
+
+struct OptimizerInfo {
+  std::string name;  // for a family, the prefix with a placeholder, e.g. "nlopt:<ALGORITHM>"
+  std::string description;
+  std::vector<OptionDoc> options;  // with their defaults
+};
+
+class OptimizerRegistry {
+ public:
+  // Makes an optimizer from option assignments; throws std::invalid_argument.
+  using Factory = std::function<Optimizer(std::span<const OptionAssignment>)>;
+  // Makes one member of a family (e.g. "nlopt:" + "LN_BOBYQA") from the part after the prefix.
+  using FamilyFactory =
+      std::function<Optimizer(std::string_view member, std::span<const OptionAssignment>)>;
+
+  template <class Algorithm>
+  void add() {
+    add(OptimizerInfo{Algorithm::kName, Algorithm::kDescription,
+                      option_docs(typename Algorithm::Options{})},
+        [](std::span<const OptionAssignment> assignments) {
+          return Optimizer(Algorithm(
+              resolve_options<typename Algorithm::Options>(Algorithm::kName, assignments)));
+        });
+  }
+  void add(OptimizerInfo info, Factory factory);
+  void add_family(std::string prefix, OptimizerInfo info, FamilyFactory factory);
+
+  // Throws std::invalid_argument for an unknown name (listing the valid ones), an unknown option
+  // or an invalid value.
+  Optimizer make(std::string_view name, std::span<const OptionAssignment> options = {}) const;
+  bool contains(std::string_view name) const;
+  const std::vector<OptimizerInfo>& list() const { return infos_; }
+
+  // Default options, then each assignment, then validate(); errors name the optimizer.
+  template <class Options>
+  static Options resolve_options(std::string_view optimizer,
+                                 std::span<const OptionAssignment> assignments) {
+    Options options;
+    for (const auto& [key, value] : assignments) {
+      try {
+        set_option(options, key, value);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(std::string(optimizer) + ": " + e.what());
+      }
+    }
+    if (const std::string error = options.validate(); !error.empty())
+      throw std::invalid_argument(std::string(optimizer) + ": " + error);
+    return options;
+  }
+
+ private:
+  struct Entry {
+    std::string name;
+    Factory factory;
+  };
+  struct Family {
+    std::string prefix;
+    FamilyFactory factory;
+  };
+  std::vector<OptimizerInfo> infos_;
+  std::vector<Entry> entries_;
+  std::vector<Family> families_;
+};
+
+// A registry holding every optimizer that ships with quadtune.
+OptimizerRegistry builtin_optimizers();
+
+// Splits "name.key=value" into the optimizer name, key and value; throws std::invalid_argument.
+struct QualifiedOption {
+  std::string optimizer, key, value;
+};
+QualifiedOption parse_qualified_option(std::string_view text);
+
+}  // namespace quadtune

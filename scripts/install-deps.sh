@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Installs the Debian packages quadtune builds with (Debian 12 "bookworm" or later).
+set -euo pipefail
+packages=(
+  cmake g++ make git
+  libeigen3-dev nlohmann-json3-dev libfmt-dev libcli11-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+sudo_if_needed() { if [[ $(id -u) -eq 0 ]]; then "$@"; else sudo "$@"; fi; }
+export DEBIAN_FRONTEND=noninteractive
+sudo_if_needed apt-get update -qq
+sudo_if_needed apt-get install -y -qq --no-install-recommends "${packages[@]}" >/dev/null
+echo "install-deps: ${#packages[@]} Debian packages present"

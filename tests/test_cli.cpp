@@ -1,0 +1,195 @@
+// The `quadtune` command-line contract (DESIGN.md section 5): JSON fields, CSV, exit statuses.
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliResult {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path scratch_dir() {
+  const fs::path dir =
+      fs::temp_directory_path() / ("quadtune-cli-test-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  return dir;
+}
+
+// Runs `quadtune ARGS`, capturing stdout, stderr and the exit status.
+CliResult run_cli(const std::string& args) {
+  const fs::path dir = scratch_dir();
+  const fs::path out = dir / "stdout", err = dir / "stderr";
+  const std::string command =
+      std::string(QUADTUNE_CLI) + " " + args + " >" + out.string() + " 2>" + err.string();
+  const int raw = std::system(command.c_str());
+  CliResult r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = read_file(out);
+  r.err = read_file(err);
+  return r;
+}
+
+int line_count(const std::string& text) {
+  int lines = 0;
+  for (char c : text) lines += c == '\n';
+  return lines;
+}
+
+TEST(Cli, SimulateJsonHasTheContractFields) {
+  const CliResult r = run_cli("simulate --scenario step --gains paper --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("scenario"), "step");
+  EXPECT_NEAR(j.at("J").get<double>(), 0.436295, 0.436295e-4);  // MODEL.md section 8
+  for (const char* loop : {"x", "y", "z", "phi", "theta", "psi"})
+    EXPECT_TRUE(j.at("rmse").at(loop).is_number()) << loop;
+  EXPECT_NEAR(j["rmse"]["x"].get<double>(), 0.240679, 0.240679e-4);
+  EXPECT_NEAR(j["rmse"]["psi"].get<double>(), 0.0015444, 0.0015444e-4);
+  EXPECT_EQ(j.at("diverged"), false);
+  EXPECT_TRUE(j.at("t_fail").is_null());
+  EXPECT_EQ(j.at("steps"), 10000);
+  // J is the sum of the x, y, z and psi terms.
+  EXPECT_NEAR(j["J"].get<double>(),
+              j["rmse"]["x"].get<double>() + j["rmse"]["y"].get<double>() +
+                  j["rmse"]["z"].get<double>() + j["rmse"]["psi"].get<double>(),
+              1e-15);
+}
+
+TEST(Cli, SimulateDtChangesTheStepCount) {
+  const CliResult r = run_cli("simulate --scenario step --dt 0.002 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("steps"), 5000);
+  EXPECT_NEAR(j.at("J").get<double>(), 0.436295, 1e-3);  // RK4 at 2 ms is still close
+}
+
+TEST(Cli, SimulateExplicitGainsEqualPaper) {
+  const CliResult paper = run_cli("simulate --scenario helix --json");
+  const CliResult explicit_gains = run_cli(
+      "simulate --scenario helix --json --gains 22.14,1.27,10.82,24.53,1.01,12.49,7,0.2,2.16,"
+      "5.06,6.07,0.8");
+  ASSERT_EQ(paper.status, 0);
+  ASSERT_EQ(explicit_gains.status, 0);
+  EXPECT_EQ(nlohmann::json::parse(paper.out)["J"], nlohmann::json::parse(explicit_gains.out)["J"]);
+}
+
+TEST(Cli, SimulateDivergedRunReportsFailure) {
+  const CliResult r = run_cli(
+      "simulate --scenario step --json --set tilt_limit=1.5 --gains 40,10,20,40,10,20,"
+      "40,10,0,5,6,0.8");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.at("diverged").get<bool>());  // undamped attitude loops, tilt limit near pi/2
+  EXPECT_EQ(j.at("steps").get<double>() * 0.001, j.at("t_fail").get<double>());
+  const double t_fail = j.at("t_fail").get<double>();
+  EXPECT_GT(t_fail, 0.0);
+  EXPECT_LE(t_fail, 10.0);
+  EXPECT_DOUBLE_EQ(j.at("J").get<double>(), 1e3 + (10.0 - t_fail) / 10.0);
+}
+
+TEST(Cli, CsvHasStateReferencesAndInputs) {
+  const fs::path csv = scratch_dir() / "step.csv";
+  const CliResult r = run_cli("simulate --scenario step --csv " + csv.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(csv);
+  std::string header;
+  std::getline(in, header);
+  for (const char* column : {"t", "x", "y", "z", "phi", "theta", "psi", "x_d", "x_f", "psi_f",
+                             "phi_c", "theta_c", "u1", "u2", "u3", "u4"})
+    EXPECT_NE(("," + header + ",").find(std::string(",") + column + ","), std::string::npos)
+        << column;
+  int rows = 0;
+  std::string line, last;
+  while (std::getline(in, line)) {
+    ++rows;
+    last = line;
+  }
+  EXPECT_EQ(rows, 10001);  // t = 0 and every one of the 10,000 steps
+  EXPECT_EQ(last.substr(0, last.find(',')), "10");
+  // No temporary file is left beside it.
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(csv.parent_path()))
+    files += entry.path().filename().string().rfind("step.csv", 0) == 0;
+  EXPECT_EQ(files, 1);
+}
+
+TEST(Cli, HelpExitsZero) {
+  for (const char* args : {"--help", "simulate --help", "list --help"}) {
+    const CliResult r = run_cli(args);
+    EXPECT_EQ(r.status, 0) << args;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << args;
+  }
+  const CliResult r = run_cli("simulate --help");
+  EXPECT_NE(r.out.find("--scenario"), std::string::npos);
+  EXPECT_NE(r.out.find("--csv"), std::string::npos);
+}
+
+TEST(Cli, ListShowsProblemsAndScenariosOneLineEach) {
+  const CliResult r = run_cli("list");
+  ASSERT_EQ(r.status, 0);
+  for (const char* name : {"step ", "step18", "loop:position", "loop:altitude", "loop:attitude",
+                           "loop:yaw", "figure8", "helix", "square", "tilt_limit"})
+    EXPECT_NE(r.out.find(name), std::string::npos) << name;
+}
+
+struct BadInput {
+  const char* what;
+  const char* args;
+  const char* message;  // a fragment the one-line message must contain
+};
+
+class CliBadInput : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(CliBadInput, ExitsTwoWithOneLine) {
+  const BadInput& bad = GetParam();
+  const CliResult r = run_cli(bad.args);
+  EXPECT_EQ(r.status, 2) << bad.args;
+  EXPECT_EQ(line_count(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(bad.message), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+const BadInput kBadInputs[] = {
+    {"unknown_scenario", "simulate --scenario moon", "unknown scenario 'moon'"},
+    {"too_few_gains", "simulate --scenario step --gains 1,2,3", "expected 12"},
+    {"too_many_gains", "simulate --scenario step --gains 1,2,3,4,5,6,7,8,9,10,11,12,13",
+     "expected 12"},
+    {"not_a_number", "simulate --scenario step --gains 1,2,3,4,5,6,7,8,9,10,11,abc",
+     "not a number"},
+    {"nan_gain", "simulate --scenario step --gains 1,2,3,4,5,6,7,8,9,10,11,nan", "finite"},
+    {"infinite_gain", "simulate --scenario step --gains 1,2,3,4,5,6,7,8,9,10,inf,1", "finite"},
+    {"negative_dt", "simulate --scenario step --dt -0.001", "dt"},
+    {"zero_dt", "simulate --scenario step --dt 0", "dt"},
+    {"non_number_dt", "simulate --scenario step --dt fast", "dt"},
+    {"unwritable_csv", "simulate --scenario step --csv /nonexistent-dir/x.csv", "cannot write"},
+    {"unknown_setting", "simulate --scenario step --set warp=9", "unknown setting 'warp'"},
+    {"missing_scenario", "simulate", "--scenario"},
+    {"unknown_subcommand", "fly", "fly"},
+    {"unknown_option", "simulate --scenario step --turbo", "--turbo"},
+};
+
+INSTANTIATE_TEST_SUITE_P(All, CliBadInput, ::testing::ValuesIn(kBadInputs),
+                         [](const auto& info) { return std::string(info.param.what); });
+
+}  // namespace

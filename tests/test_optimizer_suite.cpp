@@ -1,0 +1,164 @@
+// The standard cases every registered optimizer must pass (DESIGN.md section 3): invalid options
+// are rejected, a zero budget makes no evaluation, the same seed gives the same trace, different
+// seeds differ, the budget is never exceeded, and it converges on sphere and Rosenbrock.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <memory>
+#include <stdexcept>
+
+#include "optimizers/minimize.h"
+#include "optimizers/test_functions.h"
+#include "tests/optimizer_cases.h"
+
+namespace quadtune {
+namespace {
+
+using quadtune::testing::optimizer_cases;
+using quadtune::testing::OptimizerCase;
+
+// Wraps a problem so that every objective call, single or batched, is counted.
+struct CountedProblem {
+  Problem problem;
+  std::shared_ptr<std::size_t> calls = std::make_shared<std::size_t>(0);
+
+  explicit CountedProblem(Problem base) : problem(std::move(base)) {
+    auto objective = problem.objective;
+    auto counter = calls;
+    problem.objective = [objective, counter](std::span<const double> x) {
+      ++*counter;
+      return objective(x);
+    };
+    if (problem.has_residuals()) {
+      auto residuals = problem.residuals;
+      problem.residuals = [residuals, counter](std::span<const double> x, std::span<double> r,
+                                               double& f) {
+        ++*counter;
+        return residuals(x, r, f);
+      };
+    }
+  }
+};
+
+class OptimizerSuite : public ::testing::TestWithParam<OptimizerCase> {
+ protected:
+  Optimizer make() const { return builtin_optimizers().make(GetParam().name); }
+  Summary run(const std::string& problem, std::size_t budget, std::uint64_t seed) const {
+    return minimize(make(), make_test_function(problem), {budget, seed, {}});
+  }
+  double median_best(const std::string& problem, std::size_t budget) const {
+    std::vector<double> best;
+    for (std::uint64_t seed = 1; seed <= 5; ++seed)
+      best.push_back(run(problem, budget, seed).best_f);
+    std::sort(best.begin(), best.end());
+    return best[2];
+  }
+};
+
+TEST_P(OptimizerSuite, IsRegistered) {
+  EXPECT_TRUE(builtin_optimizers().contains(GetParam().name));
+  EXPECT_EQ(make().name(), GetParam().name);
+}
+
+TEST_P(OptimizerSuite, RejectsInvalidOptions) {
+  const OptimizerRegistry registry = builtin_optimizers();
+  ASSERT_FALSE(GetParam().invalid_options.empty()) << "list at least one invalid option";
+  for (const auto& assignments : GetParam().invalid_options)
+    EXPECT_THROW(registry.make(GetParam().name, assignments), std::invalid_argument)
+        << assignments.front().first << "=" << assignments.front().second;
+  EXPECT_THROW(registry.make(GetParam().name, std::vector<OptionAssignment>{{"no_such_key", "1"}}),
+               std::invalid_argument);
+}
+
+TEST_P(OptimizerSuite, ZeroBudgetMakesNoEvaluation) {
+  CountedProblem counted(make_test_function("sphere:3"));
+  const Summary s = minimize(make(), counted.problem, {0, 1, {}});
+  EXPECT_EQ(*counted.calls, 0u);
+  EXPECT_EQ(s.evaluations, 0u);
+  EXPECT_EQ(s.termination, Termination::kBudgetExhausted);
+  EXPECT_TRUE(s.best_x.empty());
+}
+
+TEST_P(OptimizerSuite, SameSeedGivesIdenticalHistory) {
+  const Summary a = run("rastrigin:5", 600, 42);
+  const Summary b = run("rastrigin:5", 600, 42);
+  EXPECT_EQ(a.history, b.history);
+  EXPECT_EQ(a.best_x, b.best_x);
+  EXPECT_EQ(a.evaluations, b.evaluations);
+}
+
+TEST_P(OptimizerSuite, DifferentSeedsGiveDifferentHistories) {
+  const Summary a = run("rastrigin:5", 600, 1);
+  const Summary b = run("rastrigin:5", 600, 2);
+  EXPECT_NE(a.history, b.history);
+}
+
+TEST_P(OptimizerSuite, NeverExceedsTheBudget) {
+  for (const char* problem : {"sphere:4", "rosenbrock:3", "ackley:6"}) {
+    for (std::size_t budget : {1u, 2u, 7u, 64u, 333u}) {
+      CountedProblem counted(make_test_function(problem));
+      const Summary s = minimize(make(), counted.problem, {budget, 5, {}});
+      EXPECT_LE(*counted.calls, budget) << problem << " budget " << budget;
+      EXPECT_EQ(s.evaluations, *counted.calls) << problem << " budget " << budget;
+      if (s.termination == Termination::kBudgetExhausted) {
+        EXPECT_EQ(s.evaluations, budget);
+      }
+      // The history improves monotonically and ends at the best value.
+      ASSERT_FALSE(s.history.empty());
+      for (std::size_t i = 1; i < s.history.size(); ++i) {
+        EXPECT_GT(s.history[i].first, s.history[i - 1].first);
+        EXPECT_LT(s.history[i].second, s.history[i - 1].second);
+      }
+      EXPECT_EQ(s.history.back().second, s.best_f);
+      EXPECT_EQ(s.best_f, make_test_function(problem).objective(s.best_x));
+    }
+  }
+}
+
+TEST_P(OptimizerSuite, StaysInsideTheBox) {
+  CountedProblem counted(make_test_function("rastrigin:4"));
+  Problem checked = counted.problem;
+  auto objective = checked.objective;
+  bool outside = false;
+  checked.objective = [&](std::span<const double> x) {
+    for (std::size_t i = 0; i < x.size(); ++i)
+      outside = outside || x[i] < checked.lower[i] || x[i] > checked.upper[i];
+    return objective(x);
+  };
+  checked.batch_objective = nullptr;
+  minimize(make(), checked, {500, 3, {}});
+  EXPECT_FALSE(outside);
+}
+
+TEST_P(OptimizerSuite, ConvergesOnSphere10) {
+  EXPECT_LT(median_best("sphere:10", GetParam().sphere_budget), GetParam().sphere_threshold);
+}
+
+TEST_P(OptimizerSuite, ConvergesOnRosenbrock5) {
+  EXPECT_LT(median_best("rosenbrock:5", GetParam().rosenbrock_budget),
+            GetParam().rosenbrock_threshold);
+}
+
+INSTANTIATE_TEST_SUITE_P(Registered, OptimizerSuite, ::testing::ValuesIn(optimizer_cases()),
+                         [](const auto& info) {
+                           std::string name = info.param.name;
+                           std::replace_if(
+                               name.begin(), name.end(), [](char c) { return !std::isalnum(c); },
+                               '_');
+                           return name;
+                         });
+
+// Every registered optimizer has a case, so none escapes the suite.
+TEST(OptimizerSuiteCoverage, EveryRegisteredOptimizerHasACase) {
+  const OptimizerRegistry registry = builtin_optimizers();
+  for (const OptimizerInfo& info : registry.list()) {
+    if (info.name.find('<') != std::string::npos) continue;  // a family such as nlopt:<ALGORITHM>
+    const bool listed = std::any_of(optimizer_cases().begin(), optimizer_cases().end(),
+                                    [&](const OptimizerCase& c) { return c.name == info.name; });
+    EXPECT_TRUE(listed) << info.name << " has no entry in tests/optimizer_cases.h";
+  }
+}
+
+}  // namespace
+}  // namespace quadtune
