@@ -27,7 +27,9 @@ find_package(CLI11 REQUIRED)
 add_library(quadtune_flags INTERFACE)
 target_compile_options(quadtune_flags INTERFACE -Wall -Wextra
   # Math functions never set errno, so sqrt() compiles to one instruction. Results are unchanged.
-  -fno-math-errno)
+  -fno-math-errno
+  # No fused multiply-add contraction: the same seed gives the same run on every target.
+  -ffp-contract=off)
 if(QUADTUNE_WERROR)
   target_compile_options(quadtune_flags INTERFACE -Werror)
 endif()
@@ -92,11 +94,23 @@ if(QUADTUNE_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
+# Installation: the libraries, their headers under include/quadtune, the tool, and a CMake
+# package so that `find_package(quadtune CONFIG)` works from a user's own project.
 include(GNUInstallDirs)
-install(TARGETS quadtune quadtune_cli
+include(CMakePackageConfigHelpers)
+install(TARGETS quadtune quadtune_cli_library quadtune_cli
   EXPORT quadtuneTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY plant controllers benchmarks
+install(DIRECTORY plant controllers optimizers benchmarks util
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quadtune
   FILES_MATCHING PATTERN "*.h")
+set(QUADTUNE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/quadtune)
+install(EXPORT quadtuneTargets NAMESPACE quadtune:: DESTINATION ${QUADTUNE_CMAKE_DIR})
+configure_package_config_file(cmake/quadtuneConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/quadtuneConfig.cmake INSTALL_DESTINATION ${QUADTUNE_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/quadtuneConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/quadtuneConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/quadtuneConfigVersion.cmake DESTINATION ${QUADTUNE_CMAKE_DIR})

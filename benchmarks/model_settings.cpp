@@ -1,4 +1,5 @@
 #include "benchmarks/model_settings.h"
+#include "util/join.h"
 
 #include <charconv>
 #include <cmath>
@@ -147,8 +148,8 @@ void set_setting(ModelSettings& settings, std::string_view name, std::string_vie
     settings = candidate;
     return;
   }
-  std::string valid;
-  for (const Setting& s : settings_table()) valid += (valid.empty() ? "" : ", ") + s.info.name;
+  const std::string valid =
+      join_names(settings_table(), [](const Setting& s) { return s.info.name; });
   throw std::invalid_argument("unknown setting '" + std::string(name) + "' (valid: " + valid + ")");
 }
 
@@ -175,6 +176,7 @@ std::string validate(const ModelSettings& s) {
       {"thrust_factor", p.thrust_factor},
       {"drag_factor", p.drag_factor},
       {"mass", p.mass},
+      {"gravity", p.gravity},
       {"max_rotor_speed", p.max_rotor_speed},
       {"prefilter_pole", s.plant.prefilter.pole},
       {"dt", s.plant.dt},

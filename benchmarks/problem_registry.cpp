@@ -5,6 +5,7 @@
 #include "benchmarks/fitness.h"
 #include "benchmarks/quadrotor_simulation.h"
 #include "optimizers/test_functions.h"
+#include "util/join.h"
 
 namespace quadtune {
 
@@ -58,9 +59,8 @@ QuadrotorTuningProblem make_quadrotor_problem(std::string_view name,
                                               const ModelSettings& settings) {
   for (const TuningProblemDefinition& d : quadrotor_problem_definitions())
     if (d.name == name) return QuadrotorTuningProblem(d, settings);
-  std::string valid;
-  for (const TuningProblemDefinition& d : quadrotor_problem_definitions())
-    valid += (valid.empty() ? "" : ", ") + d.name;
+  const std::string valid = join_names(quadrotor_problem_definitions(),
+                                       [](const TuningProblemDefinition& d) { return d.name; });
   throw std::invalid_argument("unknown problem '" + std::string(name) + "' (valid: " + valid +
                               ", sphere:N, rosenbrock:N, rastrigin:N, ackley:N)");
 }

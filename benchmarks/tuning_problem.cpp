@@ -1,5 +1,6 @@
 #include "benchmarks/tuning_problem.h"
 
+#include <cmath>
 #include <numeric>
 #include <stdexcept>
 
@@ -32,6 +33,10 @@ std::vector<double> QuadrotorTuningProblem::full_gains(std::span<const double> x
   if (x.size() != dimension())
     throw std::invalid_argument("problem " + name() + " takes " + std::to_string(dimension()) +
                                 " gains, got " + std::to_string(x.size()));
+  // An infinite gain would turn 0 * inf into a NaN that the tilt limit's fmin/fmax then hides.
+  for (double v : x)
+    if (!std::isfinite(v))
+      throw std::invalid_argument("problem " + name() + ": gains must be finite");
   std::vector<double> k = base_gains_;
   for (std::size_t i = 0; i < x.size(); ++i)
     k[static_cast<std::size_t>(definition_.tuned_gains[i])] = x[i];

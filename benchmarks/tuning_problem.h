@@ -38,7 +38,8 @@ class QuadrotorTuningProblem {
   const std::vector<double>& lower_bounds() const { return lower_; }
   const std::vector<double>& upper_bounds() const { return upper_; }
 
-  // J at x (dimension() values); never NaN, a diverged run gets the finite penalty.
+  // J at x (dimension() values); never NaN, a diverged run gets the finite penalty. Throws
+  // std::invalid_argument for a wrong dimension or a non-finite gain.
   double operator()(std::span<const double> x) const;
 
   // The closed-loop run behind J at x.

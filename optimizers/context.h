@@ -55,6 +55,8 @@ class Context {
   // Returns false where the residuals are undefined.
   bool evaluate_residuals(std::span<const double> x, std::span<double> residuals, double& f);
 
+  std::size_t generations() const { return generations_; }  // generations completed
+
   void add_gradient_evaluations(std::size_t count) { gradient_evaluations_ += count; }
   void add_restart() { ++restarts_; }
   // Marks the end of a generation (or iteration) for the observers; may throw StopRequested.

@@ -105,8 +105,7 @@ void set_option(Options& options, std::string_view key, std::string_view text) {
   std::vector<OptionDoc> docs;
   detail::OptionDocWriter writer{docs};
   options.visit(writer);
-  std::string valid;
-  for (const OptionDoc& d : docs) valid += (valid.empty() ? "" : ", ") + d.key;
+  const std::string valid = join_names(docs, [](const OptionDoc& d) { return d.key; });
   throw std::invalid_argument("unknown option '" + std::string(key) +
                               "' (valid: " + (valid.empty() ? "none" : valid) + ")");
 }
@@ -131,3 +130,4 @@ std::vector<OptionDoc> option_docs(const Options& options) {
 }
 
 }  // namespace quadtune
+#include "util/join.h"

@@ -1,4 +1,5 @@
 #include "optimizers/registry.h"
+#include "util/join.h"
 
 namespace quadtune {
 
@@ -27,8 +28,7 @@ Optimizer OptimizerRegistry::make(std::string_view name,
   for (const Family& f : families_)
     if (name.substr(0, f.prefix.size()) == f.prefix)
       return f.factory(name.substr(f.prefix.size()), options);
-  std::string valid;
-  for (const OptimizerInfo& info : infos_) valid += (valid.empty() ? "" : ", ") + info.name;
+  const std::string valid = join_names(infos_, [](const OptimizerInfo& i) { return i.name; });
   throw std::invalid_argument("unknown optimizer '" + std::string(name) + "' (valid: " + valid +
                               ")");
 }

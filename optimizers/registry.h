@@ -54,7 +54,9 @@ class OptimizerRegistry {
   // or an invalid value.
   Optimizer make(std::string_view name, std::span<const OptionAssignment> options = {}) const;
   bool contains(std::string_view name) const;
-  const std::vector<OptimizerInfo>& list() const { return infos_; }
+  const std::vector<OptimizerInfo>& list() const& { return infos_; }
+  // By value on a temporary, so `for (auto& i : builtin_optimizers().list())` is safe.
+  std::vector<OptimizerInfo> list() && { return std::move(infos_); }
 
   // Default options, then each assignment, then validate(); errors name the optimizer.
   template <class Options>

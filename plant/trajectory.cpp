@@ -1,4 +1,5 @@
 #include "plant/trajectory.h"
+#include "util/join.h"
 
 #include <cmath>
 #include <numbers>
@@ -88,10 +89,8 @@ std::string scenario_description(std::string_view name) {
 
 Trajectory make_scenario(std::string_view name) {
   if (const ScenarioEntry* entry = find_scenario(name)) return entry->make();
-  std::string valid;
-  for (const std::string& n : scenario_names()) valid += (valid.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown scenario '" + std::string(name) + "' (valid: " + valid +
-                              ")");
+  throw std::invalid_argument("unknown scenario '" + std::string(name) +
+                              "' (valid: " + join_names(scenario_names()) + ")");
 }
 
 }  // namespace quadtune

@@ -3,10 +3,24 @@ include(GoogleTest)
 
 add_executable(quadtune-tests
   test_spec_reference.cpp
+  test_physics.cpp
+  test_prefilter.cpp
+  test_dual_scalar.cpp
+  test_divergence.cpp
+  test_gains_settings.cpp
   test_cli.cpp
-  test_optimizer_suite.cpp)
+  test_optimizer_suite.cpp
+  test_optimizer_interface.cpp)
 target_link_libraries(quadtune-tests PRIVATE quadtune quadtune_flags GTest::gtest_main)
 target_include_directories(quadtune-tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(quadtune-tests PRIVATE
   QUADTUNE_CLI="$<TARGET_FILE:quadtune_cli>")
 gtest_discover_tests(quadtune-tests DISCOVERY_TIMEOUT 60)
+
+# An optimizer written out of tree against the installed package (README: "Your own optimizer").
+add_test(NAME OutOfTree.CompassSearchOnSphere
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+          -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/out_of_tree
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree/run_test.cmake)
+set_tests_properties(OutOfTree.CompassSearchOnSphere PROPERTIES TIMEOUT 300)

@@ -153,6 +153,54 @@ TEST(Cli, ListShowsProblemsAndScenariosOneLineEach) {
     EXPECT_NE(r.out.find(name), std::string::npos) << name;
 }
 
+TEST(Cli, TuneJsonIsTheResultRecord) {
+  const CliResult r =
+      run_cli("tune --optimizer random --problem sphere:4 --budget 120 --seed 9 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  for (const char* field :
+       {"optimizer", "options", "problem", "seed", "budget", "evaluations", "gradient_evaluations",
+        "best_f", "best_x", "termination", "wall_s", "history", "version", "host"})
+    EXPECT_TRUE(j.contains(field)) << field;
+  EXPECT_EQ(j["optimizer"], "random");
+  EXPECT_EQ(j["seed"], 9);
+  EXPECT_EQ(j["budget"], 120);
+  EXPECT_EQ(j["evaluations"], 120);
+  EXPECT_EQ(j["termination"], "budget_exhausted");
+  EXPECT_EQ(j["best_x"].size(), 4u);
+  EXPECT_EQ(j["options"]["batch_size"], 50);
+  EXPECT_EQ(j["history"].back()[1], j["best_f"]);
+  EXPECT_FALSE(j.contains("generalisation"));  // test functions have no scenarios
+}
+
+TEST(Cli, TuneIsReproducibleAndHonoursOptions) {
+  const std::string args = "tune --optimizer random --problem rastrigin:3 --budget 90 --json";
+  const nlohmann::json a = nlohmann::json::parse(run_cli(args + " --seed 4").out);
+  const nlohmann::json b = nlohmann::json::parse(run_cli(args + " --seed 4").out);
+  const nlohmann::json c = nlohmann::json::parse(run_cli(args + " --seed 5").out);
+  EXPECT_EQ(a["best_x"], b["best_x"]);
+  EXPECT_EQ(a["history"], b["history"]);
+  EXPECT_NE(a["best_x"], c["best_x"]);
+  const nlohmann::json d =
+      nlohmann::json::parse(run_cli(args + " --seed 4 --option random.batch_size=30").out);
+  EXPECT_EQ(d["options"]["batch_size"], 30);
+  EXPECT_EQ(d["generations"], 3);
+}
+
+TEST(Cli, TuneOnTheQuadrotorReportsGeneralisation) {
+  const CliResult r =
+      run_cli("tune --optimizer random --problem loop:yaw --budget 8 --seed 1 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.contains("generalisation"));
+  for (const char* scenario : {"figure8", "helix", "square"})
+    EXPECT_TRUE(j["generalisation"][scenario].is_number()) << scenario;
+  ASSERT_EQ(j["best_gains"].size(), 12u);
+  // The per-loop problem tunes the yaw triple only; the other gains stay at the paper's.
+  EXPECT_EQ(j["best_gains"][0], 22.14);
+  EXPECT_EQ(j["best_gains"][9], j["best_x"][0]);
+}
+
 struct BadInput {
   const char* what;
   const char* args;
@@ -187,6 +235,23 @@ const BadInput kBadInputs[] = {
     {"missing_scenario", "simulate", "--scenario"},
     {"unknown_subcommand", "fly", "fly"},
     {"unknown_option", "simulate --scenario step --turbo", "--turbo"},
+    {"unknown_optimizer", "tune --optimizer simplex --problem sphere:2", "unknown optimizer"},
+    {"unknown_optimizer_option", "tune --optimizer random --option random.speed=2",
+     "unknown option 'speed'"},
+    {"bad_optimizer_option", "tune --optimizer random --option random.batch_size=lots",
+     "batch_size"},
+    {"invalid_optimizer_option", "tune --optimizer random --option random.batch_size=0",
+     "batch_size"},
+    {"option_for_another_optimizer", "tune --optimizer random --option pso.population=3",
+     "is for pso"},
+    {"zero_budget", "tune --optimizer random --budget 0", "--budget"},
+    {"negative_budget", "tune --optimizer random --budget -5", "--budget"},
+    {"non_number_budget", "tune --optimizer random --budget many", "--budget"},
+    {"negative_seed", "tune --optimizer random --seed -1", "--seed"},
+    {"non_number_seed", "tune --optimizer random --seed 1.5", "--seed"},
+    {"unknown_problem", "tune --optimizer random --problem hover", "unknown problem 'hover'"},
+    {"bad_dimension", "tune --optimizer random --problem sphere:0", "dimension"},
+    {"missing_optimizer", "tune --problem sphere:2", "--optimizer"},
 };
 
 INSTANTIATE_TEST_SUITE_P(All, CliBadInput, ::testing::ValuesIn(kBadInputs),

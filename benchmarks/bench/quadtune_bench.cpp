@@ -12,6 +12,9 @@
 #include "benchmarks/problem_registry.h"
 #include "benchmarks/quadrotor_simulation.h"
 #include "benchmarks/version.h"
+#include "optimizers/minimize.h"
+#include "optimizers/registry.h"
+#include "optimizers/test_functions.h"
 
 namespace quadtune {
 namespace {
@@ -60,11 +63,49 @@ void BM_StepReferenceTable(benchmark::State& state) {
 }
 BENCHMARK(BM_StepReferenceTable)->Unit(benchmark::kMillisecond);
 
+// The objective alone: sphere:12, the cheap function of the overhead benchmarks.
+void BM_Sphere12Objective(benchmark::State& state) {
+  const Problem sphere = make_test_function("sphere:12");
+  std::vector<double> x(12, 0.3);
+  for (auto _ : state) {
+    x[0] += 1e-9;
+    benchmark::DoNotOptimize(sphere.objective(x));
+  }
+  state.counters["s_per_eval"] = seconds_per(1.0);
+}
+BENCHMARK(BM_Sphere12Objective);
+
+// A whole run on sphere:12: its time per evaluation, less BM_Sphere12Objective's, is what the
+// optimizer itself costs per evaluation (target: under 1% of one `step` evaluation).
+void optimizer_overhead(benchmark::State& state, const std::string& name) {
+  const Optimizer optimizer = builtin_optimizers().make(name);
+  const Problem sphere = make_test_function("sphere:12");
+  constexpr std::size_t kBudget = 20000;
+  double evaluations = 0;
+  for (auto _ : state) {
+    const Summary s = minimize(optimizer, sphere, {kBudget, 1, {}});
+    evaluations += static_cast<double>(s.evaluations);
+    benchmark::DoNotOptimize(s.best_f);
+  }
+  state.counters["s_per_eval"] =
+      benchmark::Counter(evaluations, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void register_optimizer_benchmarks() {
+  for (const OptimizerInfo& info : builtin_optimizers().list()) {
+    if (info.name.find('<') != std::string::npos) continue;  // a family, such as nlopt:<ALG>
+    benchmark::RegisterBenchmark(("BM_OptimizerOverhead/" + info.name).c_str(), optimizer_overhead,
+                                 info.name)
+        ->Unit(benchmark::kMillisecond);
+  }
+}
+
 }  // namespace
 }  // namespace quadtune
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
+  quadtune::register_optimizer_benchmarks();
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
   benchmark::AddCustomContext("git_revision", quadtune::git_revision());
   benchmark::AddCustomContext("model_settings",

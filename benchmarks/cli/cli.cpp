@@ -1,9 +1,11 @@
 #include "benchmarks/cli/cli.h"
 
+#include <algorithm>
 #include <iostream>
 #include <string>
 
 #include "benchmarks/cli/command.h"
+#include "util/join.h"
 
 namespace quadtune {
 
@@ -17,14 +19,13 @@ int run_cli(int argc, char** argv, const OptimizerRegistry& registry) {
   add_tune_command(app, action, registry);
 
   if (argc > 1 && argv[1][0] != '-') {
-    std::string valid;
-    bool known = false;
-    for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
-      known = known || sub->get_name() == argv[1];
-      valid += (valid.empty() ? "" : ", ") + sub->get_name();
-    }
+    const auto subcommands = app.get_subcommands([](const CLI::App*) { return true; });
+    const bool known = std::any_of(subcommands.begin(), subcommands.end(),
+                                   [&](const CLI::App* sub) { return sub->get_name() == argv[1]; });
     if (!known) {
-      std::cerr << "quadtune: unknown command '" << argv[1] << "' (valid: " << valid << ")\n";
+      std::cerr << "quadtune: unknown command '" << argv[1] << "' (valid: "
+                << join_names(subcommands, [](const CLI::App* sub) { return sub->get_name(); })
+                << ")\n";
       return kExitUsage;
     }
   }

@@ -1,0 +1,33 @@
+# CTest script: install quadtune into a staging prefix, build tests/out_of_tree against it with
+# find_package(quadtune CONFIG), and run its optimizer on sphere:5.
+#   cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -P run_test.cmake
+file(REMOVE_RECURSE ${WORK_DIR})
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/stage
+                RESULT_VARIABLE status OUTPUT_QUIET)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "cmake --install failed")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build
+                        -DCMAKE_PREFIX_PATH=${WORK_DIR}/stage -DCMAKE_BUILD_TYPE=Release
+                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "configuring the out-of-tree project failed:\n${out}\n${err}")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${WORK_DIR}/build -j2
+                RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "building the out-of-tree project failed:\n${out}\n${err}")
+endif()
+execute_process(COMMAND ${WORK_DIR}/build/my-quadtune tune --optimizer compass --problem sphere:5
+                        --budget 2000 --seed 1 --json
+                RESULT_VARIABLE status OUTPUT_VARIABLE record ERROR_VARIABLE err)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "my-quadtune failed: ${err}")
+endif()
+string(JSON best_f GET "${record}" best_f)
+string(JSON optimizer GET "${record}" optimizer)
+string(JSON evaluations GET "${record}" evaluations)
+message(STATUS "out-of-tree ${optimizer} on sphere:5: best_f = ${best_f} in ${evaluations} evaluations")
+if(NOT optimizer STREQUAL "compass" OR best_f GREATER 1e-12 OR evaluations GREATER 2000)
+  message(FATAL_ERROR "unexpected result: ${record}")
+endif()

@@ -1,0 +1,400 @@
+// Gain layouts and parsing (MODEL.md section 4), the model settings, and the named problems of
+// section 7.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "benchmarks/fitness.h"
+#include "benchmarks/model_settings.h"
+#include "benchmarks/problem_registry.h"
+#include "benchmarks/quadrotor_simulation.h"
+#include "controllers/gains.h"
+#include "plant/reference_table.h"
+
+namespace quadtune {
+namespace {
+
+// The message of the std::invalid_argument that `f` throws; fails the test if it throws none.
+template <class F>
+std::string invalid_argument_message(F&& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no std::invalid_argument thrown";
+  return "";
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// --- parse_gains -------------------------------------------------------------------------------
+
+TEST(ParseGains, PaperKeyword) {
+  const std::vector<double> k = parse_gains("paper", GainLayout::kShared12);
+  EXPECT_EQ(k, std::vector<double>(kPaperGains.begin(), kPaperGains.end()));
+  EXPECT_EQ(parse_gains("paper", GainLayout::kIndependent18),
+            paper_gains(GainLayout::kIndependent18));
+}
+
+TEST(ParseGains, TwelveNumbers) {
+  const std::vector<double> k =
+      parse_gains("1, 2.5,-3,4e-1,5,6,7,8,9,10,11,0.125", GainLayout::kShared12);
+  EXPECT_EQ(k, (std::vector<double>{1, 2.5, -3, 0.4, 5, 6, 7, 8, 9, 10, 11, 0.125}));
+  // The paper's numbers written out parse to the paper's gains.
+  EXPECT_EQ(parse_gains("22.14,1.27,10.82,24.53,1.01,12.49,7,0.2,2.16,5.06,6.07,0.8",
+                        GainLayout::kShared12),
+            std::vector<double>(kPaperGains.begin(), kPaperGains.end()));
+  std::string eighteen;
+  for (int i = 1; i <= 18; ++i) {
+    if (i > 1) eighteen.push_back(',');
+    eighteen.append(std::to_string(i));
+  }
+  EXPECT_EQ(parse_gains(eighteen, GainLayout::kIndependent18).size(), 18u);
+}
+
+TEST(ParseGains, RejectsBadInput) {
+  using L = GainLayout;
+  std::string m = invalid_argument_message([] { parse_gains("1,2,3", L::kShared12); });
+  EXPECT_TRUE(contains(m, "12")) << m;
+  EXPECT_TRUE(contains(m, "got 3")) << m;
+  m = invalid_argument_message(
+      [] { parse_gains("1,2,3,4,5,6,7,8,9,10,11,12", L::kIndependent18); });
+  EXPECT_TRUE(contains(m, "18")) << m;
+  m = invalid_argument_message([] { parse_gains("1,2,3,4,5,6,7,8,9,10,11,12,13", L::kShared12); });
+  EXPECT_TRUE(contains(m, "got 13")) << m;
+  m = invalid_argument_message([] { parse_gains("1,2,x,4,5,6,7,8,9,10,11,12", L::kShared12); });
+  EXPECT_TRUE(contains(m, "gain 3")) << m;
+  EXPECT_TRUE(contains(m, "not a number")) << m;
+  EXPECT_TRUE(contains(m, "'x'")) << m;
+  m = invalid_argument_message([] { parse_gains("1,2,3,4,5,6,7,8,9,10,11,nan", L::kShared12); });
+  EXPECT_TRUE(contains(m, "gain 12")) << m;
+  EXPECT_TRUE(contains(m, "finite")) << m;
+  m = invalid_argument_message([] { parse_gains("inf,2,3,4,5,6,7,8,9,10,11,12", L::kShared12); });
+  EXPECT_TRUE(contains(m, "gain 1")) << m;
+  EXPECT_TRUE(contains(m, "finite")) << m;
+  m = invalid_argument_message([] { parse_gains("nan", L::kShared12); });
+  EXPECT_TRUE(contains(m, "finite")) << m;
+  m = invalid_argument_message([] { parse_gains("inf", L::kShared12); });
+  EXPECT_TRUE(contains(m, "finite")) << m;
+  // Empty items, trailing garbage and an empty string are not numbers.
+  for (const char* text : {"", "1,,3,4,5,6,7,8,9,10,11,12", "1,2,3,4,5,6,7,8,9,10,11,12,",
+                           "1,2,3,4,5,6,7,8,9,10,11,12abc", "Paper"}) {
+    m = invalid_argument_message([&] { parse_gains(text, L::kShared12); });
+    EXPECT_FALSE(m.empty()) << "'" << text << "'";
+  }
+}
+
+// --- layouts -----------------------------------------------------------------------------------
+
+std::vector<double> iota_gains(int n) {
+  std::vector<double> k;
+  for (int i = 0; i < n; ++i) k.push_back(i + 1.0);
+  return k;
+}
+
+void expect_triple(const PidGains<double>& g, double kp, double ki, double kd, const char* loop) {
+  EXPECT_EQ(g.kp, kp) << loop;
+  EXPECT_EQ(g.ki, ki) << loop;
+  EXPECT_EQ(g.kd, kd) << loop;
+}
+
+// Section 4: the shared layout gives x and y one triple, phi and theta another.
+TEST(GainLayouts, SharedExpansion) {
+  const std::vector<double> k = iota_gains(12);
+  const LoopGains<double> g = expand_gains(GainLayout::kShared12, std::span<const double>(k));
+  expect_triple(g[kLoopX], 1, 2, 3, "x");
+  expect_triple(g[kLoopY], 1, 2, 3, "y");
+  expect_triple(g[kLoopZ], 4, 5, 6, "z");
+  expect_triple(g[kLoopPhi], 7, 8, 9, "phi");
+  expect_triple(g[kLoopTheta], 7, 8, 9, "theta");
+  expect_triple(g[kLoopPsi], 10, 11, 12, "psi");
+}
+
+TEST(GainLayouts, IndependentExpansion) {
+  const std::vector<double> k = iota_gains(18);
+  const LoopGains<double> g = expand_gains(GainLayout::kIndependent18, std::span<const double>(k));
+  for (int loop = 0; loop < kLoopCount; ++loop)
+    expect_triple(g[loop], 3 * loop + 1, 3 * loop + 2, 3 * loop + 3, loop_name(loop));
+}
+
+TEST(GainLayouts, PaperGainsAgreeAcrossLayouts) {
+  const std::vector<double> k18 = paper_gains(GainLayout::kIndependent18);
+  ASSERT_EQ(k18.size(), 18u);
+  const LoopGains<double> a =
+      expand_gains(GainLayout::kShared12, std::span<const double>(kPaperGains));
+  const LoopGains<double> b =
+      expand_gains(GainLayout::kIndependent18, std::span<const double>(k18));
+  for (int loop = 0; loop < kLoopCount; ++loop)
+    expect_triple(b[loop], a[loop].kp, a[loop].ki, a[loop].kd, loop_name(loop));
+  expect_triple(a[kLoopZ], 24.53, 1.01, 12.49, "z");  // MODEL.md section 8
+  EXPECT_EQ(paper_gains(GainLayout::kShared12),
+            std::vector<double>(kPaperGains.begin(), kPaperGains.end()));
+}
+
+TEST(GainLayouts, NamesAndBounds) {
+  const std::vector<std::string> shared = gain_names(GainLayout::kShared12);
+  const std::vector<std::string> independent = gain_names(GainLayout::kIndependent18);
+  ASSERT_EQ(shared.size(), 12u);
+  ASSERT_EQ(independent.size(), 18u);
+  EXPECT_EQ(shared[0], "Kp_xy");
+  EXPECT_EQ(shared[4], "Ki_z");
+  EXPECT_EQ(shared[8], "Kd_phitheta");
+  EXPECT_EQ(shared[11], "Kd_psi");
+  EXPECT_EQ(independent[3 * kLoopTheta + 2], "Kd_theta");
+  EXPECT_EQ(independent[3 * kLoopY], "Kp_y");
+  EXPECT_EQ(gain_count(GainLayout::kShared12), 12);
+  EXPECT_EQ(gain_count(GainLayout::kIndependent18), 18);
+  // Section 7: Kp in [0, 40], Ki in [0, 10], Kd in [0, 20] for every loop.
+  const std::vector<double> upper = gain_upper_bounds(GainLayout::kIndependent18);
+  ASSERT_EQ(upper.size(), 18u);
+  for (std::size_t i = 0; i < upper.size(); i += 3) {
+    EXPECT_EQ(upper[i], 40.0);
+    EXPECT_EQ(upper[i + 1], 10.0);
+    EXPECT_EQ(upper[i + 2], 20.0);
+  }
+}
+
+// --- model settings ----------------------------------------------------------------------------
+
+TEST(ModelSettingsTest, DefaultsAreMODELmd) {
+  const ModelSettings s;
+  EXPECT_EQ(validate(s), "");
+  const nlohmann::json j = to_json(s);
+  EXPECT_EQ(j.at("mass"), 0.65);
+  EXPECT_EQ(j.at("Ixx"), 7.5e-3);
+  EXPECT_EQ(j.at("Izz"), 1.3e-2);
+  EXPECT_EQ(j.at("Jr"), 6e-5);
+  EXPECT_EQ(j.at("thrust_factor"), 3.5e-5);
+  EXPECT_EQ(j.at("drag_factor"), 7.5e-7);
+  EXPECT_EQ(j.at("max_rotor_speed"), 400.0);
+  EXPECT_EQ(j.at("dt"), 1e-3);
+  EXPECT_EQ(j.at("divergence_angle"), 1.5);
+  EXPECT_EQ(j.at("tilt_limit"), std::numbers::pi / 4);
+  EXPECT_EQ(j.at("prefilter_pole"), 10.0);
+  EXPECT_EQ(j.at("prefilter_dc_gain"), 1.0);
+  EXPECT_EQ(j.at("rotor_model"), "ideal");
+  EXPECT_EQ(j.at("gravity_compensation"), true);
+  EXPECT_EQ(j.at("divergence_penalty"), 1e3);
+  EXPECT_EQ(j.size(), setting_infos().size());
+}
+
+TEST(ModelSettingsTest, SetSettingChangesJson) {
+  ModelSettings s;
+  const nlohmann::json before = to_json(s);
+  set_setting(s, "mass", "0.7");
+  EXPECT_EQ(s.plant.parameters.mass, 0.7);
+  nlohmann::json after = to_json(s);
+  EXPECT_NE(after, before);
+  EXPECT_EQ(after.at("mass"), 0.7);
+  after["mass"] = 0.65;
+  EXPECT_EQ(after, before);  // nothing else changed
+
+  set_setting(s, "rotor_model", "saturated");
+  EXPECT_EQ(s.plant.rotor_model, RotorModel::kSaturated);
+  EXPECT_EQ(to_json(s).at("rotor_model"), "saturated");
+  set_setting(s, "gravity_compensation", "off");
+  EXPECT_FALSE(s.pid.gravity_compensation);
+  set_setting(s, "gravity_compensation", "true");
+  EXPECT_TRUE(s.pid.gravity_compensation);
+  // Every listed setting is settable by its name, with the value it already has.
+  for (const SettingInfo& info : setting_infos()) {
+    ModelSettings t;
+    const nlohmann::json all = to_json(t);
+    const nlohmann::json& value = all.at(info.name);
+    const std::string text = value.is_string()    ? value.get<std::string>()
+                             : value.is_boolean() ? (value.get<bool>() ? "true" : "false")
+                                                  : value.dump();
+    EXPECT_NO_THROW(set_setting(t, info.name, text)) << info.name << " = " << text;
+    EXPECT_EQ(to_json(t), to_json(ModelSettings{})) << info.name;
+  }
+}
+
+TEST(ModelSettingsTest, RejectsBadSettings) {
+  ModelSettings s;
+  const nlohmann::json before = to_json(s);
+  std::string m = invalid_argument_message([&] { set_setting(s, "mas", "0.7"); });
+  EXPECT_TRUE(contains(m, "unknown setting 'mas'")) << m;
+  EXPECT_TRUE(contains(m, "mass")) << m;  // lists the valid names
+  m = invalid_argument_message([&] { set_setting(s, "mass", "heavy"); });
+  EXPECT_TRUE(contains(m, "not a number")) << m;
+  m = invalid_argument_message([&] { set_setting(s, "mass", "0.7kg"); });
+  EXPECT_TRUE(contains(m, "not a number")) << m;
+  m = invalid_argument_message([&] { set_setting(s, "mass", "nan"); });
+  EXPECT_TRUE(contains(m, "finite")) << m;
+  m = invalid_argument_message([&] { set_setting(s, "mass", "0"); });
+  EXPECT_TRUE(contains(m, "mass")) << m;
+  m = invalid_argument_message([&] { set_setting(s, "mass", "-1"); });
+  EXPECT_TRUE(contains(m, "positive")) << m;
+  m = invalid_argument_message([&] { set_setting(s, "dt", "0"); });
+  EXPECT_TRUE(contains(m, "dt")) << m;
+  m = invalid_argument_message([&] { set_setting(s, "dt", "-0.001"); });
+  EXPECT_TRUE(contains(m, "dt")) << m;
+  m = invalid_argument_message([&] { set_setting(s, "tilt_limit", "1.5707963267948966"); });
+  EXPECT_TRUE(contains(m, "tilt_limit")) << m;
+  m = invalid_argument_message([&] { set_setting(s, "tilt_limit", "2"); });
+  EXPECT_TRUE(contains(m, "tilt_limit")) << m;
+  m = invalid_argument_message([&] { set_setting(s, "tilt_limit", "0"); });
+  EXPECT_TRUE(contains(m, "tilt_limit")) << m;
+  m = invalid_argument_message([&] { set_setting(s, "Jr", "-1e-5"); });
+  EXPECT_TRUE(contains(m, "Jr")) << m;
+  m = invalid_argument_message([&] { set_setting(s, "rotor_model", "magic"); });
+  EXPECT_TRUE(contains(m, "rotor_model")) << m;
+  m = invalid_argument_message([&] { set_setting(s, "gravity_compensation", "maybe"); });
+  EXPECT_TRUE(contains(m, "gravity_compensation")) << m;
+  // A rejected value leaves the settings as they were.
+  EXPECT_EQ(to_json(s), before);
+  // Jr = 0 (no gyroscopic effect) and a tilt limit just under pi/2 are allowed.
+  EXPECT_NO_THROW(set_setting(s, "Jr", "0"));
+  EXPECT_NO_THROW(set_setting(s, "tilt_limit", "1.57"));
+}
+
+TEST(ModelSettingsTest, Assignments) {
+  ModelSettings s;
+  apply_setting_assignment(s, "dt=0.002");
+  EXPECT_EQ(s.plant.dt, 0.002);
+  apply_setting_assignment(s, "rotor_model=saturated");
+  EXPECT_EQ(s.plant.rotor_model, RotorModel::kSaturated);
+  std::string m = invalid_argument_message([&] { apply_setting_assignment(s, "dt"); });
+  EXPECT_TRUE(contains(m, "name=value")) << m;
+  m = invalid_argument_message([&] { apply_setting_assignment(s, "=0.002"); });
+  EXPECT_TRUE(contains(m, "name=value")) << m;
+  m = invalid_argument_message([&] { apply_setting_assignment(s, "dt="); });
+  EXPECT_TRUE(contains(m, "not a number")) << m;
+  EXPECT_EQ(s.plant.dt, 0.002);
+}
+
+// A dt that does not divide T is refused when the problem is built.
+TEST(ModelSettingsTest, DtMustDivideTheScenario) {
+  ModelSettings s;
+  set_setting(s, "dt", "0.003");
+  const std::string m = invalid_argument_message([&] { make_quadrotor_problem("step", s); });
+  EXPECT_TRUE(contains(m, "does not divide")) << m;
+  set_setting(s, "dt", "0.002");
+  EXPECT_EQ(make_quadrotor_problem("step", s).simulate(kPaperGains).planned_steps, 5000);
+}
+
+// --- step_count --------------------------------------------------------------------------------
+
+TEST(StepCount, WholeStepsOnly) {
+  EXPECT_EQ(step_count(10.0, 1e-3), 10000);
+  EXPECT_EQ(step_count(10.0, 2e-3), 5000);
+  EXPECT_EQ(step_count(70.0, 1e-3), 70000);
+  EXPECT_EQ(step_count(10.0, 0.1), 100);  // 10 / 0.1 is 100 only to rounding
+  EXPECT_EQ(step_count(1.0, 1.0), 1);
+  for (double dt : {3e-3, 0.0, -1e-3, 20.0, std::numeric_limits<double>::quiet_NaN(),
+                    std::numeric_limits<double>::infinity()}) {
+    EXPECT_THROW(step_count(10.0, dt), std::invalid_argument) << "dt = " << dt;
+  }
+  EXPECT_TRUE(contains(invalid_argument_message([] { step_count(10.0, 3e-3); }), "divide"));
+  EXPECT_TRUE(contains(invalid_argument_message([] { step_count(10.0, -1.0); }), "positive"));
+}
+
+// --- problems ----------------------------------------------------------------------------------
+
+const SimulationResult<double>& step_run() {
+  static const SimulationResult<double> run = make_quadrotor_problem("step").simulate(kPaperGains);
+  return run;
+}
+
+TEST(Problems, StepAtPaperGains) {
+  const QuadrotorTuningProblem p = make_quadrotor_problem("step");
+  EXPECT_EQ(p.dimension(), 12u);
+  EXPECT_EQ(p.paper_point(), std::vector<double>(kPaperGains.begin(), kPaperGains.end()));
+  EXPECT_EQ(p.lower_bounds(), std::vector<double>(12, 0.0));
+  EXPECT_EQ(p.upper_bounds(), gain_upper_bounds(GainLayout::kShared12));
+  EXPECT_NEAR(p(p.paper_point()), 0.436295, 1e-4 * 0.436295);  // MODEL.md section 8
+  EXPECT_THROW(p(std::vector<double>(11, 1.0)), std::invalid_argument);
+}
+
+// The independent layout with duplicated triples is the same controller: the same J, exactly.
+TEST(Problems, Step18EqualsStepAtPaperGains) {
+  const QuadrotorTuningProblem step = make_quadrotor_problem("step");
+  const QuadrotorTuningProblem step18 = make_quadrotor_problem("step18");
+  EXPECT_EQ(step18.dimension(), 18u);
+  EXPECT_EQ(step18.paper_point(), paper_gains(GainLayout::kIndependent18));
+  EXPECT_EQ(step18.upper_bounds(), gain_upper_bounds(GainLayout::kIndependent18));
+  EXPECT_EQ(step18(step18.paper_point()), step(step.paper_point()));
+  EXPECT_EQ(step18.simulate(step18.paper_point()).rmse, step_run().rmse);
+  // Untying x from y changes J.
+  std::vector<double> k = step18.paper_point();
+  k[3 * kLoopY] = 15.0;  // Kp_y
+  EXPECT_NE(step18(k), step(step.paper_point()));
+}
+
+struct LoopProblemCase {
+  const char* name;
+  int first_gain;                  // the tuned triple in the shared layout
+  std::vector<int> fitness_loops;  // J = sum of these J_i
+};
+
+class LoopProblems : public ::testing::TestWithParam<LoopProblemCase> {};
+
+// Section 7: one triple tuned on `step`, the rest at the paper's values.
+TEST_P(LoopProblems, PaperPointGivesTheLoopsJ) {
+  const LoopProblemCase& c = GetParam();
+  const QuadrotorTuningProblem p = make_quadrotor_problem(c.name);
+  ASSERT_EQ(p.dimension(), 3u);
+  EXPECT_EQ(p.lower_bounds(), (std::vector<double>{0.0, 0.0, 0.0}));
+  EXPECT_EQ(p.upper_bounds(), (std::vector<double>{40.0, 10.0, 20.0}));
+  const auto first = static_cast<std::size_t>(c.first_gain);
+  EXPECT_EQ(p.paper_point(), (std::vector<double>{kPaperGains[first], kPaperGains[first + 1],
+                                                  kPaperGains[first + 2]}));
+  EXPECT_EQ(p.full_gains(p.paper_point()),
+            std::vector<double>(kPaperGains.begin(), kPaperGains.end()));
+
+  double expected = 0.0;
+  for (int loop : c.fitness_loops) expected += step_run().rmse[static_cast<std::size_t>(loop)];
+  EXPECT_EQ(p(p.paper_point()), expected);
+
+  // Moving the tuned triple moves exactly those gains.
+  const std::vector<double> x{1.0, 2.0, 3.0};
+  const std::vector<double> k = p.full_gains(x);
+  for (std::size_t i = 0; i < k.size(); ++i) {
+    const double want = (i >= first && i < first + 3) ? x[i - first] : kPaperGains[i];
+    EXPECT_EQ(k[i], want) << "gain " << i;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllLoops, LoopProblems,
+                         ::testing::Values(LoopProblemCase{"loop:position", 0, {kLoopX, kLoopY}},
+                                           LoopProblemCase{"loop:altitude", 3, {kLoopZ}},
+                                           LoopProblemCase{
+                                               "loop:attitude", 6, {kLoopPhi, kLoopTheta}},
+                                           LoopProblemCase{"loop:yaw", 9, {kLoopPsi}}),
+                         [](const auto& info) {
+                           std::string name = info.param.name;
+                           return name.substr(name.find(':') + 1);
+                         });
+
+TEST(Problems, UnknownNameListsValidOnes) {
+  const std::string m = invalid_argument_message([] { make_quadrotor_problem("loop:roll"); });
+  EXPECT_TRUE(contains(m, "loop:roll")) << m;
+  for (const TuningProblemDefinition& d : quadrotor_problem_definitions())
+    EXPECT_TRUE(contains(m, d.name)) << m;
+  EXPECT_TRUE(contains(m, "step18")) << m;
+  EXPECT_TRUE(contains(m, "loop:yaw")) << m;
+}
+
+TEST(Problems, SettingsReachTheProblem) {
+  ModelSettings s;
+  set_setting(s, "kp_max", "25");
+  const QuadrotorTuningProblem p = make_quadrotor_problem("loop:altitude", s);
+  EXPECT_EQ(p.upper_bounds(), (std::vector<double>{25.0, 10.0, 20.0}));
+  EXPECT_EQ(p.settings().box.kp_max, 25.0);
+  ModelSettings bad;
+  bad.plant.parameters.mass = -1.0;  // set directly, bypassing set_setting
+  EXPECT_THROW(make_quadrotor_problem("step", bad), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace quadtune
