@@ -41,6 +41,21 @@ class Population {
   std::vector<double> values_;
 };
 
+// One vector of `dimension` numbers per member, stored as one block and zero to start (a swarm's
+// velocities).
+class MemberVectors {
+ public:
+  MemberVectors(std::size_t size, std::size_t dimension)
+      : dimension_(dimension), data_(size * dimension, 0.0) {}
+  std::span<double> operator[](std::size_t i) {
+    return {data_.data() + i * dimension_, dimension_};
+  }
+
+ private:
+  std::size_t dimension_;
+  std::vector<double> data_;
+};
+
 // Fills x with a point drawn uniformly in the box.
 inline void sample_uniform(Context& context, std::span<double> x) {
   for (std::size_t j = 0; j < x.size(); ++j)
@@ -51,6 +66,33 @@ inline void sample_uniform(Context& context, std::span<double> x) {
 inline void clamp_to_box(const Context& context, std::span<double> x) {
   for (std::size_t j = 0; j < x.size(); ++j)
     x[j] = std::clamp(x[j], context.lower()[j], context.upper()[j]);
+}
+
+// Fills every point of the population uniformly in the box.
+inline void sample_uniform(Context& context, Population& population) {
+  for (std::size_t i = 0; i < population.size(); ++i) sample_uniform(context, population.point(i));
+}
+
+// The box's width in each coordinate, upper - lower.
+inline std::vector<double> box_widths(const Context& context) {
+  std::vector<double> width(context.dimension());
+  for (std::size_t j = 0; j < width.size(); ++j) width[j] = context.upper()[j] - context.lower()[j];
+  return width;
+}
+
+// Moves x by the velocity v, x <- x + v, and handles the bounds by "absorbing walls" (Robinson &
+// Rahmat-Samii, IEEE Trans. Antennas Propag. 52(2), 2004): a coordinate that leaves the box is
+// clamped to the bound it crossed and that component of v is zeroed, so the next step does not
+// push straight back out.
+inline void move_within_box(std::span<double> x, std::span<double> v, std::span<const double> lower,
+                            std::span<const double> upper) {
+  for (std::size_t j = 0; j < x.size(); ++j) {
+    x[j] += v[j];
+    if (x[j] < lower[j] || x[j] > upper[j]) {
+      x[j] = std::clamp(x[j], lower[j], upper[j]);
+      v[j] = 0.0;
+    }
+  }
 }
 
 }  // namespace quadtune
