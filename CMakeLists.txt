@@ -52,6 +52,7 @@ add_library(quadtune
   optimizers/test_functions.cpp
   optimizers/builtin_optimizers.cpp
   optimizers/random_search.cpp
+  optimizers/genetic_algorithm.cpp
   benchmarks/model_settings.cpp
   benchmarks/tuning_problem.cpp
   benchmarks/problem_registry.cpp

@@ -1,5 +1,6 @@
 // Every optimizer that ships with quadtune: one line each.
 
+#include "optimizers/genetic_algorithm.h"
 #include "optimizers/random_search.h"
 #include "optimizers/registry.h"
 
@@ -8,6 +9,7 @@ namespace quadtune {
 OptimizerRegistry builtin_optimizers() {
   OptimizerRegistry registry;
   registry.add<RandomSearch>();
+  registry.add<GeneticAlgorithm>();
   return registry;
 }
 
