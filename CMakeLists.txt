@@ -56,6 +56,7 @@ add_library(quadtune
   optimizers/random_search.cpp
   optimizers/pso.cpp
   optimizers/bat.cpp
+  optimizers/genetic_algorithm.cpp
   benchmarks/model_settings.cpp
   benchmarks/tuning_problem.cpp
   benchmarks/problem_registry.cpp

@@ -1,6 +1,7 @@
-// Every optimizer that ships with quadtune: one line each.
+// Every optimizer that ships with quadtune: one line each, in the order `quadtune list` shows.
 
 #include "optimizers/bat.h"
+#include "optimizers/genetic_algorithm.h"
 #include "optimizers/pso.h"
 #include "optimizers/random_search.h"
 #include "optimizers/registry.h"
@@ -9,9 +10,10 @@ namespace quadtune {
 
 OptimizerRegistry builtin_optimizers() {
   OptimizerRegistry registry;
-  registry.add<RandomSearch>();
+  registry.add<GeneticAlgorithm>();
   registry.add<ParticleSwarm>();
   registry.add<BatAlgorithm>();
+  registry.add<RandomSearch>();
   return registry;
 }
 
