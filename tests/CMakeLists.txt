@@ -13,7 +13,8 @@ add_executable(quadtune-tests
   test_optimizer_interface.cpp
   test_pso.cpp
   test_bat.cpp
-  test_ga.cpp)
+  test_ga.cpp
+  test_quadrotor_tuning.cpp)
 target_link_libraries(quadtune-tests PRIVATE quadtune quadtune_flags GTest::gtest_main)
 target_include_directories(quadtune-tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(quadtune-tests PRIVATE

@@ -11,6 +11,7 @@
 #include "optimizers/minimize.h"
 #include "optimizers/test_functions.h"
 #include "tests/optimizer_cases.h"
+#include "util/join.h"
 
 namespace quadtune {
 namespace {
@@ -66,7 +67,7 @@ TEST_P(OptimizerSuite, RejectsInvalidOptions) {
   ASSERT_FALSE(GetParam().invalid_options.empty()) << "list at least one invalid option";
   for (const auto& assignments : GetParam().invalid_options)
     EXPECT_THROW(registry.make(GetParam().name, assignments), std::invalid_argument)
-        << assignments.front().first << "=" << assignments.front().second;
+        << join_names(assignments, [](const OptionAssignment& a) { return a.first + "=" + a.second; });
   EXPECT_THROW(registry.make(GetParam().name, std::vector<OptionAssignment>{{"no_such_key", "1"}}),
                std::invalid_argument);
 }
