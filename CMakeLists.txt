@@ -52,6 +52,9 @@ add_library(quadtune
   optimizers/test_functions.cpp
   optimizers/builtin_optimizers.cpp
   optimizers/random_search.cpp
+  optimizers/levy.cpp
+  optimizers/fpa.cpp
+  optimizers/fpa_yang.cpp
   benchmarks/model_settings.cpp
   benchmarks/tuning_problem.cpp
   benchmarks/problem_registry.cpp
