@@ -57,6 +57,9 @@ add_library(quadtune
   optimizers/pso.cpp
   optimizers/bat.cpp
   optimizers/genetic_algorithm.cpp
+  optimizers/levy.cpp
+  optimizers/fpa.cpp
+  optimizers/fpa_yang.cpp
   benchmarks/model_settings.cpp
   benchmarks/tuning_problem.cpp
   benchmarks/problem_registry.cpp

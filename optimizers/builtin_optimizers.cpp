@@ -1,6 +1,8 @@
 // Every optimizer that ships with quadtune: one line each, in the order `quadtune list` shows.
 
 #include "optimizers/bat.h"
+#include "optimizers/fpa.h"
+#include "optimizers/fpa_yang.h"
 #include "optimizers/genetic_algorithm.h"
 #include "optimizers/pso.h"
 #include "optimizers/random_search.h"
@@ -10,6 +12,8 @@ namespace quadtune {
 
 OptimizerRegistry builtin_optimizers() {
   OptimizerRegistry registry;
+  registry.add<Fpa>();
+  registry.add<FpaYang>();
   registry.add<GeneticAlgorithm>();
   registry.add<ParticleSwarm>();
   registry.add<BatAlgorithm>();
