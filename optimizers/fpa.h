@@ -1,7 +1,7 @@
 #pragma once
 
-// `fpa`: the flower pollination algorithm exactly as the seed paper prints it (K. Glida,
-// A. Abdou, R. Chelihi, "Tuning decentralized PID controller for a quadrotor using flower
+// `fpa`: the flower pollination algorithm exactly as the seed paper prints it (H.-E. Glida,
+// L. Abdou, A. Chelihi, "Tuning decentralized PID controller for a quadrotor using flower
 // pollination algorithm", section III.B, eq. 18-26; settings from its section IV: n = 10,
 // P = 0.08, lambda = 1.5, step size 0.01). For each flower i, each generation:
 //
