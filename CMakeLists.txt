@@ -17,11 +17,23 @@ option(QUADTUNE_WERROR "Treat compiler warnings as errors" OFF)
 option(QUADTUNE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(QUADTUNE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(QUADTUNE_BUILD_BENCHMARKS "Build the Google Benchmark binary quadtune-bench" ON)
+# The fitness is the suite's hot loop, and the Jet and SIMD paths need the machine's full vector
+# width (AVX-512 here): on by default for this benchmark tool, off for a portable binary. Results
+# do not change with it, since FMA contraction is off and no fast-math is used.
+option(QUADTUNE_NATIVE "Compile for this machine's instruction set (-march=native)" ON)
+option(QUADTUNE_WITH_NLOPT "The nlopt:<ALGORITHM> optimizers (Debian libnlopt-cxx-dev)" ON)
+option(QUADTUNE_WITH_CERES "The ceres optimizers and automatic derivatives (Debian libceres-dev)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
+if(QUADTUNE_WITH_NLOPT)
+  find_package(NLopt REQUIRED)
+endif()
+if(QUADTUNE_WITH_CERES)
+  find_package(Ceres REQUIRED)
+endif()
 
 # Flags shared by every quadtune target.
 add_library(quadtune_flags INTERFACE)
@@ -30,6 +42,9 @@ target_compile_options(quadtune_flags INTERFACE -Wall -Wextra
   -fno-math-errno
   # No fused multiply-add contraction: the same seed gives the same run on every target.
   -ffp-contract=off)
+if(QUADTUNE_NATIVE)
+  target_compile_options(quadtune_flags INTERFACE -march=native)
+endif()
 if(QUADTUNE_WERROR)
   target_compile_options(quadtune_flags INTERFACE -Werror)
 endif()
@@ -72,6 +87,15 @@ target_include_directories(quadtune PUBLIC
   $<INSTALL_INTERFACE:include/quadtune>)
 target_link_libraries(quadtune PUBLIC nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:quadtune_flags>)
 target_compile_features(quadtune PUBLIC cxx_std_20)
+if(QUADTUNE_WITH_CERES)
+  target_sources(quadtune PRIVATE benchmarks/quadrotor_derivatives.cpp)
+  target_compile_definitions(quadtune PUBLIC QUADTUNE_HAVE_CERES)
+  target_link_libraries(quadtune PUBLIC Ceres::ceres)
+endif()
+if(QUADTUNE_WITH_NLOPT)
+  target_compile_definitions(quadtune PUBLIC QUADTUNE_HAVE_NLOPT)
+  target_link_libraries(quadtune PUBLIC NLopt::nlopt)
+endif()
 
 # The command line as a library (quadtune::run_cli), so that out-of-tree programs can offer every
 # subcommand for optimizers of their own.

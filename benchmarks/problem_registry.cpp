@@ -3,6 +3,9 @@
 #include <stdexcept>
 
 #include "benchmarks/fitness.h"
+#ifdef QUADTUNE_HAVE_CERES
+#include "benchmarks/quadrotor_derivatives.h"
+#endif
 #include "benchmarks/quadrotor_simulation.h"
 #include "optimizers/test_functions.h"
 #include "util/join.h"
@@ -71,6 +74,20 @@ Problem as_generic_problem(std::shared_ptr<const QuadrotorTuningProblem> problem
   p.lower = problem->lower_bounds();
   p.upper = problem->upper_bounds();
   p.objective = [problem](std::span<const double> x) { return (*problem)(x); };
+  p.residual_count = problem->residual_count();
+  p.residual_groups = problem->residual_groups();
+  p.residuals = [problem](std::span<const double> x, std::span<double> r, double& f) {
+    return problem->residuals(x, r, f);
+  };
+#ifdef QUADTUNE_HAVE_CERES
+  p.residual_jacobian = [problem](std::span<const double> x, std::span<double> r,
+                                  std::span<double> jacobian, double& f) {
+    return quadrotor_residual_jacobian(*problem, x, r, jacobian, f);
+  };
+  p.gradient = [problem](std::span<const double> x, std::span<double> gradient) {
+    return quadrotor_gradient(*problem, x, gradient);
+  };
+#endif
   return p;
 }
 

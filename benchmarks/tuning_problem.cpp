@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "benchmarks/fitness.h"
+#include "benchmarks/quadrotor_residuals.h"
 #include "benchmarks/quadrotor_simulation.h"
 
 namespace quadtune {
@@ -50,10 +51,30 @@ std::vector<double> QuadrotorTuningProblem::paper_point() const {
   return x;
 }
 
-SimulationResult<double> QuadrotorTuningProblem::simulate(std::span<const double> x) const {
+LoopGains<double> QuadrotorTuningProblem::loop_gains(std::span<const double> x) const {
   const std::vector<double> k = full_gains(x);
-  return simulate_quadrotor(settings_, *table_,
-                            expand_gains(definition_.layout, std::span<const double>(k)));
+  return expand_gains(definition_.layout, std::span<const double>(k));
+}
+
+SimulationResult<double> QuadrotorTuningProblem::simulate(std::span<const double> x) const {
+  return simulate_quadrotor(settings_, *table_, loop_gains(x));
+}
+
+std::size_t QuadrotorTuningProblem::residual_count() const {
+  return definition_.fitness_loops.size() * static_cast<std::size_t>(table_->steps());
+}
+
+std::vector<std::size_t> QuadrotorTuningProblem::residual_groups() const {
+  return std::vector<std::size_t>(definition_.fitness_loops.size(),
+                                  static_cast<std::size_t>(table_->steps()));
+}
+
+bool QuadrotorTuningProblem::residuals(std::span<const double> x, std::span<double> r,
+                                       double& objective) const {
+  const SimulationResult<double> run =
+      simulate_residuals(settings_, *table_, loop_gains(x), definition_.fitness_loops, r);
+  objective = fitness_of(run);
+  return !run.diverged;
 }
 
 double QuadrotorTuningProblem::fitness_of(const SimulationResult<double>& run) const {

@@ -45,6 +45,16 @@ class QuadrotorTuningProblem {
   // The closed-loop run behind J at x.
   SimulationResult<double> simulate(std::span<const double> x) const;
 
+  // The residual form (benchmarks/quadrotor_residuals.h): residual_count() values whose groups'
+  // norms add up to J. Returns false for a diverged run; `objective` is J (the penalty) either way.
+  std::size_t residual_count() const;
+  std::vector<std::size_t> residual_groups() const;
+  bool residuals(std::span<const double> x, std::span<double> r, double& objective) const;
+
+  // The gains x completed with the untuned ones, as one triple per loop.
+  LoopGains<double> loop_gains(std::span<const double> x) const;
+  const ReferenceTable& reference_table() const { return *table_; }
+
   // The fitness of a run of this problem.
   double fitness_of(const SimulationResult<double>& run) const;
 

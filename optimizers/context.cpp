@@ -43,10 +43,7 @@ double Context::record(std::span<const double> x, double f) {
 }
 
 double Context::evaluate(std::span<const double> x) {
-  if (remaining() == 0) throw BudgetExhausted{};
-  const double f = record(x, problem_.objective(x));
-  if (stop_requested_) throw StopRequested{};
-  return f;
+  return counted(x, false, [&] { return problem_.objective(x); });
 }
 
 void Context::evaluate(const PointSet& points, std::span<double> values) {
@@ -62,12 +59,28 @@ void Context::evaluate(const PointSet& points, std::span<double> values) {
 
 bool Context::evaluate_residuals(std::span<const double> x, std::span<double> residuals,
                                  double& f) {
-  if (remaining() == 0) throw BudgetExhausted{};
-  double objective = std::numeric_limits<double>::infinity();
-  const bool valid = problem_.residuals(x, residuals, objective);
-  f = record(x, objective);
-  if (stop_requested_) throw StopRequested{};
+  bool valid = false;
+  f = counted(x, false, [&] {
+    double objective = std::numeric_limits<double>::infinity();
+    valid = problem_.residuals(x, residuals, objective);
+    return objective;
+  });
   return valid;
+}
+
+bool Context::evaluate_residual_jacobian(std::span<const double> x, std::span<double> residuals,
+                                         std::span<double> jacobian, double& f) {
+  bool valid = false;
+  f = counted(x, true, [&] {
+    double objective = std::numeric_limits<double>::infinity();
+    valid = problem_.residual_jacobian(x, residuals, jacobian, objective);
+    return objective;
+  });
+  return valid;
+}
+
+double Context::evaluate_gradient(std::span<const double> x, std::span<double> gradient) {
+  return counted(x, true, [&] { return problem_.gradient(x, gradient); });
 }
 
 void Context::end_generation() {

@@ -27,6 +27,35 @@ struct RunInterrupted {};
 struct BudgetExhausted : RunInterrupted {};
 struct StopRequested : RunInterrupted {};
 
+// For adapters of libraries (NLopt, Ceres) whose callbacks must not be unwound by an exception:
+// guard() runs a callback body and swallows a RunInterrupted, remembering it; the callback then
+// tells the library to stop, and once the library has returned the adapter calls
+// rethrow_if_interrupted(), so minimize() sees the interruption as usual.
+class InterruptionLatch {
+ public:
+  template <class Body>
+  bool guard(Body&& body) {
+    try {
+      body();
+      return true;
+    } catch (const BudgetExhausted&) {
+      budget_exhausted_ = true;
+    } catch (const StopRequested&) {
+      stop_requested_ = true;
+    }
+    return false;
+  }
+  bool interrupted() const { return budget_exhausted_ || stop_requested_; }
+  void rethrow_if_interrupted() const {
+    if (stop_requested_) throw StopRequested{};
+    if (budget_exhausted_) throw BudgetExhausted{};
+  }
+
+ private:
+  bool budget_exhausted_ = false;
+  bool stop_requested_ = false;
+};
+
 class Context {
  public:
   Context(const Problem& problem, std::size_t budget, std::uint64_t seed,
@@ -57,6 +86,13 @@ class Context {
 
   std::size_t generations() const { return generations_; }  // generations completed
 
+  // The residuals, their Jacobian and the objective at x; counts one evaluation and one gradient
+  // evaluation. Returns false where the residuals are undefined.
+  bool evaluate_residual_jacobian(std::span<const double> x, std::span<double> residuals,
+                                  std::span<double> jacobian, double& f);
+  // The objective and its gradient at x; counts one evaluation and one gradient evaluation.
+  double evaluate_gradient(std::span<const double> x, std::span<double> gradient);
+
   void add_gradient_evaluations(std::size_t count) { gradient_evaluations_ += count; }
   void add_restart() { ++restarts_; }
   // Marks the end of a generation (or iteration) for the observers; may throw StopRequested.
@@ -71,6 +107,17 @@ class Context {
 
  private:
   double record(std::span<const double> x, double f);  // returns f, or +inf for NaN
+  // One counted evaluation at x: refuses past the budget, records compute()'s objective, and
+  // stops when an observer asked to. `with_gradient` also counts a gradient evaluation.
+  template <class Compute>
+  double counted(std::span<const double> x, bool with_gradient, Compute&& compute) {
+    if (remaining() == 0) throw BudgetExhausted{};
+    const double objective = compute();
+    if (with_gradient) ++gradient_evaluations_;
+    const double f = record(x, objective);
+    if (stop_requested_) throw StopRequested{};
+    return f;
+  }
   Progress progress() const;
 
   const Problem& problem_;

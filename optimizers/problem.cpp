@@ -13,6 +13,12 @@ std::string validate(const Problem& p) {
       return "problem " + p.name + " has an empty or infinite box in coordinate " +
              std::to_string(i);
   if (!p.objective) return "problem " + p.name + " has no objective";
+  if (!p.residual_groups.empty()) {
+    std::size_t total = 0;
+    for (std::size_t g : p.residual_groups) total += g;
+    if (total != p.residual_count)
+      return "problem " + p.name + " has residual groups that do not add up to its residuals";
+  }
   if (!p.start.empty()) {
     if (p.start.size() != p.lower.size())
       return "problem " + p.name + " has a start point of the wrong dimension";

@@ -31,18 +31,35 @@ struct Problem {
   // false where the residuals are undefined (a diverged simulation); the objective is still set.
   using Residuals = std::function<bool(std::span<const double> x, std::span<double> residuals,
                                        double& objective)>;
+  // As Residuals, and also the Jacobian d residual_i / d x_j, row-major (residual_count rows of
+  // dimension() values).
+  using ResidualJacobian =
+      std::function<bool(std::span<const double> x, std::span<double> residuals,
+                         std::span<double> jacobian, double& objective)>;
+  // Writes the gradient of the objective at x (dimension() values) and returns the objective.
+  using Gradient = std::function<double(std::span<const double> x, std::span<double> gradient)>;
 
   std::string name;
   std::vector<double> lower;  // the box; lower[i] < upper[i]
   std::vector<double> upper;
   Objective objective;
-  BatchObjective batch_objective;  // optional: defaults to a loop over `objective`
-  std::size_t residual_count = 0;  // 0 when there is no residual form
-  Residuals residuals;             // optional
-  std::vector<double> start;       // optional suggested start, inside the box
+  BatchObjective batch_objective;      // optional: defaults to a loop over `objective`
+  std::size_t residual_count = 0;      // 0 when there is no residual form
+  Residuals residuals;                 // optional
+  ResidualJacobian residual_jacobian;  // optional: exact derivatives of the residuals
+  // How the residuals make the objective. Empty: f = sum_i r_i^2. Otherwise the sizes of
+  // consecutive groups (adding up to residual_count) with f = sum_g ||r_g||, as the quadrotor's
+  // J = sum_i J_i is (away from divergence).
+  std::vector<std::size_t> residual_groups;
+  Gradient gradient;          // optional: exact gradient of the objective
+  std::vector<double> start;  // optional suggested start, inside the box
 
   std::size_t dimension() const { return lower.size(); }
   bool has_residuals() const { return residual_count > 0 && static_cast<bool>(residuals); }
+  bool has_residual_jacobian() const {
+    return has_residuals() && static_cast<bool>(residual_jacobian);
+  }
+  bool has_gradient() const { return static_cast<bool>(gradient); }
 };
 
 // An empty string when the problem is usable, or a one-line reason why not.

@@ -24,7 +24,7 @@ gtest_discover_tests(quadtune-tests DISCOVERY_TIMEOUT 60)
 
 # An optimizer written out of tree against the installed package (README: "Your own optimizer").
 add_test(NAME OutOfTree.CompassSearchOnSphere
-  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSANITIZE=${QUADTUNE_SANITIZE}
           -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/out_of_tree
           -P ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree/run_test.cmake)

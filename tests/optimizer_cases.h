@@ -6,6 +6,7 @@
 // assignments that its validation must reject.
 
 #include <cstddef>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct OptimizerCase {
   double rosenbrock_threshold;  // median best f on rosenbrock:5 over seeds 1..5
   std::vector<std::vector<OptionAssignment>> invalid_options;
 };
+
+// gtest names a case by this, instead of printing its bytes.
+inline void PrintTo(const OptimizerCase& c, std::ostream* os) { *os << c.name; }
 
 inline const std::vector<OptimizerCase>& optimizer_cases() {
   static const std::vector<OptimizerCase> cases = {

@@ -170,8 +170,11 @@ TEST_P(DualGradientStep, MatchesDoublePathAndFiniteDifference) {
   const int index = GetParam();
   const Dual j = dual_joint_j(step_table(), index);
 
-  // The value part does the double path's arithmetic, operation for operation.
-  EXPECT_EQ(j.v, joint_j(step_table(), {kPaperGains.begin(), kPaperGains.end()}));
+  // The value part does the double path's arithmetic, operation for operation. It is
+  // bit-identical without -march=native; with it, GCC 12's SLP vectorizer packs the dual's
+  // arithmetic differently and the last bits may move, so the comparison allows 1e-14.
+  const double plain = joint_j(step_table(), {kPaperGains.begin(), kPaperGains.end()});
+  EXPECT_NEAR(j.v, plain, 1e-14 * plain);
   EXPECT_NEAR(j.v, 0.436295, 1e-4 * 0.436295);
 
   const double fd = central_difference(step_table(), index, 1e-6);
@@ -223,7 +226,8 @@ class DualGradientSmooth : public ::testing::TestWithParam<int> {};
 TEST_P(DualGradientSmooth, MatchesFiniteDifference) {
   const int index = GetParam();
   const Dual j = dual_joint_j(small_step_table(), index);
-  EXPECT_EQ(j.v, joint_j(small_step_table(), {kPaperGains.begin(), kPaperGains.end()}));
+  const double plain = joint_j(small_step_table(), {kPaperGains.begin(), kPaperGains.end()});
+  EXPECT_NEAR(j.v, plain, 1e-14 * plain);
   const double fd = central_difference(small_step_table(), index, 1e-5);
   ASSERT_TRUE(std::isfinite(j.d));
   EXPECT_GT(std::abs(j.d), 1e-6);
