@@ -8,6 +8,8 @@ namespace quadtune {
 Summary minimize(const Optimizer& optimizer, const Problem& problem, const RunSettings& settings) {
   if (const std::string error = validate(problem); !error.empty())
     throw std::invalid_argument(error);
+  if (const std::string error = optimizer.check(problem); !error.empty())
+    throw std::invalid_argument(optimizer.name() + ": " + error);
   Summary summary;
   summary.optimizer = optimizer.name();
   summary.options = optimizer.options();

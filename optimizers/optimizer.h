@@ -9,6 +9,12 @@
 //   const Options& options() const;
 //   Outcome run(Context&) const;                 // evaluates through the context only
 //
+// and optionally
+//
+//   std::string check(const Problem&) const;     // "" when it can run on that problem, else why
+//                                                // not (e.g. it needs a gradient the problem
+//                                                lacks)
+//
 // is wrapped by Optimizer without a base class. run() returns when the algorithm stops by itself
 // (converged or failed); running out of budget or being stopped by an observer ends it from
 // inside Context::evaluate.
@@ -41,18 +47,24 @@ class Optimizer {
   const std::string& name() const { return name_; }
   nlohmann::ordered_json options() const { return self_->options(); }
   Outcome run(Context& context) const { return self_->run(context); }
+  std::string check(const Problem& problem) const { return self_->check(problem); }
 
  private:
   struct Concept {
     virtual ~Concept() = default;
     virtual nlohmann::ordered_json options() const = 0;
     virtual Outcome run(Context& context) const = 0;
+    virtual std::string check(const Problem& problem) const = 0;
   };
   template <class Algorithm>
   struct Model final : Concept {
     explicit Model(Algorithm a) : algorithm(std::move(a)) {}
     nlohmann::ordered_json options() const override { return options_to_json(algorithm.options()); }
     Outcome run(Context& context) const override { return algorithm.run(context); }
+    std::string check(const Problem& problem) const override {
+      if constexpr (requires { algorithm.check(problem); }) return algorithm.check(problem);
+      return "";
+    }
     Algorithm algorithm;
   };
 

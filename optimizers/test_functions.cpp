@@ -1,5 +1,6 @@
 #include "optimizers/test_functions.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <numbers>
@@ -41,6 +42,72 @@ double ackley(std::span<const double> x) {
   const double n = static_cast<double>(x.size());
   return -20.0 * std::exp(-0.2 * std::sqrt(squares / n)) - std::exp(cosines / n) + 20.0 +
          std::numbers::e;
+}
+
+// Gradients, for the derivative-based methods.
+double sphere_gradient(std::span<const double> x, std::span<double> g) {
+  for (std::size_t i = 0; i < x.size(); ++i) g[i] = 2.0 * x[i];
+  return sphere(x);
+}
+
+double rosenbrock_gradient(std::span<const double> x, std::span<double> g) {
+  std::fill(g.begin(), g.end(), 0.0);
+  for (std::size_t i = 0; i + 1 < x.size(); ++i) {
+    const double a = x[i + 1] - x[i] * x[i];
+    g[i] += -400.0 * x[i] * a - 2.0 * (1.0 - x[i]);
+    g[i + 1] += 200.0 * a;
+  }
+  return rosenbrock(x);
+}
+
+double rastrigin_gradient(std::span<const double> x, std::span<double> g) {
+  for (std::size_t i = 0; i < x.size(); ++i)
+    g[i] = 2.0 * x[i] + 10.0 * kTwoPi * std::sin(kTwoPi * x[i]);
+  return rastrigin(x);
+}
+
+double ackley_gradient(std::span<const double> x, std::span<double> g) {
+  double squares = 0.0, cosines = 0.0;
+  for (double v : x) {
+    squares += v * v;
+    cosines += std::cos(kTwoPi * v);
+  }
+  const double n = static_cast<double>(x.size());
+  const double root = std::sqrt(squares / n);
+  const double radial = root > 0.0 ? 4.0 * std::exp(-0.2 * root) / (n * root) : 0.0;
+  const double wave = std::exp(cosines / n) * kTwoPi / n;
+  for (std::size_t i = 0; i < x.size(); ++i) g[i] = radial * x[i] + wave * std::sin(kTwoPi * x[i]);
+  return ackley(x);
+}
+
+// Residual forms, f = sum r^2, with their Jacobians (row-major, residuals x dimension).
+bool sphere_residuals(std::span<const double> x, std::span<double> r, std::span<double> jacobian,
+                      double& f) {
+  const std::size_t n = x.size();
+  for (std::size_t i = 0; i < n; ++i) r[i] = x[i];
+  if (!jacobian.empty()) {
+    std::fill(jacobian.begin(), jacobian.end(), 0.0);
+    for (std::size_t i = 0; i < n; ++i) jacobian[i * n + i] = 1.0;
+  }
+  f = sphere(x);
+  return true;
+}
+
+// r_{2i} = 10 (x_{i+1} - x_i^2), r_{2i+1} = 1 - x_i.
+bool rosenbrock_residuals(std::span<const double> x, std::span<double> r,
+                          std::span<double> jacobian, double& f) {
+  const std::size_t n = x.size();
+  if (!jacobian.empty()) std::fill(jacobian.begin(), jacobian.end(), 0.0);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    r[2 * i] = 10.0 * (x[i + 1] - x[i] * x[i]);
+    r[2 * i + 1] = 1.0 - x[i];
+    if (jacobian.empty()) continue;
+    jacobian[2 * i * n + i] = -20.0 * x[i];
+    jacobian[2 * i * n + i + 1] = 10.0;
+    jacobian[(2 * i + 1) * n + i] = -1.0;
+  }
+  f = rosenbrock(x);
+  return true;
 }
 
 struct Family {
@@ -109,31 +176,28 @@ Problem make_test_function(std::string_view name) {
   p.lower.assign(n, family->lower);
   p.upper.assign(n, family->upper);
   const std::string_view kind = family->name;
+  auto residual_form = [&p](std::size_t count, auto form) {
+    p.residual_count = count;
+    p.residuals = [form](std::span<const double> x, std::span<double> r, double& f) {
+      return form(x, r, std::span<double>(), f);
+    };
+    p.residual_jacobian = form;
+  };
   if (kind == "sphere") {
     p.objective = sphere;
-    p.residual_count = n;
-    p.residuals = [](std::span<const double> x, std::span<double> r, double& f) {
-      for (std::size_t i = 0; i < x.size(); ++i) r[i] = x[i];
-      f = sphere(x);
-      return true;
-    };
+    p.gradient = sphere_gradient;
+    residual_form(n, sphere_residuals);
   } else if (kind == "rosenbrock") {
     p.objective = rosenbrock;
-    // f = sum r^2 with r = 10 (x_{i+1} - x_i^2) and r = 1 - x_i.
-    p.residual_count = 2 * (n - 1);
-    p.residuals = [](std::span<const double> x, std::span<double> r, double& f) {
-      for (std::size_t i = 0; i + 1 < x.size(); ++i) {
-        r[2 * i] = 10.0 * (x[i + 1] - x[i] * x[i]);
-        r[2 * i + 1] = 1.0 - x[i];
-      }
-      f = rosenbrock(x);
-      return true;
-    };
+    p.gradient = rosenbrock_gradient;
+    residual_form(2 * (n - 1), rosenbrock_residuals);
     for (std::size_t i = 0; i < n; ++i) p.start.push_back(i % 2 == 0 ? -1.2 : 1.0);
   } else if (kind == "rastrigin") {
     p.objective = rastrigin;
+    p.gradient = rastrigin_gradient;
   } else {
     p.objective = ackley;
+    p.gradient = ackley_gradient;
   }
   return p;
 }

@@ -2,7 +2,8 @@
 
 // Standard test functions as problems: `sphere:N`, `rosenbrock:N`, `rastrigin:N`, `ackley:N`,
 // with the usual boxes (Surjanovic & Bingham, Virtual Library of Simulation Experiments).
-// sphere and rosenbrock also have residual forms, for least-squares methods.
+// Every one has its exact gradient; sphere and rosenbrock also have residual forms with their
+// Jacobians, for least-squares methods.
 //
 //   sphere      sum x_i^2                                   [-5.12, 5.12]^N, f* = 0 at 0
 //   rosenbrock  sum 100 (x_{i+1} - x_i^2)^2 + (1 - x_i)^2   [-5, 10]^N, f* = 0 at 1,

@@ -104,6 +104,21 @@ TEST(Minimize, RejectsAnInvalidProblem) {
                std::invalid_argument);
 }
 
+// An algorithm that needs a gradient.
+struct NeedsGradient : FailingAlgorithm {
+  using FailingAlgorithm::FailingAlgorithm;
+  std::string check(const Problem& p) const { return p.has_gradient() ? "" : "needs a gradient"; }
+};
+
+TEST(Minimize, RefusesAProblemTheOptimizerCannotRun) {
+  Problem p = make_test_function("sphere:2");
+  p.gradient = nullptr;
+  const Optimizer needs_gradient(NeedsGradient(FailingAlgorithm::Options{}), "needs-gradient");
+  EXPECT_EQ(needs_gradient.check(p), "needs a gradient");
+  EXPECT_THROW(minimize(needs_gradient, p, {10, 1, {}}), std::invalid_argument);
+  EXPECT_EQ(needs_gradient.check(make_test_function("sphere:2")), "");
+}
+
 TEST(Minimize, RecordsSeedOptionsAndWallTime) {
   const Summary s = minimize(
       builtin_optimizers().make("random", std::vector<OptionAssignment>{{"batch_size", "7"}}),
@@ -297,6 +312,64 @@ TEST(TestFunctions, BadNamesAreRejected) {
   for (const char* bad : {"sphere", "sphere:", "sphere:0", "sphere:-2", "sphere:2.5", "sphere:1001",
                           "rosenbrock:1", "cube:3", "sphere:3x"})
     EXPECT_THROW(make_test_function(bad), std::invalid_argument) << bad;
+}
+
+}  // namespace
+}  // namespace quadtune
+
+namespace quadtune {
+namespace {
+
+// Central differences of f along coordinate i.
+double central_difference(const Problem& p, std::vector<double> x, std::size_t i, double h) {
+  x[i] += h;
+  const double up = p.objective(x);
+  x[i] -= 2 * h;
+  return (up - p.objective(x)) / (2 * h);
+}
+
+TEST(TestFunctions, GradientsMatchFiniteDifferences) {
+  Random random(5);
+  for (const char* name : {"sphere:4", "rosenbrock:4", "rastrigin:3", "ackley:5"}) {
+    const Problem p = make_test_function(name);
+    ASSERT_TRUE(p.has_gradient()) << name;
+    for (int trial = 0; trial < 5; ++trial) {
+      std::vector<double> x(p.dimension());
+      for (std::size_t i = 0; i < x.size(); ++i)
+        x[i] = random.uniform(0.5 * p.lower[i], 0.5 * p.upper[i]);
+      std::vector<double> g(p.dimension());
+      EXPECT_EQ(p.gradient(x, g), p.objective(x)) << name;
+      for (std::size_t i = 0; i < x.size(); ++i) {
+        const double fd = central_difference(p, x, i, 1e-6);
+        EXPECT_NEAR(g[i], fd, 1e-5 * std::max(1.0, std::abs(fd))) << name << " coordinate " << i;
+      }
+    }
+  }
+}
+
+TEST(TestFunctions, ResidualJacobiansMatchFiniteDifferences) {
+  Random random(6);
+  for (const char* name : {"sphere:3", "rosenbrock:4"}) {
+    const Problem p = make_test_function(name);
+    ASSERT_TRUE(p.has_residual_jacobian()) << name;
+    const std::size_t n = p.dimension(), m = p.residual_count;
+    std::vector<double> x(n);
+    for (std::size_t i = 0; i < n; ++i) x[i] = random.uniform(-2.0, 2.0);
+    std::vector<double> r(m), jacobian(m * n), up(m), down(m);
+    double f = 0;
+    ASSERT_TRUE(p.residual_jacobian(x, r, jacobian, f));
+    EXPECT_EQ(f, p.objective(x));
+    for (std::size_t j = 0; j < n; ++j) {
+      std::vector<double> xp = x, xm = x;
+      xp[j] += 1e-6;
+      xm[j] -= 1e-6;
+      p.residuals(xp, up, f);
+      p.residuals(xm, down, f);
+      for (std::size_t i = 0; i < m; ++i)
+        EXPECT_NEAR(jacobian[i * n + j], (up[i] - down[i]) / 2e-6, 1e-6)
+            << name << " " << i << "," << j;
+    }
+  }
 }
 
 }  // namespace
