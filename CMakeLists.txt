@@ -79,13 +79,17 @@ add_library(quadtune
   benchmarks/tuning_problem.cpp
   benchmarks/problem_registry.cpp
   benchmarks/result_record.cpp
+  benchmarks/tuning_run.cpp
+  benchmarks/campaign_config.cpp
+  benchmarks/campaign.cpp
   ${QUADTUNE_GIT_REVISION_SOURCE})
 add_library(quadtune::quadtune ALIAS quadtune)
 add_dependencies(quadtune quadtune_git_revision)
 target_include_directories(quadtune PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include/quadtune>)
-target_link_libraries(quadtune PUBLIC nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:quadtune_flags>)
+find_package(Threads REQUIRED)
+target_link_libraries(quadtune PUBLIC nlohmann_json::nlohmann_json Threads::Threads PRIVATE $<BUILD_INTERFACE:quadtune_flags>)
 target_compile_features(quadtune PUBLIC cxx_std_20)
 if(QUADTUNE_WITH_CERES)
   target_sources(quadtune PRIVATE benchmarks/quadrotor_derivatives.cpp)
@@ -103,7 +107,8 @@ add_library(quadtune_cli_library
   benchmarks/cli/cli.cpp
   benchmarks/cli/list_command.cpp
   benchmarks/cli/simulate_command.cpp
-  benchmarks/cli/tune_command.cpp)
+  benchmarks/cli/tune_command.cpp
+  benchmarks/cli/campaign_command.cpp)
 add_library(quadtune::cli ALIAS quadtune_cli_library)
 set_target_properties(quadtune_cli_library PROPERTIES OUTPUT_NAME quadtune_cli EXPORT_NAME cli)
 target_link_libraries(quadtune_cli_library PUBLIC quadtune

@@ -34,8 +34,8 @@ LoopGains<ceres::Jet<double, N>> jet_gains(const QuadrotorTuningProblem& problem
 // The values behind a run on Jets.
 template <int N>
 SimulationResult<double> values_of(const SimulationResult<ceres::Jet<double, N>>& run) {
-  SimulationResult<double> values{{}, run.diverged, run.failure_time, run.steps,
-                                  run.planned_steps, run.duration};
+  SimulationResult<double> values{{},        run.diverged,      run.failure_time,
+                                  run.steps, run.planned_steps, run.duration};
   for (const auto& v : run.rmse) values.rmse.push_back(v.a);
   return values;
 }
@@ -46,9 +46,9 @@ bool residual_jacobian_n(const QuadrotorTuningProblem& problem, std::span<const 
                          double& objective) {
   using Jet = ceres::Jet<double, N>;
   std::vector<Jet> r(problem.residual_count(), Jet(0.0));
-  const auto run = simulate_residuals(problem.settings(), problem.reference_table(),
-                                      jet_gains<N>(problem, x), problem.definition().fitness_loops,
-                                      std::span<Jet>(r));
+  const auto run =
+      simulate_residuals(problem.settings(), problem.reference_table(), jet_gains<N>(problem, x),
+                         problem.definition().fitness_loops, std::span<Jet>(r));
   for (std::size_t i = 0; i < r.size(); ++i) {
     residuals[i] = r[i].a;
     for (int j = 0; j < N; ++j) jacobian[i * N + static_cast<std::size_t>(j)] = r[i].v[j];
@@ -60,8 +60,8 @@ bool residual_jacobian_n(const QuadrotorTuningProblem& problem, std::span<const 
 template <int N>
 double gradient_n(const QuadrotorTuningProblem& problem, std::span<const double> x,
                   std::span<double> gradient) {
-  const auto run = simulate_quadrotor(problem.settings(), problem.reference_table(),
-                                      jet_gains<N>(problem, x));
+  const auto run =
+      simulate_quadrotor(problem.settings(), problem.reference_table(), jet_gains<N>(problem, x));
   std::fill(gradient.begin(), gradient.end(), 0.0);
   if (!run.diverged)
     for (int loop : problem.definition().fitness_loops)
@@ -73,9 +73,12 @@ double gradient_n(const QuadrotorTuningProblem& problem, std::span<const double>
 template <class Visit>
 auto with_dimension(std::size_t dimension, Visit&& visit) {
   switch (dimension) {
-    case 3: return visit(std::integral_constant<int, 3>{});
-    case 12: return visit(std::integral_constant<int, 12>{});
-    case 18: return visit(std::integral_constant<int, 18>{});
+    case 3:
+      return visit(std::integral_constant<int, 3>{});
+    case 12:
+      return visit(std::integral_constant<int, 12>{});
+    case 18:
+      return visit(std::integral_constant<int, 18>{});
   }
   throw std::invalid_argument("no automatic derivatives for a problem of dimension " +
                               std::to_string(dimension));

@@ -15,11 +15,12 @@ add_executable(quadtune-tests
   test_bat.cpp
   test_ga.cpp
   test_quadrotor_tuning.cpp
+  test_campaign.cpp
   test_fpa.cpp)
 target_link_libraries(quadtune-tests PRIVATE quadtune quadtune_flags GTest::gtest_main)
 target_include_directories(quadtune-tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(quadtune-tests PRIVATE
-  QUADTUNE_CLI="$<TARGET_FILE:quadtune_cli>")
+  QUADTUNE_CLI="$<TARGET_FILE:quadtune_cli>" QUADTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(quadtune-tests DISCOVERY_TIMEOUT 60)
 
 # An optimizer written out of tree against the installed package (README: "Your own optimizer").

@@ -26,5 +26,6 @@ class UsageError : public std::runtime_error {
 void add_list_command(CLI::App& app, CommandAction& action, const OptimizerRegistry& registry);
 void add_simulate_command(CLI::App& app, CommandAction& action);
 void add_tune_command(CLI::App& app, CommandAction& action, const OptimizerRegistry& registry);
+void add_campaign_command(CLI::App& app, CommandAction& action, const OptimizerRegistry& registry);
 
 }  // namespace quadtune::cli

@@ -10,11 +10,8 @@
 #include <vector>
 
 #include "benchmarks/cli/command.h"
-#include "benchmarks/problem_registry.h"
-#include "benchmarks/result_record.h"
-#include "optimizers/minimize.h"
+#include "benchmarks/tuning_run.h"
 #include "optimizers/observers.h"
-#include "optimizers/test_functions.h"
 
 namespace quadtune::cli {
 namespace {
@@ -57,23 +54,10 @@ int run_tune(const TuneOptions& options, const OptimizerRegistry& registry) {
   ModelSettings settings;
   for (const std::string& assignment : options.settings)
     apply_setting_assignment(settings, assignment);
-  std::shared_ptr<const QuadrotorTuningProblem> quadrotor;
-  Problem problem;
-  if (is_test_function_name(options.problem)) {
-    problem = make_test_function(options.problem);
-  } else {
-    quadrotor = std::make_shared<const QuadrotorTuningProblem>(
-        make_quadrotor_problem(options.problem, settings));
-    problem = as_generic_problem(quadrotor);
-  }
-
   ProgressBar progress;
-  const Summary summary = minimize(optimizer, problem, {budget, seed, {&progress}});
-  RecordExtras extras;
-  if (quadrotor && !summary.best_x.empty()) {
-    extras.generalisation = generalisation(*quadrotor, summary.best_x);
-    extras.best_gains = quadrotor->full_gains(summary.best_x);
-  }
+  const TuningRun run = run_tuning(optimizer, options.problem, settings, budget, seed, {&progress});
+  const Summary& summary = run.summary;
+  const RecordExtras& extras = run.extras;
 
   if (options.json) {
     fmt::print("{}\n", result_record(summary, extras).dump());

@@ -1,0 +1,275 @@
+// Campaigns: config validation, cells and seeds, resume after an interruption (a partial last
+// line, a SIGKILL), refusal of a different config, and identical results at any --jobs.
+
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "benchmarks/campaign.h"
+#include "optimizers/registry.h"
+
+namespace quadtune {
+namespace {
+
+namespace fs = std::filesystem;
+
+const OptimizerRegistry& registry() {
+  static const OptimizerRegistry r = builtin_optimizers();
+  return r;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("quadtune-campaign-" + std::to_string(::getpid()) + "-" + name);
+  fs::remove_all(dir);
+  return dir;
+}
+
+std::vector<std::string> lines_of(const fs::path& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// The records of a results file without their wall times, sorted: what must not depend on how
+// the campaign was run.
+std::vector<std::string> canonical_records(const fs::path& results) {
+  std::vector<std::string> records;
+  for (const std::string& line : lines_of(results)) {
+    nlohmann::json record = nlohmann::json::parse(line);
+    record.erase("wall_s");
+    records.push_back(record.dump());
+  }
+  std::sort(records.begin(), records.end());
+  return records;
+}
+
+const char* kSmallConfig = R"({
+  "optimizers": [{"name": "pso", "options": {"population": 8}}, {"name": "random"},
+                 {"name": "ga", "options": {"population": 10}}],
+  "problems": ["sphere:3", "rastrigin:2"], "seeds": 3, "budget": 200, "seed": 11})";
+
+CampaignOutcome run(const std::string& config, const fs::path& dir, std::size_t jobs,
+                    std::size_t max_cells = 0) {
+  std::ostringstream log;
+  return run_campaign(parse_campaign_config(config, registry()), registry(),
+                      {dir.string(), jobs, false, max_cells}, log);
+}
+
+TEST(CampaignConfig, DefaultCampaign) {
+  const CampaignConfig c = default_campaign_config(registry());
+  EXPECT_EQ(c.problems, std::vector<std::string>{"step"});
+  EXPECT_EQ(c.seed_count, 10u);
+  EXPECT_EQ(c.budget, 1000u);
+  ASSERT_GE(c.optimizers.size(), 6u);
+  EXPECT_EQ(c.optimizers[0].name, "fpa");
+  EXPECT_EQ(campaign_cells(c).size(), c.optimizers.size() * 10);
+}
+
+#if defined(QUADTUNE_HAVE_NLOPT) && defined(QUADTUNE_HAVE_CERES)
+TEST(CampaignConfig, PaperConfigIsValid) {
+  std::ifstream in(std::string(QUADTUNE_SOURCE_DIR) + "/configs/paper.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  const CampaignConfig c = parse_campaign_config(text.str(), registry());
+  EXPECT_EQ(c.seed_count, 30u);
+  EXPECT_EQ(c.budget, 5000u);
+  EXPECT_EQ(c.problems.size(), 5u);
+}
+#endif
+
+TEST(CampaignConfig, SeedsAreDerivedPerCellOrGivenExplicitly) {
+  const CampaignConfig derived = parse_campaign_config(kSmallConfig, registry());
+  const std::vector<CampaignCell> cells = campaign_cells(derived);
+  ASSERT_EQ(cells.size(), 18u);
+  std::set<std::uint64_t> seeds;
+  for (const CampaignCell& c : cells) seeds.insert(c.seed);
+  EXPECT_EQ(seeds.size(), cells.size());  // no two cells share a stream
+  EXPECT_EQ(campaign_cells(parse_campaign_config(kSmallConfig, registry()))[5].seed, cells[5].seed);
+  const CampaignConfig listed = parse_campaign_config(
+      R"({"optimizers": [{"name": "random"}], "problems": ["sphere:2"], "seeds": [4, 9]})",
+      registry());
+  const std::vector<CampaignCell> listed_cells = campaign_cells(listed);
+  ASSERT_EQ(listed_cells.size(), 2u);
+  EXPECT_EQ(listed_cells[0].seed, 4u);
+  EXPECT_EQ(listed_cells[1].seed, 9u);
+}
+
+struct BadConfig {
+  const char* what;
+  const char* json;
+  const char* message;
+};
+
+class CampaignBadConfig : public ::testing::TestWithParam<BadConfig> {};
+
+TEST_P(CampaignBadConfig, IsRejectedNamingTheProblem) {
+  try {
+    parse_campaign_config(GetParam().json, registry());
+    FAIL() << "accepted " << GetParam().json;
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(GetParam().message), std::string::npos) << e.what();
+  }
+}
+
+const BadConfig kBadConfigs[] = {
+    {"malformed_json", R"({"optimizers": [)", "not valid JSON"},
+    {"not_an_object", "[1, 2]", "must be a JSON object"},
+    {"unknown_key", R"({"optimizers": [{"name": "ga"}], "problems": ["step"], "budgt": 5})",
+     "budgt is not a known key"},
+    {"unknown_optimizer_key",
+     R"({"optimizers": [{"name": "ga", "opts": {}}], "problems": ["step"]})", "optimizers[0].opts"},
+    {"missing_problems", R"({"optimizers": [{"name": "ga"}]})", "problems is missing"},
+    {"empty_optimizers", R"({"optimizers": [], "problems": ["step"]})", "optimizers must be"},
+    {"empty_problems", R"({"optimizers": [{"name": "ga"}], "problems": []})", "problems must be"},
+    {"optimizers_wrong_type", R"({"optimizers": {"name": "ga"}, "problems": ["step"]})",
+     "optimizers must be"},
+    {"problem_wrong_type", R"({"optimizers": [{"name": "ga"}], "problems": [3]})",
+     "problems[0] must be a string"},
+    {"name_wrong_type", R"({"optimizers": [{"name": 3}], "problems": ["step"]})",
+     "optimizers[0].name"},
+    {"options_wrong_type",
+     R"({"optimizers": [{"name": "ga", "options": [1]}], "problems": ["step"]})",
+     "optimizers[0].options"},
+    {"negative_budget", R"({"optimizers": [{"name": "ga"}], "problems": ["step"], "budget": -1})",
+     "budget"},
+    {"zero_budget", R"({"optimizers": [{"name": "ga"}], "problems": ["step"], "budget": 0})",
+     "budget must be at least 1"},
+    {"fractional_budget",
+     R"({"optimizers": [{"name": "ga"}], "problems": ["step"], "budget": 2.5})", "budget"},
+    {"string_budget", R"({"optimizers": [{"name": "ga"}], "problems": ["step"], "budget": "100"})",
+     "budget"},
+    {"zero_seeds", R"({"optimizers": [{"name": "ga"}], "problems": ["step"], "seeds": 0})",
+     "seeds"},
+    {"empty_seed_list", R"({"optimizers": [{"name": "ga"}], "problems": ["step"], "seeds": []})",
+     "seeds must not be an empty list"},
+    {"negative_seed", R"({"optimizers": [{"name": "ga"}], "problems": ["step"], "seed": -4})",
+     "seed"},
+    {"unknown_optimizer", R"({"optimizers": [{"name": "simplex"}], "problems": ["step"]})",
+     "unknown optimizer 'simplex'"},
+    {"unknown_option",
+     R"({"optimizers": [{"name": "ga", "options": {"size": 3}}], "problems": ["step"]})",
+     "unknown option 'size'"},
+    {"invalid_option",
+     R"({"optimizers": [{"name": "ga", "options": {"population": 1}}], "problems": ["step"]})",
+     "population"},
+    {"unknown_problem", R"({"optimizers": [{"name": "ga"}], "problems": ["hover"]})",
+     "unknown problem 'hover'"},
+    {"duplicate_optimizer",
+     R"({"optimizers": [{"name": "ga"}, {"name": "ga", "options": {"population": 50}}], "problems": ["step"]})",
+     "optimizers[1] duplicates"},
+    {"duplicate_problem", R"({"optimizers": [{"name": "ga"}], "problems": ["step", "step"]})",
+     "problems[1] duplicates"},
+    {"duplicate_seed", R"({"optimizers": [{"name": "ga"}], "problems": ["step"], "seeds": [3, 3]})",
+     "seeds[1] duplicates"},
+};
+
+INSTANTIATE_TEST_SUITE_P(All, CampaignBadConfig, ::testing::ValuesIn(kBadConfigs),
+                         [](const auto& info) { return std::string(info.param.what); });
+
+TEST(Campaign, WritesEveryCellOnceAndResumesWithNothingToDo) {
+  const fs::path dir = fresh_dir("once");
+  const CampaignOutcome first = run(kSmallConfig, dir, 1);
+  EXPECT_EQ(first.total_cells, 18u);
+  EXPECT_EQ(first.ran, 18u);
+  EXPECT_EQ(lines_of(dir / "results.jsonl").size(), 18u);
+  const nlohmann::json manifest = nlohmann::json::parse(std::ifstream(dir / "campaign.json"));
+  EXPECT_EQ(manifest["config"]["budget"], 200);
+  for (const char* key : {"version", "compiler", "host"})
+    EXPECT_TRUE(manifest["provenance"].contains(key)) << key;
+  const CampaignOutcome again = run(kSmallConfig, dir, 1);
+  EXPECT_EQ(again.already_done, 18u);
+  EXPECT_EQ(again.ran, 0u);
+  EXPECT_EQ(lines_of(dir / "results.jsonl").size(), 18u);
+}
+
+TEST(Campaign, SameResultsAtAnyJobCount) {
+  const fs::path one = fresh_dir("jobs1"), two = fresh_dir("jobs2");
+  run(kSmallConfig, one, 1);
+  run(kSmallConfig, two, 2);
+  EXPECT_EQ(canonical_records(one / "results.jsonl"), canonical_records(two / "results.jsonl"));
+}
+
+TEST(Campaign, ResumesAfterAPartialLineWithoutLosingOrDuplicatingCells) {
+  const fs::path whole = fresh_dir("whole"), cut = fresh_dir("cut");
+  run(kSmallConfig, whole, 1);
+  run(kSmallConfig, cut, 1, 7);  // interrupted after 7 cells ...
+  {
+    std::ofstream out(cut / "results.jsonl", std::ios::app);
+    out << R"({"optimizer":"pso","options":{"popul)";  // ... in the middle of the 8th record
+  }
+  std::ostringstream log;
+  run_campaign(parse_campaign_config(kSmallConfig, registry()), registry(),
+               {cut.string(), 2, false, 0}, log);
+  EXPECT_NE(log.str().find("discarding a partial last line"), std::string::npos) << log.str();
+  EXPECT_EQ(canonical_records(cut / "results.jsonl"), canonical_records(whole / "results.jsonl"));
+}
+
+TEST(Campaign, RefusesADifferentConfigAndACorruptRecord) {
+  const fs::path dir = fresh_dir("refuse");
+  run(kSmallConfig, dir, 1, 2);
+  const std::string other = R"({"optimizers": [{"name": "random"}], "problems": ["sphere:3"]})";
+  EXPECT_THROW(run(other, dir, 1), std::invalid_argument);
+  // A damaged line that is not the last one is not a kill's leftover: refuse rather than guess.
+  std::vector<std::string> lines = lines_of(dir / "results.jsonl");
+  {
+    std::ofstream out(dir / "results.jsonl", std::ios::trunc);
+    out << "garbage\n" << lines[1] << "\n";
+  }
+  EXPECT_THROW(run(kSmallConfig, dir, 1), std::invalid_argument);
+}
+
+// Kill the real command with SIGKILL in the middle, resume it, and compare with a run that was
+// never interrupted.
+TEST(Campaign, SurvivesSigkillAndResumes) {
+  const fs::path whole = fresh_dir("kill-whole"), killed = fresh_dir("kill");
+  const fs::path config = fresh_dir("kill-config.json");
+  std::ofstream(config) << R"({"optimizers": [{"name": "random", "options": {"batch_size": 5}},
+    {"name": "pso", "options": {"population": 5}}], "problems": ["loop:yaw"], "seeds": 3,
+    "budget": 25, "seed": 3})";
+  const std::string cli = QUADTUNE_CLI;
+  ASSERT_EQ(std::system((cli + " campaign " + config.string() + " --quiet --out " + whole.string() +
+                         " >/dev/null")
+                            .c_str()),
+            0);
+
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::freopen("/dev/null", "w", stdout);
+    ::execl(cli.c_str(), cli.c_str(), "campaign", config.c_str(), "--quiet", "--out",
+            killed.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Wait for a few cells, then kill it mid-campaign.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline &&
+         (!fs::exists(killed / "results.jsonl") || lines_of(killed / "results.jsonl").size() < 2))
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ::kill(child, SIGKILL);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the campaign finished before it could be killed";
+  const std::size_t before = lines_of(killed / "results.jsonl").size();
+  EXPECT_LT(before, 6u);
+
+  ASSERT_EQ(std::system((cli + " campaign " + config.string() + " --quiet --out " +
+                         killed.string() + " >/dev/null 2>&1")
+                            .c_str()),
+            0);
+  EXPECT_EQ(canonical_records(killed / "results.jsonl"),
+            canonical_records(whole / "results.jsonl"));
+}
+
+}  // namespace
+}  // namespace quadtune
