@@ -8,6 +8,7 @@
 #include <benchmark/benchmark.h>
 
 #include <span>
+#include <thread>
 
 #include "benchmarks/problem_registry.h"
 #include "benchmarks/quadrotor_simulation.h"
@@ -91,13 +92,64 @@ void optimizer_overhead(benchmark::State& state, const std::string& name) {
       benchmark::Counter(evaluations, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+// One full `tune` run on `step` at a small budget, with the best J it reached and the evaluations
+// it spent as counters.
+constexpr std::size_t kTuneBudget = 200;
+constexpr std::uint64_t kTuneSeed = 1;
+
+void tune_run(benchmark::State& state, const std::string& name) {
+  const Optimizer optimizer = builtin_optimizers().make(name);
+  const Problem step = make_problem("step");
+  Summary summary;
+  for (auto _ : state) summary = minimize(optimizer, step, {kTuneBudget, kTuneSeed, {}});
+  state.counters["best_J"] = summary.best_f;
+  state.counters["evaluations"] = static_cast<double>(summary.evaluations);
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(summary.evaluations));
+}
+
+// Thread scaling: `threads` independent runs (random search on `step`, as campaign cells are) on
+// as many threads. Items per second are `step` evaluations per second over all threads.
+void BM_CellThreadScaling(benchmark::State& state) {
+  const std::size_t threads = static_cast<std::size_t>(state.range(0));
+  const Optimizer random = builtin_optimizers().make("random");
+  const Problem step = make_problem("step");
+  constexpr std::size_t kBudget = 100;
+  for (auto _ : state) {
+    std::vector<std::thread> workers;
+    for (std::size_t t = 0; t < threads; ++t)
+      workers.emplace_back([&, t] {
+        benchmark::DoNotOptimize(minimize(random, step, {kBudget, t + 1, {}}).best_f);
+      });
+    for (std::thread& w : workers) w.join();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(threads * kBudget));
+}
+BENCHMARK(BM_CellThreadScaling)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+
 void register_optimizer_benchmarks() {
-  for (const OptimizerInfo& info : builtin_optimizers().list()) {
+  const OptimizerRegistry registry = builtin_optimizers();
+  for (const OptimizerInfo& info : registry.list()) {
     if (info.name.find('<') != std::string::npos) continue;  // a family, such as nlopt:<ALG>
     benchmark::RegisterBenchmark(("BM_OptimizerOverhead/" + info.name).c_str(), optimizer_overhead,
                                  info.name)
         ->Unit(benchmark::kMillisecond);
   }
+  std::vector<std::string> tuned;
+  for (const OptimizerInfo& info : registry.list())
+    if (info.name.find('<') == std::string::npos) tuned.push_back(info.name);
+  for (const char* member : {"nlopt:LN_BOBYQA", "nlopt:LN_SBPLX", "nlopt:GN_CRS2_LM"}) {
+    try {
+      registry.make(member);
+      tuned.emplace_back(member);
+    } catch (const std::invalid_argument&) {
+      // this build has no NLopt
+    }
+  }
+  for (const std::string& name : tuned)
+    benchmark::RegisterBenchmark(("BM_TuneStep/" + name).c_str(), tune_run, name)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->Iterations(1);
 }
 
 }  // namespace
@@ -111,6 +163,10 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("model_settings",
                               quadtune::to_json(quadtune::ModelSettings{}).dump());
   benchmark::AddCustomContext("fitness_scenario", "step");
+  benchmark::AddCustomContext("tune_budget", std::to_string(quadtune::kTuneBudget));
+  benchmark::AddCustomContext("seeds",
+                              "BM_TuneStep: " + std::to_string(quadtune::kTuneSeed) +
+                                  "; BM_OptimizerOverhead: 1; BM_CellThreadScaling: 1..threads");
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;
