@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "plant/parameters.h"
 #include "plant/plant_state.h"
@@ -46,12 +47,20 @@ RotorSpeedsSquared<T> unmix(const QuadrotorParameters& p, const T& u1, const T& 
           (odd_pair + roll_split) * 0.5, (even_pair + pitch_split) * 0.5};
 }
 
-// Eq. (4): Wr = W1 - W2 + W3 - W4, each Wi = sqrt(max(Wi^2, 0)).
+// Wi = sqrt(max(Wi^2, 0)), with the floor at the smallest normal double instead of 0: a stopped
+// rotor then spins at 1.5e-154 rad/s, which changes no result, but sqrt's derivative stays finite,
+// so a Jet or dual number gets the true derivative 0 there instead of 0 * inf = NaN.
+template <class T>
+T rotor_speed(const T& speed_squared) {
+  using std::fmax;
+  using std::sqrt;
+  return sqrt(fmax(speed_squared, T(std::numeric_limits<double>::min())));
+}
+
+// Eq. (4): Wr = W1 - W2 + W3 - W4.
 template <class T>
 T rotor_speed_sum(const RotorSpeedsSquared<T>& w2) {
-  using std::sqrt;
-  return sqrt(clamp_nonnegative(w2[0])) - sqrt(clamp_nonnegative(w2[1])) +
-         sqrt(clamp_nonnegative(w2[2])) - sqrt(clamp_nonnegative(w2[3]));
+  return rotor_speed(w2[0]) - rotor_speed(w2[1]) + rotor_speed(w2[2]) - rotor_speed(w2[3]);
 }
 
 // Turns commanded inputs into the inputs that act on the body, under the chosen rotor model.

@@ -16,13 +16,6 @@ T clamp_symmetric(const T& x, double limit) {
   return fmin(fmax(x, T(-limit)), T(limit));
 }
 
-// max(x, 0) as a select.
-template <class T>
-T clamp_nonnegative(const T& x) {
-  using std::fmax;
-  return fmax(x, T(0.0));
-}
-
 // x clamped to [0, upper].
 template <class T>
 T clamp_to_range(const T& x, double upper) {
