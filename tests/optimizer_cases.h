@@ -3,7 +3,9 @@
 // Every registered optimizer's entry in the standard suite (tests/test_optimizer_suite.cpp).
 // Adding an optimizer takes one entry here: its convergence thresholds on sphere:10 and
 // rosenbrock:5 at a stated budget (a median over seeds must fall below them), and option
-// assignments that its validation must reject.
+// assignments that its validation must reject. An optimizer that refuses some problems
+// (Optimizer::check, e.g. least squares on a problem without residuals) runs the suite's other
+// tests on the problems it accepts; it must accept sphere and rosenbrock.
 
 #include <cstddef>
 #include <ostream>
@@ -21,6 +23,10 @@ struct OptimizerCase {
   std::size_t rosenbrock_budget;
   double rosenbrock_threshold;  // median best f on rosenbrock:5 over seeds 1..5
   std::vector<std::vector<OptionAssignment>> invalid_options;
+  // A run that ends as budget exhausted spent its whole budget, or left at most this many
+  // evaluations per dimension unspent (a step it could not pay for in full, e.g. a Jacobian by
+  // differences).
+  std::size_t unspent_per_dimension = 0;
 };
 
 // gtest names a case by this, instead of printing its bytes.

@@ -1,12 +1,17 @@
 // The standard cases every registered optimizer must pass (DESIGN.md section 3): invalid options
 // are rejected, a zero budget makes no evaluation, the same seed gives the same trace, different
-// seeds differ, the budget is never exceeded, and it converges on sphere and Rosenbrock.
+// seeds differ, the budget is never exceeded, and it converges on sphere and Rosenbrock. Each test
+// runs on the problems of its list that the optimizer accepts (Optimizer::check): least-squares
+// optimizers need a residual form, which rastrigin and ackley lack.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <initializer_list>
 #include <memory>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "optimizers/minimize.h"
 #include "optimizers/test_functions.h"
@@ -19,7 +24,8 @@ namespace {
 using quadtune::testing::optimizer_cases;
 using quadtune::testing::OptimizerCase;
 
-// Wraps a problem so that every objective call, single or batched, is counted.
+// Wraps a problem so that every objective call, single or batched, and every residual (or
+// residual Jacobian) call is counted.
 struct CountedProblem {
   Problem problem;
   std::shared_ptr<std::size_t> calls = std::make_shared<std::size_t>(0);
@@ -39,6 +45,15 @@ struct CountedProblem {
         return residuals(x, r, f);
       };
     }
+    if (problem.has_residual_jacobian()) {
+      auto jacobian = problem.residual_jacobian;
+      problem.residual_jacobian = [jacobian, counter](std::span<const double> x,
+                                                      std::span<double> r, std::span<double> j,
+                                                      double& f) {
+        ++*counter;
+        return jacobian(x, r, j, f);
+      };
+    }
   }
 };
 
@@ -47,6 +62,18 @@ class OptimizerSuite : public ::testing::TestWithParam<OptimizerCase> {
   Optimizer make() const { return builtin_optimizers().make(GetParam().name); }
   Summary run(const std::string& problem, std::size_t budget, std::uint64_t seed) const {
     return minimize(make(), make_test_function(problem), {budget, seed, {}});
+  }
+  // The problems of `candidates` (test functions) that the optimizer accepts, in order.
+  std::vector<std::string> accepted(std::initializer_list<const char*> candidates) const {
+    const Optimizer optimizer = make();
+    std::vector<std::string> out;
+    for (const char* name : candidates)
+      if (optimizer.check(make_test_function(name)).empty()) out.emplace_back(name);
+    return out;
+  }
+  std::string first_accepted(std::initializer_list<const char*> candidates) const {
+    const std::vector<std::string> all = accepted(candidates);
+    return all.empty() ? std::string() : all.front();
   }
   double median_best(const std::string& problem, std::size_t budget) const {
     std::vector<double> best;
@@ -60,6 +87,9 @@ class OptimizerSuite : public ::testing::TestWithParam<OptimizerCase> {
 TEST_P(OptimizerSuite, IsRegistered) {
   EXPECT_TRUE(builtin_optimizers().contains(GetParam().name));
   EXPECT_EQ(make().name(), GetParam().name);
+  // The convergence tests' problems, and the fallback of every other test.
+  for (const char* problem : {"sphere:10", "rosenbrock:5", "sphere:3"})
+    EXPECT_EQ(make().check(make_test_function(problem)), "") << problem;
 }
 
 TEST_P(OptimizerSuite, RejectsInvalidOptions) {
@@ -82,28 +112,37 @@ TEST_P(OptimizerSuite, ZeroBudgetMakesNoEvaluation) {
 }
 
 TEST_P(OptimizerSuite, SameSeedGivesIdenticalHistory) {
-  const Summary a = run("rastrigin:5", 600, 42);
-  const Summary b = run("rastrigin:5", 600, 42);
+  const std::string problem = first_accepted({"rastrigin:5", "rosenbrock:5"});
+  const Summary a = run(problem, 600, 42);
+  const Summary b = run(problem, 600, 42);
   EXPECT_EQ(a.history, b.history);
   EXPECT_EQ(a.best_x, b.best_x);
   EXPECT_EQ(a.evaluations, b.evaluations);
 }
 
 TEST_P(OptimizerSuite, DifferentSeedsGiveDifferentHistories) {
-  const Summary a = run("rastrigin:5", 600, 1);
-  const Summary b = run("rastrigin:5", 600, 2);
+  const std::string problem = first_accepted({"rastrigin:5", "rosenbrock:5"});
+  const Summary a = run(problem, 600, 1);
+  const Summary b = run(problem, 600, 2);
   EXPECT_NE(a.history, b.history);
 }
 
 TEST_P(OptimizerSuite, NeverExceedsTheBudget) {
-  for (const char* problem : {"sphere:4", "rosenbrock:3", "ackley:6"}) {
+  const std::vector<std::string> problems = accepted({"sphere:4", "rosenbrock:3", "ackley:6"});
+  ASSERT_FALSE(problems.empty());
+  for (const std::string& problem : problems) {
     for (std::size_t budget : {1u, 2u, 7u, 64u, 333u}) {
       CountedProblem counted(make_test_function(problem));
       const Summary s = minimize(make(), counted.problem, {budget, 5, {}});
       EXPECT_LE(*counted.calls, budget) << problem << " budget " << budget;
       EXPECT_EQ(s.evaluations, *counted.calls) << problem << " budget " << budget;
       if (s.termination == Termination::kBudgetExhausted) {
-        EXPECT_EQ(s.evaluations, budget);
+        const std::size_t slack = GetParam().unspent_per_dimension * counted.problem.dimension();
+        if (slack == 0) {
+          EXPECT_EQ(s.evaluations, budget);
+        } else {
+          EXPECT_GE(s.evaluations + slack, budget) << problem << " budget " << budget;
+        }
       }
       // The history improves monotonically and ends at the best value.
       ASSERT_FALSE(s.history.empty());
@@ -118,16 +157,34 @@ TEST_P(OptimizerSuite, NeverExceedsTheBudget) {
 }
 
 TEST_P(OptimizerSuite, StaysInsideTheBox) {
-  CountedProblem counted(make_test_function("rastrigin:4"));
+  CountedProblem counted(make_test_function(first_accepted({"rastrigin:4", "rosenbrock:4"})));
   Problem checked = counted.problem;
   auto objective = checked.objective;
   bool outside = false;
-  checked.objective = [&](std::span<const double> x) {
+  auto check = [&](std::span<const double> x) {
     for (std::size_t i = 0; i < x.size(); ++i)
       outside = outside || x[i] < checked.lower[i] || x[i] > checked.upper[i];
+  };
+  checked.objective = [&](std::span<const double> x) {
+    check(x);
     return objective(x);
   };
   checked.batch_objective = nullptr;
+  if (checked.has_residuals()) {
+    checked.residuals = [&, residuals = checked.residuals](std::span<const double> x,
+                                                           std::span<double> r, double& f) {
+      check(x);
+      return residuals(x, r, f);
+    };
+  }
+  if (checked.has_residual_jacobian()) {
+    checked.residual_jacobian = [&, jacobian = checked.residual_jacobian](
+                                    std::span<const double> x, std::span<double> r,
+                                    std::span<double> j, double& f) {
+      check(x);
+      return jacobian(x, r, j, f);
+    };
+  }
   minimize(make(), checked, {500, 3, {}});
   EXPECT_FALSE(outside);
 }
