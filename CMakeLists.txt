@@ -88,7 +88,7 @@ target_include_directories(quadtune PUBLIC
 target_link_libraries(quadtune PUBLIC nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:quadtune_flags>)
 target_compile_features(quadtune PUBLIC cxx_std_20)
 if(QUADTUNE_WITH_CERES)
-  target_sources(quadtune PRIVATE benchmarks/quadrotor_derivatives.cpp)
+  target_sources(quadtune PRIVATE benchmarks/quadrotor_derivatives.cpp optimizers/ceres_optimizer.cpp)
   target_compile_definitions(quadtune PUBLIC QUADTUNE_HAVE_CERES)
   target_link_libraries(quadtune PUBLIC Ceres::ceres)
 endif()

@@ -1,6 +1,9 @@
 // Every optimizer that ships with quadtune: one line each, in the order `quadtune list` shows.
 
 #include "optimizers/bat.h"
+#ifdef QUADTUNE_HAVE_CERES
+#include "optimizers/ceres_optimizer.h"
+#endif
 #include "optimizers/fpa.h"
 #include "optimizers/fpa_yang.h"
 #include "optimizers/genetic_algorithm.h"
@@ -18,6 +21,10 @@ OptimizerRegistry builtin_optimizers() {
   registry.add<ParticleSwarm>();
   registry.add<BatAlgorithm>();
   registry.add<RandomSearch>();
+#ifdef QUADTUNE_HAVE_CERES
+  registry.add<CeresNumeric>();
+  registry.add<CeresAutodiff>();
+#endif
   return registry;
 }
 

@@ -16,7 +16,8 @@ namespace quadtune {
 
 enum class Termination {
   kConverged,          // the algorithm's own convergence test held
-  kBudgetExhausted,    // every allowed evaluation was spent
+  kBudgetExhausted,    // every allowed evaluation was spent, or what is left cannot pay for the
+                       // algorithm's next step (`ceres` leaves less than a difference Jacobian)
   kStoppedByObserver,  // an observer asked to stop (target reached, time limit, ...)
   kFailed,             // the algorithm failed; best_x is still the best point seen
 };

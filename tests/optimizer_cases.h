@@ -138,6 +138,40 @@ inline const std::vector<OptimizerCase>& optimizer_cases() {
         {{"lambda", "3"}},
         {{"gamma", "0"}},
         {{"gamma", "-1"}}}},
+#ifdef QUADTUNE_HAVE_CERES
+      // Levenberg-Marquardt solves both: sphere:10 from its start, the box centre (its minimum),
+      // and after each restart in one step; rosenbrock:5 from (-1.2, 1, -1.2, 1, -1.2) within 193
+      // evaluations (ceres) or 39 (ceres-autodiff) for seeds 1..5, to about 2e-21, then the
+      // restarts. Medians at 300 evaluations: sphere:10 0, rosenbrock:5 2.3e-21 (ceres) and
+      // 4.9e-28 (ceres-autodiff). It never spends an evaluation on a Jacobian it cannot finish:
+      // a difference Jacobian takes 2n.
+      {"ceres",
+       300,
+       1e-20,
+       300,
+       1e-15,
+       {{{"start", "middle"}},
+        {{"max_iterations", "0"}},
+        {{"function_tolerance", "-1"}},
+        {{"gradient_tolerance", "-1e-3"}},
+        {{"parameter_tolerance", "-1"}},
+        {{"numeric_relative_step", "0"}},
+        {{"numeric_relative_step", "0.5"}},
+        {{"initial_trust_region_radius", "0"}},
+        {{"irls", "maybe"}}},
+       2},
+      {"ceres-autodiff",
+       300,
+       1e-20,
+       300,
+       1e-15,
+       {{{"start", ""}},
+        {{"max_iterations", "0"}},
+        {{"function_tolerance", "-1"}},
+        {{"initial_trust_region_radius", "-1"}},
+        {{"numeric_relative_step", "1e-6"}},  // only ceres has it
+        {{"restarts", "2"}}}},
+#endif
   };
   return cases;
 }

@@ -7,9 +7,15 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <span>
+#include <vector>
 
 #include "benchmarks/problem_registry.h"
+#ifdef QUADTUNE_HAVE_CERES
+#include "benchmarks/quadrotor_derivatives.h"
+#endif
 #include "benchmarks/quadrotor_simulation.h"
 #include "benchmarks/version.h"
 #include "optimizers/minimize.h"
@@ -39,6 +45,55 @@ void BM_StepEvaluation(benchmark::State& state) {
   set_step_counters(state, 10000);
 }
 BENCHMARK(BM_StepEvaluation)->Unit(benchmark::kMillisecond);
+
+#ifdef QUADTUNE_HAVE_CERES
+// The derivatives of `step` at the paper's gains, to set against BM_StepEvaluation: the exact
+// residual Jacobian (the simulation on 12-wide Jets), the same Jacobian by central differences
+// (2n + 1 = 25 residual evaluations, as `ceres` takes it) and the exact gradient of J.
+void BM_StepResidualJacobianAutodiff(benchmark::State& state) {
+  const QuadrotorTuningProblem problem = make_quadrotor_problem("step");
+  const std::vector<double> gains = problem.paper_point();
+  std::vector<double> r(problem.residual_count()),
+      jacobian(problem.residual_count() * problem.dimension());
+  double f = 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(quadrotor_residual_jacobian(problem, gains, r, jacobian, f));
+  set_step_counters(state, 10000);
+}
+BENCHMARK(BM_StepResidualJacobianAutodiff)->Unit(benchmark::kMillisecond);
+
+void BM_StepResidualJacobianCentral(benchmark::State& state) {
+  const QuadrotorTuningProblem problem = make_quadrotor_problem("step");
+  const std::vector<double> gains = problem.paper_point();
+  const std::size_t n = problem.dimension(), m = problem.residual_count();
+  std::vector<double> r(m), up(m), down(m), jacobian(m * n);
+  double f = 0;
+  for (auto _ : state) {
+    problem.residuals(gains, r, f);
+    for (std::size_t j = 0; j < n; ++j) {
+      std::vector<double> x = gains;
+      const double h = 1e-6 * std::max(1.0, std::abs(x[j]));
+      x[j] = gains[j] + h;
+      problem.residuals(x, up, f);
+      x[j] = gains[j] - h;
+      problem.residuals(x, down, f);
+      for (std::size_t i = 0; i < m; ++i) jacobian[i * n + j] = (up[i] - down[i]) / (2 * h);
+    }
+    benchmark::DoNotOptimize(jacobian.data());
+  }
+  set_step_counters(state, 10000);
+}
+BENCHMARK(BM_StepResidualJacobianCentral)->Unit(benchmark::kMillisecond);
+
+void BM_StepGradientAutodiff(benchmark::State& state) {
+  const QuadrotorTuningProblem problem = make_quadrotor_problem("step");
+  const std::vector<double> gains = problem.paper_point();
+  std::vector<double> gradient(problem.dimension());
+  for (auto _ : state) benchmark::DoNotOptimize(quadrotor_gradient(problem, gains, gradient));
+  set_step_counters(state, 10000);
+}
+BENCHMARK(BM_StepGradientAutodiff)->Unit(benchmark::kMillisecond);
+#endif
 
 // The same evaluation through the literal 38-state ODE (prefilter integrated with the plant):
 // what a plain scalar loop of the model costs.

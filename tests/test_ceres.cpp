@@ -1,0 +1,336 @@
+// The Ceres optimizers (optimizers/ceres_optimizer.h): convergence from Rosenbrock's standard
+// start, the IRLS weights, diverged points, the budget, restarts and observer stops. The standard
+// suite (test_optimizer_suite.cpp) runs them too.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "benchmarks/problem_registry.h"
+#include "optimizers/minimize.h"
+#include "optimizers/observers.h"
+#include "optimizers/registry.h"
+#include "optimizers/test_functions.h"
+
+namespace quadtune {
+namespace {
+
+constexpr const char* kBoth[] = {"ceres", "ceres-autodiff"};
+
+Optimizer make(const std::string& name, std::vector<OptionAssignment> options = {}) {
+  return builtin_optimizers().make(name, options);
+}
+
+// Counts every call of the problem's residual functions.
+struct Calls {
+  std::shared_ptr<std::size_t> residuals = std::make_shared<std::size_t>(0);
+  std::shared_ptr<std::size_t> jacobians = std::make_shared<std::size_t>(0);
+  std::size_t total() const { return *residuals + *jacobians; }
+};
+
+Problem counted(Problem p, const Calls& calls) {
+  p.residuals = [r = p.residuals, c = calls.residuals](std::span<const double> x,
+                                                       std::span<double> out, double& f) {
+    ++*c;
+    return r(x, out, f);
+  };
+  if (p.residual_jacobian)
+    p.residual_jacobian = [r = p.residual_jacobian, c = calls.jacobians](
+                              std::span<const double> x, std::span<double> out,
+                              std::span<double> jacobian, double& f) {
+      ++*c;
+      return r(x, out, jacobian, f);
+    };
+  return p;
+}
+
+TEST(Ceres, RefusesProblemsWithoutWhatItNeeds) {
+  for (const char* name : kBoth) {
+    const std::string why = make(name).check(make_test_function("rastrigin:3"));
+    EXPECT_NE(why.find("residuals"), std::string::npos) << name << ": " << why;
+    EXPECT_THROW(minimize(make(name), make_test_function("ackley:2"), {10, 1, {}}),
+                 std::invalid_argument);
+  }
+  Problem no_jacobian = make_test_function("rosenbrock:2");
+  no_jacobian.residual_jacobian = nullptr;
+  EXPECT_EQ(make("ceres").check(no_jacobian), "");
+  EXPECT_NE(make("ceres-autodiff").check(no_jacobian).find("Jacobian"), std::string::npos);
+}
+
+// Levenberg-Marquardt solves Rosenbrock from (-1.2, 1) in 35 iterations, to 3e-24: 133
+// evaluations with central differences (a trial point, then 4 for the Jacobian where it is
+// accepted), 60 with the exact Jacobian. The budget of 300 leaves room; without restarts it
+// stops there.
+TEST(Ceres, ConvergesOnRosenbrockFromTheStandardStart) {
+  for (const char* name : kBoth) {
+    const Summary s = minimize(make(name, {{"restarts", "false"}}),
+                               make_test_function("rosenbrock:2"), {300, 1, {}});
+    EXPECT_EQ(s.termination, Termination::kConverged) << name << ": " << s.message;
+    EXPECT_LT(s.best_f, 1e-10) << name;
+    EXPECT_LT(s.evaluations, 300u) << name;
+    EXPECT_EQ(s.history.front().first, 1u) << name;  // the start is evaluated first
+    EXPECT_NEAR(s.history.front().second, 24.2, 1e-12) << name;
+    EXPECT_EQ(s.restarts, 0u) << name;
+    EXPECT_GT(s.generations, 0u) << name;
+    if (std::string(name) == "ceres-autodiff") {
+      EXPECT_GT(s.gradient_evaluations, 0u);
+    } else {
+      EXPECT_EQ(s.gradient_evaluations, 0u);
+    }
+    // With restarts (the default) it goes on until the budget is spent.
+    const Summary again = minimize(make(name), make_test_function("rosenbrock:2"), {300, 1, {}});
+    EXPECT_EQ(again.termination, Termination::kBudgetExhausted) << name;
+    EXPECT_GE(again.restarts, 1u) << name;
+    EXPECT_LE(again.best_f, s.best_f) << name;
+  }
+}
+
+// f = ||r_1|| + ||r_2|| with r_1 = (x, 1) and r_2 = (2 (x - 2), 2): the sum of squares
+// x^2 + 1 + 4 (x - 2)^2 + 4 is least at x = 1.6, f itself where its slope
+// x / sqrt(x^2 + 1) + 2 (x - 2) / sqrt((x - 2)^2 + 1) vanishes, at x = 1.538.
+Problem two_groups() {
+  Problem p;
+  p.name = "two-groups";
+  p.lower = {-10.0};
+  p.upper = {10.0};
+  p.objective = [](std::span<const double> x) {
+    return std::hypot(x[0], 1.0) + 2.0 * std::hypot(x[0] - 2.0, 1.0);
+  };
+  p.residual_count = 4;
+  p.residual_groups = {2, 2};
+  auto form = [objective = p.objective](std::span<const double> x, std::span<double> r,
+                                        std::span<double> jacobian, double& f) {
+    r[0] = x[0];
+    r[1] = 1.0;
+    r[2] = 2.0 * (x[0] - 2.0);
+    r[3] = 2.0;
+    if (!jacobian.empty()) {
+      jacobian[0] = 1.0;
+      jacobian[1] = 0.0;
+      jacobian[2] = 2.0;
+      jacobian[3] = 0.0;
+    }
+    f = objective(x);
+    return true;
+  };
+  p.residuals = [form](std::span<const double> x, std::span<double> r, double& f) {
+    return form(x, r, {}, f);
+  };
+  p.residual_jacobian = form;
+  return p;
+}
+
+double two_groups_slope(double x) {
+  return x / std::hypot(x, 1.0) + 2.0 * (x - 2.0) / std::hypot(x - 2.0, 1.0);
+}
+
+// Tight tolerances, for the fixed points: with Ceres' defaults LM stops 1e-4 short.
+TEST(Ceres, IrlsMinimizesTheSumOfNormsNotOfSquares) {
+  const std::vector<OptionAssignment> tight = {
+      {"restarts", "false"}, {"function_tolerance", "1e-15"}, {"parameter_tolerance", "1e-14"}};
+  std::vector<OptionAssignment> squares_only = tight;
+  squares_only.emplace_back("irls", "false");
+  for (const char* name : kBoth) {
+    const Summary irls = minimize(make(name, tight), two_groups(), {400, 1, {}});
+    ASSERT_EQ(irls.termination, Termination::kConverged) << name << ": " << irls.message;
+    EXPECT_LT(std::abs(two_groups_slope(irls.best_x[0])), 1e-6) << name << " " << irls.best_x[0];
+    const Summary squares = minimize(make(name, squares_only), two_groups(), {400, 1, {}});
+    ASSERT_EQ(squares.termination, Termination::kConverged) << name;
+    // Unweighted, LM heads for the least-squares minimizer 1.6 (and reaches it: its last step is
+    // 1.6e-4); the best f it saw is on the way there, at 1.59984.
+    EXPECT_NEAR(squares.best_x[0], 1.6, 1e-3) << name;
+    EXPECT_LT(irls.best_f, squares.best_f - 1e-3) << name;
+  }
+}
+
+// Rosenbrock whose residuals are undefined (a "diverged simulation", objective 1e6) wherever
+// x_2 < -2: the first LM trial from (-1.2, 1), the Gauss-Newton step to (1, -3.84), lands there,
+// and started at (-1.2, -2 + 1e-7) the first difference Jacobian's stencil crosses x_2 = -2.
+Problem rosenbrock_with_a_diverging_region(std::shared_ptr<std::size_t> diverged) {
+  Problem p = make_test_function("rosenbrock:2");
+  p.name = "rosenbrock-diverging";
+  auto defined = [](std::span<const double> x) { return x[1] >= -2.0; };
+  p.objective = [objective = p.objective, defined](std::span<const double> x) {
+    return defined(x) ? objective(x) : 1e6;
+  };
+  p.residuals = [r = p.residuals, defined, diverged](std::span<const double> x,
+                                                     std::span<double> out, double& f) {
+    if (defined(x)) return r(x, out, f);
+    ++*diverged;
+    std::fill(out.begin(), out.end(), std::numeric_limits<double>::quiet_NaN());
+    f = 1e6;
+    return false;
+  };
+  p.residual_jacobian = [r = p.residual_jacobian, defined, diverged](
+                            std::span<const double> x, std::span<double> out,
+                            std::span<double> jacobian, double& f) {
+    if (defined(x)) return r(x, out, jacobian, f);
+    ++*diverged;
+    f = 1e6;
+    return false;
+  };
+  return p;
+}
+
+TEST(Ceres, ADivergedPointNeitherAbortsNorPoisonsTheRun) {
+  for (const char* name : kBoth) {
+    for (const std::vector<double>& start :
+         {std::vector<double>{-1.2, 1.0}, std::vector<double>{-1.2, -2.0 + 1e-7}}) {
+      auto diverged = std::make_shared<std::size_t>(0);
+      Problem p = rosenbrock_with_a_diverging_region(diverged);
+      p.start = start;
+      const Summary s = minimize(make(name, {{"restarts", "false"}}), p, {400, 1, {}});
+      EXPECT_GT(*diverged, 0u) << name << " from " << start[1];
+      EXPECT_EQ(s.termination, Termination::kConverged) << name << ": " << s.message;
+      EXPECT_LT(s.best_f, 1e-10) << name << " from " << start[1];
+      EXPECT_LE(s.evaluations, 400u);
+    }
+  }
+}
+
+TEST(Ceres, ADivergedStartIsReplacedByARandomOne) {
+  for (const char* name : kBoth) {
+    auto diverged = std::make_shared<std::size_t>(0);
+    Problem p = rosenbrock_with_a_diverging_region(diverged);
+    p.start = {0.0, -3.0};  // undefined
+    const Summary s = minimize(make(name, {{"restarts", "false"}}), p, {400, 3, {}});
+    EXPECT_NE(s.termination, Termination::kFailed) << name << ": " << s.message;
+    EXPECT_GE(s.restarts, 1u) << name;
+    EXPECT_LT(s.best_f, 1e-10) << name;
+  }
+}
+
+// A quadrotor problem started at gains where its simulation diverges (Kp_phitheta = 40,
+// Ki_phitheta = 10, Kd_phitheta = 0 on loop:attitude): a few random starts, then LM, within 60
+// evaluations of 2.5 ms.
+TEST(Ceres, StartsAgainWhereTheQuadrotorDiverges) {
+  Problem attitude = make_problem("loop:attitude");
+  attitude.start = {40.0, 10.0, 0.0};
+  std::vector<double> r(attitude.residual_count);
+  double f = 0;
+  ASSERT_FALSE(attitude.residuals(attitude.start, r, f)) << "the start must diverge";
+  const Summary s = minimize(make("ceres"), attitude, {60, 1, {}});
+  EXPECT_EQ(s.termination, Termination::kBudgetExhausted) << s.message;
+  EXPECT_LE(s.evaluations, 60u);
+  EXPECT_GE(s.restarts, 1u);
+  EXPECT_TRUE(std::isfinite(s.best_f));
+  EXPECT_LT(s.best_f, f);  // better than the diverged start's penalty
+}
+
+// The minimum of (x_1^2 - 9)^2 + (x_2 + 2)^2 over [0, 1]^2 is the corner (1, 0), f = 68: the
+// steps are projected onto the box, and at a bound the difference stencil turns one-sided
+// (second order, exact on these quadratics), so every point evaluated stays inside.
+TEST(Ceres, StaysInsideTheBoxAndStopsAtTheActiveBounds) {
+  for (const char* name : kBoth) {
+    Problem p;
+    p.name = "corner";
+    p.lower = {0.0, 0.0};
+    p.upper = {1.0, 1.0};
+    p.residual_count = 2;
+    auto outside = std::make_shared<std::size_t>(0);
+    auto form = [outside, lower = p.lower, upper = p.upper](std::span<const double> x,
+                                                            std::span<double> r,
+                                                            std::span<double> j, double& f) {
+      for (std::size_t i = 0; i < 2; ++i) *outside += x[i] < lower[i] || x[i] > upper[i];
+      r[0] = x[0] * x[0] - 9.0;
+      r[1] = x[1] + 2.0;
+      if (!j.empty()) {
+        j[0] = 2.0 * x[0];
+        j[1] = 0.0;
+        j[2] = 0.0;
+        j[3] = 1.0;
+      }
+      f = r[0] * r[0] + r[1] * r[1];
+      return true;
+    };
+    p.objective = [form](std::span<const double> x) {
+      double r[2], f = 0;
+      form(x, r, {}, f);
+      return f;
+    };
+    p.residuals = [form](std::span<const double> x, std::span<double> r, double& f) {
+      return form(x, r, {}, f);
+    };
+    p.residual_jacobian = form;
+    const Summary s = minimize(make(name, {{"restarts", "false"}}), p, {200, 1, {}});
+    EXPECT_EQ(s.termination, Termination::kConverged) << name << ": " << s.message;
+    EXPECT_EQ(*outside, 0u) << name;
+    EXPECT_NEAR(s.best_f, 68.0, 1e-9) << name;
+    EXPECT_EQ(s.best_x, (std::vector<double>{1.0, 0.0})) << name;
+  }
+}
+
+// With central differences a Jacobian takes 2n evaluations (2n + 1 at a new start), and none is
+// begun that the budget cannot finish: at most 2n are left unspent. Exact Jacobians spend all.
+TEST(Ceres, BudgetIsNeverExceededAndSpentWhereItCanBe) {
+  for (const char* name : kBoth) {
+    for (const char* problem : {"sphere:3", "rosenbrock:3"}) {
+      for (std::size_t budget : {1u, 2u, 6u, 7u, 8u, 13u, 50u, 333u}) {
+        const Calls calls;
+        const Summary s =
+            minimize(make(name), counted(make_test_function(problem), calls), {budget, 2, {}});
+        const std::string what =
+            std::string(name) + " " + problem + " budget " + std::to_string(budget);
+        EXPECT_EQ(s.termination, Termination::kBudgetExhausted) << what << ": " << s.message;
+        EXPECT_EQ(s.evaluations, calls.total()) << what;
+        EXPECT_LE(s.evaluations, budget) << what;
+        EXPECT_GE(s.evaluations, 1u) << what;  // the start, at least
+        if (std::string(name) == "ceres-autodiff") {
+          EXPECT_EQ(s.evaluations, budget) << what;
+          EXPECT_EQ(s.gradient_evaluations, *calls.jacobians) << what;
+        } else {
+          EXPECT_GE(s.evaluations + 2 * 3, budget) << what;
+          EXPECT_EQ(*calls.jacobians, 0u) << what;
+          if (budget < 7) {
+            EXPECT_EQ(s.evaluations, 1u) << what;  // 1 + 2n = 7 for a Jacobian
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(Ceres, RestartsUntilTheBudgetIsSpent) {
+  for (const char* name : kBoth) {
+    const Summary with = minimize(make(name), make_test_function("sphere:3"), {300, 4, {}});
+    EXPECT_EQ(with.termination, Termination::kBudgetExhausted) << name;
+    EXPECT_GE(with.restarts, 10u) << name;  // LM solves sphere in one step from anywhere
+    const Summary without =
+        minimize(make(name, {{"restarts", "false"}}), make_test_function("sphere:3"), {300, 4, {}});
+    EXPECT_EQ(without.termination, Termination::kConverged) << name;
+    EXPECT_EQ(without.restarts, 0u) << name;
+    EXPECT_LT(without.evaluations, 300u) << name;
+    // A random start differs with the seed, the centre does not.
+    const Summary a = minimize(make(name, {{"start", "random"}, {"restarts", "false"}}),
+                               make_test_function("rosenbrock:3"), {300, 1, {}});
+    const Summary b = minimize(make(name, {{"start", "random"}, {"restarts", "false"}}),
+                               make_test_function("rosenbrock:3"), {300, 2, {}});
+    EXPECT_NE(a.history.front(), b.history.front()) << name;
+  }
+}
+
+TEST(Ceres, AnObserverStopsTheRun) {
+  for (const char* name : kBoth) {
+    TargetObserver target(1e-8);
+    const Summary s =
+        minimize(make(name), make_test_function("rosenbrock:2"), {100000, 1, {&target}});
+    EXPECT_EQ(s.termination, Termination::kStoppedByObserver) << name;
+    EXPECT_LE(s.best_f, 1e-8) << name;
+    EXPECT_LT(s.evaluations, 300u) << name;
+  }
+  // A stop in the middle of a difference Jacobian: the first stencil point (-1.2 + 1.2e-6, 1)
+  // already improves on the start's 24.2.
+  TargetObserver early(24.2 - 1e-6);
+  const Summary s =
+      minimize(make("ceres"), make_test_function("rosenbrock:2"), {100000, 1, {&early}});
+  EXPECT_EQ(s.termination, Termination::kStoppedByObserver);
+  EXPECT_EQ(s.evaluations, 2u);
+}
+
+}  // namespace
+}  // namespace quadtune
