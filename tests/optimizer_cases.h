@@ -3,7 +3,9 @@
 // Every registered optimizer's entry in the standard suite (tests/test_optimizer_suite.cpp).
 // Adding an optimizer takes one entry here: its convergence thresholds on sphere:10 and
 // rosenbrock:5 at a stated budget (a median over seeds must fall below them), and option
-// assignments that its validation must reject.
+// assignments that its validation must reject. An optimizer that refuses some problems
+// (Optimizer::check, e.g. least squares on a problem without residuals) runs the suite's other
+// tests on the problems it accepts; it must accept sphere and rosenbrock.
 
 #include <cstddef>
 #include <ostream>
@@ -21,6 +23,10 @@ struct OptimizerCase {
   std::size_t rosenbrock_budget;
   double rosenbrock_threshold;  // median best f on rosenbrock:5 over seeds 1..5
   std::vector<std::vector<OptionAssignment>> invalid_options;
+  // A run that ends as budget exhausted spent its whole budget, or left at most this many
+  // evaluations per dimension unspent (a step it could not pay for in full, e.g. a Jacobian by
+  // differences).
+  std::size_t unspent_per_dimension = 0;
 };
 
 // gtest names a case by this, instead of printing its bytes.
@@ -132,6 +138,40 @@ inline const std::vector<OptimizerCase>& optimizer_cases() {
         {{"lambda", "3"}},
         {{"gamma", "0"}},
         {{"gamma", "-1"}}}},
+#ifdef QUADTUNE_HAVE_CERES
+      // Levenberg-Marquardt solves both: sphere:10 from its start, the box centre (its minimum),
+      // and after each restart in one step; rosenbrock:5 from (-1.2, 1, -1.2, 1, -1.2) within 193
+      // evaluations (ceres) or 39 (ceres-autodiff) for seeds 1..5, to about 2e-21, then the
+      // restarts. Medians at 300 evaluations: sphere:10 0, rosenbrock:5 2.3e-21 (ceres) and
+      // 4.9e-28 (ceres-autodiff). It never spends an evaluation on a Jacobian it cannot finish:
+      // a difference Jacobian takes 2n.
+      {"ceres",
+       300,
+       1e-20,
+       300,
+       1e-15,
+       {{{"start", "middle"}},
+        {{"max_iterations", "0"}},
+        {{"function_tolerance", "-1"}},
+        {{"gradient_tolerance", "-1e-3"}},
+        {{"parameter_tolerance", "-1"}},
+        {{"numeric_relative_step", "0"}},
+        {{"numeric_relative_step", "0.5"}},
+        {{"initial_trust_region_radius", "0"}},
+        {{"irls", "maybe"}}},
+       2},
+      {"ceres-autodiff",
+       300,
+       1e-20,
+       300,
+       1e-15,
+       {{{"start", ""}},
+        {{"max_iterations", "0"}},
+        {{"function_tolerance", "-1"}},
+        {{"initial_trust_region_radius", "-1"}},
+        {{"numeric_relative_step", "1e-6"}},  // only ceres has it
+        {{"restarts", "2"}}}},
+#endif
   };
   return cases;
 }
