@@ -83,13 +83,11 @@ TEST(QuadrotorDerivatives, ResidualJacobianMatchesCentralDifferences) {
   }
 }
 
-// KNOWN ISSUE, disabled until fixed: where a rotor's commanded squared speed is negative,
-// rotor_speed_sum (plant/rotor.h) takes sqrt(max(w2, 0)) = sqrt(0) on Jets, whose derivative is
-// 0 * inf = NaN, and the NaN spreads through every later sample. The derivative is really 0
-// there (the clamp is flat). One point in three of the middle of the step box hits it, e.g. the
-// one below (its simulation does not diverge, J = 11.46); the gradient (quadrotor_gradient) is
-// NaN too. ceres-autodiff replaces such a Jacobian by differences.
-TEST(QuadrotorDerivatives, DISABLED_ResidualJacobianIsFiniteWhereARotorStops) {
+// Where a rotor's commanded squared speed is negative, sqrt(max(w2, 0)) = sqrt(0) on Jets had the
+// derivative 0 * inf = NaN, which spread through every later sample; rotor_speed (plant/rotor.h)
+// now floors at the smallest normal double, so the derivative is the true 0. One point in three
+// of the middle of the step box hits it, e.g. the one below (J = 11.46, no divergence).
+TEST(QuadrotorDerivatives, ResidualJacobianIsFiniteWhereARotorStops) {
   const QuadrotorTuningProblem p = make_quadrotor_problem("step");
   const std::vector<double> x = {28.140, 8.594, 3.879, 32.541, 2.130, 2.881,
                                  30.641, 8.206, 6.115, 26.973, 7.046, 11.539};
