@@ -4,6 +4,9 @@
 #include "optimizers/fpa.h"
 #include "optimizers/fpa_yang.h"
 #include "optimizers/genetic_algorithm.h"
+#ifdef QUADTUNE_HAVE_NLOPT
+#include "optimizers/nlopt_optimizer.h"
+#endif
 #include "optimizers/pso.h"
 #include "optimizers/random_search.h"
 #include "optimizers/registry.h"
@@ -18,6 +21,19 @@ OptimizerRegistry builtin_optimizers() {
   registry.add<ParticleSwarm>();
   registry.add<BatAlgorithm>();
   registry.add<RandomSearch>();
+#ifdef QUADTUNE_HAVE_NLOPT
+  registry.add_family(
+      NloptOptimizer::kPrefix,
+      {NloptOptimizer::kName, NloptOptimizer::kDescription, option_docs(NloptOptions{})},
+      [](std::string_view algorithm, std::span<const OptionAssignment> assignments) {
+        const NloptOptions defaults;
+        const NloptOptimizer named(algorithm, defaults);  // an unknown name fails first
+        NloptOptimizer nlopt(
+            algorithm, OptimizerRegistry::resolve_options<NloptOptions>(named.name(), assignments));
+        const std::string name = nlopt.name();
+        return Optimizer(std::move(nlopt), name);
+      });
+#endif
   return registry;
 }
 

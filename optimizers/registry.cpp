@@ -18,6 +18,14 @@ void OptimizerRegistry::add_family(std::string prefix, OptimizerInfo info, Famil
 bool OptimizerRegistry::contains(std::string_view name) const {
   for (const Entry& e : entries_)
     if (e.name == name) return true;
+  for (const Family& f : families_) {
+    if (name.substr(0, f.prefix.size()) != f.prefix) continue;
+    try {
+      f.factory(name.substr(f.prefix.size()), {});
+      return true;
+    } catch (const std::invalid_argument&) {
+    }
+  }
   return false;
 }
 

@@ -53,6 +53,8 @@ class OptimizerRegistry {
   // Throws std::invalid_argument for an unknown name (listing the valid ones), an unknown option
   // or an invalid value.
   Optimizer make(std::string_view name, std::span<const OptionAssignment> options = {}) const;
+  // Whether make(name) finds an optimizer: a registered name, or a member that its family's
+  // factory accepts with default options (e.g. "nlopt:LN_BOBYQA").
   bool contains(std::string_view name) const;
   const std::vector<OptimizerInfo>& list() const& { return infos_; }
   // By value on a temporary, so `for (auto& i : builtin_optimizers().list())` is safe.

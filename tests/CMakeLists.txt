@@ -16,6 +16,9 @@ add_executable(quadtune-tests
   test_ga.cpp
   test_quadrotor_tuning.cpp
   test_fpa.cpp)
+if(QUADTUNE_WITH_NLOPT)
+  target_sources(quadtune-tests PRIVATE test_nlopt.cpp)
+endif()
 target_link_libraries(quadtune-tests PRIVATE quadtune quadtune_flags GTest::gtest_main)
 target_include_directories(quadtune-tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(quadtune-tests PRIVATE

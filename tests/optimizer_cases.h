@@ -24,7 +24,18 @@ struct OptimizerCase {
 };
 
 // gtest names a case by this, instead of printing its bytes.
-inline void PrintTo(const OptimizerCase& c, std::ostream* os) { *os << c.name; }
+inline void PrintTo(const OptimizerCase& c, std::ostream* os) {
+  *os << c.name;
+}
+
+#ifdef QUADTUNE_HAVE_NLOPT
+inline std::vector<std::vector<OptionAssignment>> nlopt_invalid_options() {
+  return {{{"start", "middle"}},     {{"start", ""}},         {{"initial_step", "-1"}},
+          {{"initial_step", "0.6"}}, {{"restarts", "maybe"}}, {{"xtol_rel", "-1"}},
+          {{"ftol_rel", "-1e-3"}},   {{"population", "1"}},   {{"population", "-3"}},
+          {{"population", "many"}}};
+}
+#endif
 
 inline const std::vector<OptimizerCase>& optimizer_cases() {
   static const std::vector<OptimizerCase> cases = {
@@ -132,6 +143,17 @@ inline const std::vector<OptimizerCase>& optimizer_cases() {
         {{"lambda", "3"}},
         {{"gamma", "0"}},
         {{"gamma", "-1"}}}},
+#ifdef QUADTUNE_HAVE_NLOPT
+      // NLopt baselines, with their default start=random and restarts. Medians over seeds 1-5:
+      // LN_BOBYQA sphere:10 at 1,000 evaluations 1e-44 and rosenbrock:5 at 5,000 2.8e-21, both
+      // converged to roundoff, so the thresholds ask only for convergence; LN_SBPLX sphere:10 at
+      // 1,000 1.3e-14 and rosenbrock:5 at 5,000 0.66 (spread 0.009-4.0: Subplex stalls in the
+      // valley and the restarts begin again); GN_CRS2_LM sphere:10 at 5,000 2.7e-6 and
+      // rosenbrock:5 at 5,000 4.6e-7. Thresholds about 3x the medians otherwise.
+      {"nlopt:LN_BOBYQA", 1000, 1e-30, 5000, 1e-15, nlopt_invalid_options()},
+      {"nlopt:LN_SBPLX", 1000, 4e-14, 5000, 2.0, nlopt_invalid_options()},
+      {"nlopt:GN_CRS2_LM", 5000, 8e-6, 5000, 1.5e-6, nlopt_invalid_options()},
+#endif
   };
   return cases;
 }

@@ -252,6 +252,19 @@ const BadInput kBadInputs[] = {
     {"unknown_problem", "tune --optimizer random --problem hover", "unknown problem 'hover'"},
     {"bad_dimension", "tune --optimizer random --problem sphere:0", "dimension"},
     {"missing_optimizer", "tune --problem sphere:2", "--optimizer"},
+#ifdef QUADTUNE_HAVE_NLOPT
+    {"unknown_nlopt_algorithm", "tune --optimizer nlopt:LN_BOBYQ --problem sphere:2",
+     "unknown NLopt algorithm 'LN_BOBYQ' (valid: "},
+    {"nlopt_without_local", "tune --optimizer nlopt:G_MLSL --problem sphere:2",
+     "needs a local optimizer"},
+    {"invalid_nlopt_option",
+     "tune --optimizer nlopt:LN_BOBYQA --problem sphere:2 --option nlopt:LN_BOBYQA.start=middle",
+     "start must be centre or random"},
+#ifndef QUADTUNE_HAVE_CERES  // without Ceres the quadrotor problems have no gradient
+    {"nlopt_gradient_missing", "tune --optimizer nlopt:LD_LBFGS --problem step --budget 10",
+     "needs the objective's gradient"},
+#endif
+#endif
 };
 
 INSTANTIATE_TEST_SUITE_P(All, CliBadInput, ::testing::ValuesIn(kBadInputs),
