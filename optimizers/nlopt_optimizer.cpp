@@ -30,7 +30,7 @@ std::string NloptOptions::validate() const {
 
 namespace {
 
-// NLopt's generator is global: one NLopt run at a time in this process (see the header).
+// NLopt's generator may be one per process: one NLopt run at a time (see the header).
 std::mutex& nlopt_mutex() {
   static std::mutex mutex;
   return mutex;
@@ -141,6 +141,8 @@ struct CallbackData {
 
 double objective(unsigned n, const double* x, double* gradient, void* data) {
   CallbackData& d = *static_cast<CallbackData*>(data);
+  // Stopping already: an algorithm that calls again before it checks gets no more evaluations.
+  if (d.latch.interrupted() || d.error) throw nlopt::forced_stop();
   double f = HUGE_VAL;
   bool evaluated = false;
   try {

@@ -257,9 +257,10 @@ TEST(Nlopt, EveryOfferedAlgorithmKeepsItsBudgetAndTheBox) {
 // PRAXIS is unconstrained: NLopt answers its steps outside the box with +infinity, without
 // evaluating, but counts them. The run goes on until the Context's budget is spent.
 TEST(Nlopt, PraxisSpendsTheWholeBudgetWhenItStepsOutside) {
-  Watched watched(make_test_function("sphere:3"));
-  for (double& l : watched.problem.lower) l = 1.0;  // the optimum is the corner (1, 1, 1)
-  for (double& u : watched.problem.upper) u = 2.0;
+  Problem corner = make_test_function("sphere:3");
+  for (double& l : corner.lower) l = 1.0;  // the optimum is the corner (1, 1, 1)
+  for (double& u : corner.upper) u = 2.0;
+  Watched watched(corner);
   const Summary s = minimize(make("LN_PRAXIS"), watched.problem, {2000, 1, {}});
   EXPECT_EQ(s.termination, Termination::kBudgetExhausted) << s.message;
   EXPECT_EQ(s.evaluations, 2000u);
