@@ -20,6 +20,9 @@ add_executable(quadtune-tests
 if(QUADTUNE_WITH_CERES)
   target_sources(quadtune-tests PRIVATE test_ceres.cpp test_quadrotor_derivatives.cpp)
 endif()
+if(QUADTUNE_WITH_NLOPT)
+  target_sources(quadtune-tests PRIVATE test_nlopt.cpp)
+endif()
 target_link_libraries(quadtune-tests PRIVATE quadtune quadtune_flags GTest::gtest_main)
 target_include_directories(quadtune-tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(quadtune-tests PRIVATE
