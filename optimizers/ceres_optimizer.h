@@ -18,8 +18,8 @@
 //                   difference, or a zero column when both sides diverge.
 //   ceres-autodiff  The problem's exact residual Jacobian (Problem::residual_jacobian, e.g.
 //                   forward-mode Jets): one evaluation and one gradient evaluation each. Where
-//                   it has non-finite entries (a Jet through sqrt at 0, for one), that Jacobian
-//                   is taken by central differences instead, 2n more evaluations.
+//                   it has non-finite entries (a guard: the quadrotor's no longer do), that
+//                   Jacobian is taken by central differences instead, 2n more evaluations.
 //
 // Both evaluate a trial point's residuals alone (one evaluation), and the Jacobian only where
 // Ceres accepts the step. Residuals that are undefined or not finite make a failed evaluation
