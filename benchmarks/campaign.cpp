@@ -233,10 +233,10 @@ CampaignOutcome run_campaign(const CampaignConfig& config, const OptimizerRegist
   const std::set<std::string> done = finished_cells(results, log);
 
   const std::vector<CampaignCell> cells = campaign_cells(config);
-  std::vector<CampaignCell> todo;
+  std::vector<CampaignCell> pending;
   for (const CampaignCell& cell : cells)
-    if (!done.count(cell_key(config, cell))) todo.push_back(cell);
-  if (options.max_cells > 0 && todo.size() > options.max_cells) todo.resize(options.max_cells);
+    if (!done.count(cell_key(config, cell))) pending.push_back(cell);
+  if (options.max_cells > 0 && pending.size() > options.max_cells) pending.resize(options.max_cells);
 
   CampaignOutcome outcome;
   outcome.total_cells = cells.size();
@@ -253,8 +253,8 @@ CampaignOutcome run_campaign(const CampaignConfig& config, const OptimizerRegist
   auto worker = [&] {
     while (!failed) {
       const std::size_t i = next++;
-      if (i >= todo.size()) return;
-      const CampaignCell& cell = todo[i];
+      if (i >= pending.size()) return;
+      const CampaignCell& cell = pending[i];
       try {
         const CampaignOptimizer& o = config.optimizers[cell.optimizer];
         const TuningRun run = run_tuning(registry.make(o.name, o.options), cell.problem, settings,
@@ -271,7 +271,7 @@ CampaignOutcome run_campaign(const CampaignConfig& config, const OptimizerRegist
       }
     }
   };
-  const std::size_t jobs = std::max<std::size_t>(1, std::min(options.jobs, todo.size()));
+  const std::size_t jobs = std::max<std::size_t>(1, std::min(options.jobs, pending.size()));
   std::vector<std::thread> threads;
   for (std::size_t j = 1; j < jobs; ++j) threads.emplace_back(worker);
   worker();
@@ -279,7 +279,7 @@ CampaignOutcome run_campaign(const CampaignConfig& config, const OptimizerRegist
   if (first_error) std::rethrow_exception(first_error);
   progress.finish();
 
-  outcome.ran = todo.size();
+  outcome.ran = pending.size();
   outcome.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return outcome;
