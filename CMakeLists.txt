@@ -28,6 +28,10 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
+# xsimd (header-only, Debian libxsimd-dev) for the batched fitness. Only its include directory is
+# used: Debian's xsimd target also links a library "xtl" that xsimd 8 does not need.
+find_package(xsimd 8 REQUIRED)
+get_target_property(QUADTUNE_XSIMD_INCLUDE_DIRS xsimd INTERFACE_INCLUDE_DIRECTORIES)
 if(QUADTUNE_WITH_NLOPT)
   find_package(NLopt REQUIRED)
 endif()
@@ -41,7 +45,12 @@ target_compile_options(quadtune_flags INTERFACE -Wall -Wextra
   # Math functions never set errno, so sqrt() compiles to one instruction. Results are unchanged.
   -fno-math-errno
   # No fused multiply-add contraction: the same seed gives the same run on every target.
-  -ffp-contract=off)
+  -ffp-contract=off
+  # GCC's SLP vectorizer packs four of the scalar closed loop's state loads into one vector load
+  # right after an RK4 stage stored them one by one, a store-forwarding stall: with the stages'
+  # right-hand side inlined (ClosedLoop::rates), a `step` evaluation took 2.85 ms with it and
+  # 2.55 ms without. Loop vectorization is unaffected, and so are results.
+  $<$<CXX_COMPILER_ID:GNU>:-fno-tree-slp-vectorize>)
 if(QUADTUNE_NATIVE)
   target_compile_options(quadtune_flags INTERFACE -march=native)
 endif()
@@ -86,6 +95,7 @@ target_include_directories(quadtune PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include/quadtune>)
 target_link_libraries(quadtune PUBLIC nlohmann_json::nlohmann_json PRIVATE $<BUILD_INTERFACE:quadtune_flags>)
+target_include_directories(quadtune SYSTEM PRIVATE ${QUADTUNE_XSIMD_INCLUDE_DIRS})
 target_compile_features(quadtune PUBLIC cxx_std_20)
 if(QUADTUNE_WITH_CERES)
   target_sources(quadtune PRIVATE benchmarks/quadrotor_derivatives.cpp)

@@ -63,12 +63,22 @@ class ClosedLoop {
     const Scalar* integral = s.data() + kPlantStateSize;
     const AttitudeTrig<Scalar> trig =
         AttitudeTrig<Scalar>::from_angles(x[kPhi], x[kTheta], x[kPsi]);
-    Evaluation e{controller_.evaluate(ref, x, integral, trig), {}};
+    // Explicit zeros for e.body, set just below: `{}` would value-initialise it, which for a SIMD
+    // batch is a call to memset in the middle of the right-hand side.
+    Evaluation e{controller_.evaluate(ref, x, integral, trig),
+                 {Scalar(0.0), Scalar(0.0), Scalar(0.0), Scalar(0.0), Scalar(0.0)}};
     e.body = apply_rotor_model(parameters_, rotor_model_, e.control.u1, e.control.u2, e.control.u3,
                                e.control.u4);
     plant_derivative(constants_, x, trig, e.body, ds.data());
     for (int i = 0; i < kTrackedCount; ++i) ds[kPlantStateSize + i] = e.control.error[i];
     return e;
+  }
+
+  // The derivative alone, for the RK4 stages, which sample nothing. Flattened, so that the
+  // stages store no Evaluation: for a SIMD batch that is 17 vectors per stage (12% of a batched
+  // `step` evaluation).
+  [[gnu::flatten]] void rates(const FilteredReference& ref, const State& s, State& ds) const {
+    derivative(ref, s, ds);
   }
 
  private:
@@ -97,7 +107,7 @@ class TableIntegrator {
   }
   void advance(long n, State& y, const State& k1) const {
     rk4_advance(y, k1, table_.dt(), [&](int stage, const State& ys, State& k) {
-      loop_.derivative(table_.at(n, stage), ys, k);
+      loop_.rates(table_.at(n, stage), ys, k);
     });
   }
   static const State& closed_loop_part(const State& y) { return y; }

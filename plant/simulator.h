@@ -4,10 +4,11 @@
 //
 // The templated step (ClosedLoop::derivative, rk4_advance) has no branch on a state value; the
 // divergence check and the early stop live here, outside it, and read values through
-// ScalarTraits. A batched driver freezes diverged lanes instead of stopping.
+// ScalarTraits. The batched driver (plant/batch_simulator.h) freezes diverged lanes instead.
 
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <vector>
 
 #include "plant/closed_loop.h"
@@ -42,6 +43,34 @@ bool has_diverged(const State& y, double divergence_angle) {
          std::abs(Traits::value(y[kTheta])) > divergence_angle;
 }
 
+// The bookkeeping shared by run_simulation and the batched driver (plant/batch_simulator.h).
+
+// A result that has run no step yet: K and T of the integrator's scenario.
+template <class T, class Integrator>
+SimulationResult<T> planned_result(const Integrator& integrator) {
+  SimulationResult<T> result;
+  result.planned_steps = integrator.steps();
+  result.duration = static_cast<double>(integrator.steps()) * integrator.dt();
+  return result;
+}
+
+// Step n (the one from t_n to t_{n+1}) diverged: t_f = t_{n+1}.
+template <class T>
+void mark_diverged(SimulationResult<T>& result, long n, double dt) {
+  result.diverged = true;
+  result.steps = n + 1;
+  result.failure_time = static_cast<double>(n + 1) * dt;
+}
+
+// The RMS of each tracked error from its sum of squares over `samples` samples (none if 0).
+template <class T, std::size_t N>
+void set_rmse(SimulationResult<T>& result, const std::array<T, N>& sum_of_squares, long samples) {
+  if (samples == 0) return;
+  using std::sqrt;
+  const double inv_samples = 1.0 / static_cast<double>(samples);
+  for (const T& s : sum_of_squares) result.rmse.push_back(sqrt(s * inv_samples));
+}
+
 template <class Integrator, class Recorder = NoRecorder>
 auto run_simulation(const Integrator& integrator, double divergence_angle,
                     Recorder&& record = Recorder{}) {
@@ -49,9 +78,7 @@ auto run_simulation(const Integrator& integrator, double divergence_angle,
   using T = typename State::value_type;
   constexpr int kTracked = Integrator::Loop::kTrackedCount;
 
-  SimulationResult<T> result;
-  result.planned_steps = integrator.steps();
-  result.duration = static_cast<double>(integrator.steps()) * integrator.dt();
+  SimulationResult<T> result = planned_result<T>(integrator);
 
   State y{};  // every state starts at zero (MODEL.md section 5)
   State k1;
@@ -66,8 +93,7 @@ auto run_simulation(const Integrator& integrator, double divergence_angle,
     evaluation = integrator.evaluate_node(n + 1, y, k1);
     result.steps = n + 1;
     if (has_diverged(y, divergence_angle)) {
-      result.diverged = true;
-      result.failure_time = static_cast<double>(n + 1) * integrator.dt();
+      mark_diverged(result, n, integrator.dt());
       break;
     }
     // The sample at t_{n+1} uses the state just reached, and for phi and theta the commands the
@@ -80,11 +106,7 @@ auto run_simulation(const Integrator& integrator, double divergence_angle,
            evaluation, integrator.reference_at_node(n + 1, y));
   }
 
-  if (samples > 0) {
-    using std::sqrt;
-    const double inv_samples = 1.0 / static_cast<double>(samples);
-    for (const T& s : sum_of_squares) result.rmse.push_back(sqrt(s * inv_samples));
-  }
+  set_rmse(result, sum_of_squares, samples);
   return result;
 }
 

@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(
   cmake g++ make git
-  libeigen3-dev nlohmann-json3-dev libfmt-dev libcli11-dev
+  libeigen3-dev nlohmann-json3-dev libfmt-dev libcli11-dev libxsimd-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libnlopt-cxx-dev libceres-dev
 )
