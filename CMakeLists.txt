@@ -86,6 +86,7 @@ add_library(quadtune
   optimizers/fpa_yang.cpp
   benchmarks/model_settings.cpp
   benchmarks/tuning_problem.cpp
+  benchmarks/quadrotor_batch.cpp
   benchmarks/problem_registry.cpp
   benchmarks/result_record.cpp
   ${QUADTUNE_GIT_REVISION_SOURCE})

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "benchmarks/fitness.h"
+#include "benchmarks/quadrotor_batch.h"
 #ifdef QUADTUNE_HAVE_CERES
 #include "benchmarks/quadrotor_derivatives.h"
 #endif
@@ -74,6 +75,9 @@ Problem as_generic_problem(std::shared_ptr<const QuadrotorTuningProblem> problem
   p.lower = problem->lower_bounds();
   p.upper = problem->upper_bounds();
   p.objective = [problem](std::span<const double> x) { return (*problem)(x); };
+  p.batch_objective = [problem](const PointSet& points, std::span<double> values) {
+    evaluate_quadrotor_batch(*problem, points, values);
+  };
   p.residual_count = problem->residual_count();
   p.residual_groups = problem->residual_groups();
   p.residuals = [problem](std::span<const double> x, std::span<double> r, double& f) {

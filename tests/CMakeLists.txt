@@ -15,9 +15,11 @@ add_executable(quadtune-tests
   test_bat.cpp
   test_ga.cpp
   test_quadrotor_tuning.cpp
-  test_fpa.cpp)
+  test_fpa.cpp
+  test_batch_fitness.cpp)
 target_link_libraries(quadtune-tests PRIVATE quadtune quadtune_flags GTest::gtest_main)
 target_include_directories(quadtune-tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_include_directories(quadtune-tests SYSTEM PRIVATE ${QUADTUNE_XSIMD_INCLUDE_DIRS})
 target_compile_definitions(quadtune-tests PRIVATE
   QUADTUNE_CLI="$<TARGET_FILE:quadtune_cli>")
 gtest_discover_tests(quadtune-tests DISCOVERY_TIMEOUT 60)

@@ -7,7 +7,10 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstdint>
+#include <memory>
 #include <span>
+#include <vector>
 
 #include "benchmarks/problem_registry.h"
 #include "benchmarks/quadrotor_simulation.h"
@@ -39,6 +42,33 @@ void BM_StepEvaluation(benchmark::State& state) {
   set_step_counters(state, 10000);
 }
 BENCHMARK(BM_StepEvaluation)->Unit(benchmark::kMillisecond);
+
+// `width` evaluations of the `step` problem through its batch objective, the candidates side by
+// side in SIMD lanes (benchmarks/quadrotor_batch.h): items per second are `step` evaluations per
+// second, s_per_eval the time per candidate. The candidates are the paper's gains scaled by up to
+// +-10%, all stable, so that no lane stops early.
+void BM_StepBatch(benchmark::State& state) {
+  const auto problem =
+      std::make_shared<const QuadrotorTuningProblem>(make_quadrotor_problem("step"));
+  const Problem generic = as_generic_problem(problem);
+  const std::size_t width = static_cast<std::size_t>(state.range(0));
+  const std::vector<double> paper = problem->paper_point();
+  std::vector<double> points;
+  for (std::size_t i = 0; i < width; ++i)
+    for (double g : paper)
+      points.push_back(g * (0.9 + 0.2 * static_cast<double>(i) / static_cast<double>(width)));
+  std::vector<double> values(width);
+  for (auto _ : state) {
+    generic.batch_objective(PointSet{points, paper.size()}, values);
+    benchmark::DoNotOptimize(values.data());
+  }
+  for (double j : values)
+    if (j >= ModelSettings{}.divergence_penalty) state.SkipWithError("a candidate diverged");
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(width));
+  state.counters["s_per_eval"] = seconds_per(static_cast<double>(width));
+  state.counters["s_per_rk4_step"] = seconds_per(static_cast<double>(width) * 10000.0);
+}
+BENCHMARK(BM_StepBatch)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 
 // The same evaluation through the literal 38-state ODE (prefilter integrated with the plant):
 // what a plain scalar loop of the model costs.
