@@ -16,7 +16,8 @@ add_executable(quadtune-tests
   test_ga.cpp
   test_quadrotor_tuning.cpp
   test_campaign.cpp
-  test_fpa.cpp)
+  test_fpa.cpp
+  test_batch_fitness.cpp)
 if(QUADTUNE_WITH_CERES)
   target_sources(quadtune-tests PRIVATE test_ceres.cpp test_quadrotor_derivatives.cpp)
 endif()
@@ -25,6 +26,7 @@ if(QUADTUNE_WITH_NLOPT)
 endif()
 target_link_libraries(quadtune-tests PRIVATE quadtune quadtune_flags GTest::gtest_main)
 target_include_directories(quadtune-tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_include_directories(quadtune-tests SYSTEM PRIVATE ${QUADTUNE_XSIMD_INCLUDE_DIRS})
 target_compile_definitions(quadtune-tests PRIVATE
   QUADTUNE_CLI="$<TARGET_FILE:quadtune_cli>" QUADTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(quadtune-tests DISCOVERY_TIMEOUT 60)
