@@ -3,15 +3,19 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
+#include <deque>
 #include <exception>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <ostream>
 #include <set>
 #include <sstream>
@@ -112,7 +116,7 @@ std::set<std::string> finished_cells(const fs::path& results, std::ostream& log)
   return done;
 }
 
-// Appends whole lines, each flushed and fsynced before the call returns.
+// Appends whole lines, each flushed and fsynced before the call returns. One thread at a time.
 class ResultWriter {
  public:
   explicit ResultWriter(const fs::path& path) : path_(path) {
@@ -126,7 +130,6 @@ class ResultWriter {
 
   void append(const std::string& line) {
     const std::string text = line + "\n";
-    std::lock_guard<std::mutex> lock(mutex_);
     std::size_t written = 0;
     while (written < text.size()) {
       const ssize_t n = ::write(fd_, text.data() + written, text.size() - written);
@@ -141,11 +144,10 @@ class ResultWriter {
  private:
   fs::path path_;
   int fd_ = -1;
-  std::mutex mutex_;
 };
 
 // Progress on stderr: cells done of the total, evaluations per second and an ETA; a bar on a
-// terminal, a line every few seconds otherwise.
+// terminal, a line every few seconds otherwise. One thread at a time.
 class CampaignProgress {
  public:
   CampaignProgress(std::size_t total, std::size_t done, bool enabled, std::ostream& log)
@@ -158,15 +160,11 @@ class CampaignProgress {
         started_(std::chrono::steady_clock::now()) {}
 
   void cell_finished(std::size_t evaluations) {
-    std::lock_guard<std::mutex> lock(mutex_);
     ++done_;
     evaluations_ += evaluations;
     draw(false);
   }
-  void finish() {
-    std::lock_guard<std::mutex> lock(mutex_);
-    draw(true);
-  }
+  void finish() { draw(true); }
 
  private:
   void draw(bool final) {
@@ -205,7 +203,6 @@ class CampaignProgress {
   bool enabled_, terminal_;
   double last_drawn_ = -1e9;
   std::chrono::steady_clock::time_point started_;
-  std::mutex mutex_;
 };
 
 }  // namespace
@@ -220,9 +217,19 @@ std::string compiler_description() {
 #endif
 }
 
-CampaignOutcome run_campaign(const CampaignConfig& config, const OptimizerRegistry& registry,
-                             const CampaignRunOptions& options, std::ostream& log) {
-  const auto started = std::chrono::steady_clock::now();
+struct CampaignWriter::State {
+  std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+  std::vector<CampaignCell> cells;
+  std::vector<std::size_t> todo;
+  std::size_t already_done = 0;
+  std::size_t appended = 0;
+  std::optional<ResultWriter> writer;
+  std::optional<CampaignProgress> progress;
+};
+
+CampaignWriter::CampaignWriter(const CampaignConfig& config, const CampaignRunOptions& options,
+                               std::ostream& log)
+    : state_(std::make_unique<State>()) {
   const fs::path dir(options.out_dir);
   std::error_code error;
   fs::create_directories(dir, error);
@@ -232,29 +239,75 @@ CampaignOutcome run_campaign(const CampaignConfig& config, const OptimizerRegist
   const fs::path results = dir / "results.jsonl";
   const std::set<std::string> done = finished_cells(results, log);
 
-  const std::vector<CampaignCell> cells = campaign_cells(config);
-  std::vector<CampaignCell> todo;
-  for (const CampaignCell& cell : cells)
-    if (!done.count(cell_key(config, cell))) todo.push_back(cell);
-  if (options.max_cells > 0 && todo.size() > options.max_cells) todo.resize(options.max_cells);
+  State& s = *state_;
+  s.cells = campaign_cells(config);
+  for (std::size_t i = 0; i < s.cells.size(); ++i) {
+    if (done.count(cell_key(config, s.cells[i])))
+      ++s.already_done;
+    else
+      s.todo.push_back(i);
+  }
+  if (options.max_cells > 0 && s.todo.size() > options.max_cells) s.todo.resize(options.max_cells);
+  s.writer.emplace(results);
+  s.progress.emplace(s.cells.size(), s.already_done, options.progress, log);
+}
 
+CampaignWriter::~CampaignWriter() = default;
+
+const std::vector<CampaignCell>& CampaignWriter::cells() const {
+  return state_->cells;
+}
+const std::vector<std::size_t>& CampaignWriter::todo() const {
+  return state_->todo;
+}
+
+void CampaignWriter::append(const std::string& record, std::size_t evaluations) {
+  state_->writer->append(record);
+  ++state_->appended;
+  state_->progress->cell_finished(evaluations);
+}
+
+CampaignOutcome CampaignWriter::finish() {
+  state_->progress->finish();
   CampaignOutcome outcome;
-  outcome.total_cells = cells.size();
-  for (const CampaignCell& cell : cells) outcome.already_done += done.count(cell_key(config, cell));
+  outcome.total_cells = state_->cells.size();
+  outcome.already_done = state_->already_done;
+  outcome.ran = state_->appended;
+  outcome.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - state_->started).count();
+  return outcome;
+}
 
-  ResultWriter writer(results);
-  CampaignProgress progress(cells.size(), outcome.already_done, options.progress, log);
+std::vector<CampaignCell> share_of(const std::vector<CampaignCell>& cells,
+                                   const std::vector<std::size_t>& todo, std::size_t rank,
+                                   std::size_t ranks) {
+  std::vector<CampaignCell> share;
+  for (std::size_t i = rank; i < todo.size(); i += ranks) share.push_back(cells.at(todo[i]));
+  return share;
+}
+
+std::exception_ptr run_cells(const CampaignConfig& config, const OptimizerRegistry& registry,
+                             const std::vector<CampaignCell>& cells, std::size_t jobs,
+                             const RecordHandler& on_record, const std::function<bool()>& poll) {
   const ModelSettings settings;
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> failed{false};
+  std::mutex mutex;  // guards everything below but `next` and `stop`
+  std::condition_variable changed;
+  std::deque<std::pair<std::string, std::size_t>> finished;  // records not yet handed over
+  const std::size_t thread_count = std::min(std::max<std::size_t>(1, jobs), cells.size());
+  std::size_t running = thread_count;  // worker threads not yet finished
   std::exception_ptr first_error;
-  std::mutex error_mutex;
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  auto fail = [&](std::exception_ptr error) {  // with `mutex` held
+    if (!first_error) first_error = error;
+    stop = true;
+  };
 
   auto worker = [&] {
-    while (!failed) {
+    while (!stop) {
       const std::size_t i = next++;
-      if (i >= todo.size()) return;
-      const CampaignCell& cell = todo[i];
+      if (i >= cells.size()) break;
+      const CampaignCell& cell = cells[i];
       try {
         const CampaignOptimizer& o = config.optimizers[cell.optimizer];
         const TuningRun run = run_tuning(registry.make(o.name, o.options), cell.problem, settings,
@@ -262,27 +315,72 @@ CampaignOutcome run_campaign(const CampaignConfig& config, const OptimizerRegist
         nlohmann::ordered_json record = result_record(run.summary, run.extras);
         record["repetition"] = cell.repetition;
         record["campaign_seed"] = config.seed;
-        writer.append(record.dump());
-        progress.cell_finished(run.summary.evaluations);
+        std::lock_guard<std::mutex> lock(mutex);
+        finished.emplace_back(record.dump(), run.summary.evaluations);
       } catch (...) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!first_error) first_error = std::current_exception();
-        failed = true;
+        std::lock_guard<std::mutex> lock(mutex);
+        fail(std::current_exception());
       }
+      changed.notify_one();
     }
+    std::lock_guard<std::mutex> lock(mutex);
+    --running;
+    changed.notify_one();
   };
-  const std::size_t jobs = std::max<std::size_t>(1, std::min(options.jobs, todo.size()));
   std::vector<std::thread> threads;
-  for (std::size_t j = 1; j < jobs; ++j) threads.emplace_back(worker);
-  worker();
-  for (std::thread& t : threads) t.join();
-  if (first_error) std::rethrow_exception(first_error);
-  progress.finish();
+  for (std::size_t j = 0; j < thread_count; ++j) threads.emplace_back(worker);
 
-  outcome.ran = todo.size();
-  outcome.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  return outcome;
+  // The calling thread hands the records over, so that on_record and poll never run
+  // concurrently (MPI needs only MPI_THREAD_FUNNELED).
+  std::unique_lock<std::mutex> lock(mutex);
+  for (;;) {
+    while (!finished.empty()) {
+      const auto [record, evaluations] = std::move(finished.front());
+      finished.pop_front();
+      lock.unlock();
+      try {
+        on_record(record, evaluations);
+      } catch (...) {
+        lock.lock();
+        fail(std::current_exception());
+        lock.unlock();
+      }
+      lock.lock();
+    }
+    if (running == 0) break;
+    const auto ready = [&] { return !finished.empty() || running == 0; };
+    if (!poll) {
+      changed.wait(lock, ready);
+      continue;
+    }
+    lock.unlock();
+    bool stop_now = false;
+    try {
+      stop_now = poll();
+    } catch (...) {
+      lock.lock();
+      fail(std::current_exception());
+      lock.unlock();
+    }
+    lock.lock();
+    if (stop_now) stop = true;
+    changed.wait_for(lock, std::chrono::milliseconds(5), ready);
+  }
+  lock.unlock();
+  for (std::thread& t : threads) t.join();
+  return first_error;
+}
+
+CampaignOutcome run_campaign(const CampaignConfig& config, const OptimizerRegistry& registry,
+                             const CampaignRunOptions& options, std::ostream& log) {
+  CampaignWriter writer(config, options, log);
+  const std::exception_ptr error =
+      run_cells(config, registry, share_of(writer.cells(), writer.todo(), 0, 1), options.jobs,
+                [&](const std::string& record, std::size_t evaluations) {
+                  writer.append(record, evaluations);
+                });
+  if (error) std::rethrow_exception(error);
+  return writer.finish();
 }
 
 }  // namespace quadtune

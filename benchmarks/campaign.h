@@ -10,11 +10,16 @@
 //
 // Parallelism: --jobs N runs N cells at once, one thread each. Cells are independent and each
 // owns its generator, so the records do not depend on N (only their order in the file does).
+// Built with QUADTUNE_WITH_MPI, `mpirun -n K quadtune campaign ...` also spreads the cells over K
+// ranks (benchmarks/campaign_mpi.h), with --jobs threads in each; rank 0 alone touches DIR.
 
 #include <cstddef>
+#include <exception>
 #include <functional>
 #include <iosfwd>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include "benchmarks/campaign_config.h"
 #include "optimizers/registry.h"
@@ -41,6 +46,56 @@ struct CampaignOutcome {
 // before the last line, an unwritable path).
 CampaignOutcome run_campaign(const CampaignConfig& config, const OptimizerRegistry& registry,
                              const CampaignRunOptions& options, std::ostream& log);
+
+// The pieces run_campaign is made of, shared with the MPI runner (benchmarks/campaign_mpi.h).
+
+// The writer's side of a campaign, the only code that touches DIR: it creates DIR, checks or
+// writes campaign.json, reads the finished cells of results.jsonl (dropping a partial last line),
+// then appends each finished cell's record (flushed and fsynced) and draws the progress.
+// Throws std::invalid_argument from the constructor as run_campaign does.
+class CampaignWriter {
+ public:
+  CampaignWriter(const CampaignConfig& config, const CampaignRunOptions& options,
+                 std::ostream& log);
+  ~CampaignWriter();
+  CampaignWriter(const CampaignWriter&) = delete;
+  CampaignWriter& operator=(const CampaignWriter&) = delete;
+
+  // Every cell of the campaign, and the indices into it of those still to run, in order (at most
+  // options.max_cells of them).
+  const std::vector<CampaignCell>& cells() const;
+  const std::vector<std::size_t>& todo() const;
+
+  // Appends one record (a JSON object on one line); `evaluations` feeds the progress rate. From
+  // one thread at a time.
+  void append(const std::string& record, std::size_t evaluations);
+  // Draws the last progress line; the outcome counts the records appended as run.
+  CampaignOutcome finish();
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// The share of `todo` (indices into `cells`) that rank `rank` of `ranks` runs: every ranks-th
+// entry, from the rank-th. Round robin over a grid ordered optimizer, problem, repetition gives
+// each rank a mix of every optimizer and problem. run_campaign runs share_of(..., 0, 1).
+std::vector<CampaignCell> share_of(const std::vector<CampaignCell>& cells,
+                                   const std::vector<std::size_t>& todo, std::size_t rank,
+                                   std::size_t ranks);
+
+// Called with each finished cell's record (one JSON line) and its evaluation count.
+using RecordHandler = std::function<void(const std::string& record, std::size_t evaluations)>;
+
+// Runs `cells` on `jobs` threads. The calling thread hands every finished cell's record to
+// `on_record`, and while it waits calls `poll` (if given) every few milliseconds; `poll`
+// returning true stops the threads after the cells they are running. The first error, from a
+// cell or from on_record, also stops them, and is returned (nullptr if none); records of cells
+// that finish after it are still handed over.
+std::exception_ptr run_cells(const CampaignConfig& config, const OptimizerRegistry& registry,
+                             const std::vector<CampaignCell>& cells, std::size_t jobs,
+                             const RecordHandler& on_record,
+                             const std::function<bool()>& poll = {});
 
 // A short description of the compiler that built quadtune, for provenance.
 std::string compiler_description();

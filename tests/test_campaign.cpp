@@ -1,5 +1,6 @@
 // Campaigns: config validation, cells and seeds, resume after an interruption (a partial last
-// line, a SIGKILL), refusal of a different config, and identical results at any --jobs.
+// line, a SIGKILL), refusal of a different config, identical results at any --jobs, and the
+// cell loop shared with the MPI runner (run under mpirun by tests/mpi/run_test.cmake).
 
 #include <gtest/gtest.h>
 
@@ -9,12 +10,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <thread>
 
 #include "benchmarks/campaign.h"
+#include "optimizers/optimizer.h"
 #include "optimizers/registry.h"
 
 namespace quadtune {
@@ -227,6 +230,75 @@ TEST(Campaign, RefusesADifferentConfigAndACorruptRecord) {
     out << "garbage\n" << lines[1] << "\n";
   }
   EXPECT_THROW(run(kSmallConfig, dir, 1), std::invalid_argument);
+}
+
+// run_cells, the loop that run_campaign and every MPI rank run their cells through.
+TEST(Campaign, RunCellsHandsEveryRecordOverOnTheCallingThread) {
+  const CampaignConfig config = parse_campaign_config(
+      R"({"optimizers": [{"name": "random"}], "problems": ["sphere:2"], "seeds": 2, "budget": 5})",
+      registry());
+  const std::vector<CampaignCell> cells = campaign_cells(config);
+  const std::thread::id caller = std::this_thread::get_id();
+  // Cells this short often finish before the second thread has started: run_cells must still
+  // return (it once waited for that thread forever).
+  for (int round = 0; round < 200; ++round) {
+    std::vector<std::string> records;
+    bool on_caller = true;
+    const std::exception_ptr error = run_cells(
+        config, registry(), cells, 4, [&](const std::string& record, std::size_t evaluations) {
+          on_caller = on_caller && std::this_thread::get_id() == caller;
+          EXPECT_EQ(evaluations, 5u);
+          records.push_back(record);
+        });
+    ASSERT_FALSE(error);
+    ASSERT_EQ(records.size(), cells.size());
+    ASSERT_TRUE(on_caller);
+  }
+}
+
+TEST(Campaign, RunCellsStopsWhenPollAsks) {
+  const CampaignConfig config = parse_campaign_config(
+      R"({"optimizers": [{"name": "random"}], "problems": ["loop:yaw"], "seeds": 20, "budget": 25})",
+      registry());
+  const std::vector<CampaignCell> cells = campaign_cells(config);
+  std::size_t records = 0, polls = 0;
+  const std::exception_ptr error = run_cells(
+      config, registry(), cells, 1, [&](const std::string&, std::size_t) { ++records; },
+      [&] { return ++polls > 0; });
+  EXPECT_FALSE(error);
+  EXPECT_GE(polls, 1u);
+  EXPECT_LT(records, cells.size());
+}
+
+// An optimizer that refuses every problem, so that its cells throw.
+struct Refusing {
+  static constexpr const char* kName = "refusing";
+  static constexpr const char* kDescription = "refuses every problem";
+  struct Options {
+    template <class V>
+    void visit(V&) {}
+    std::string validate() const { return ""; }
+  };
+  explicit Refusing(const Options& o) : options_(o) {}
+  const Options& options() const { return options_; }
+  std::string check(const Problem&) const { return "refuses every problem"; }
+  Outcome run(Context&) const { return {}; }
+  Options options_;
+};
+
+TEST(Campaign, RunCellsReturnsTheFirstError) {
+  OptimizerRegistry with_refusing = builtin_optimizers();
+  with_refusing.add<Refusing>();
+  const CampaignConfig config = parse_campaign_config(
+      R"({"optimizers": [{"name": "random"}, {"name": "refusing"}], "problems": ["sphere:2"],
+          "seeds": 3, "budget": 5})",
+      with_refusing);
+  std::size_t records = 0;
+  const std::exception_ptr error = run_cells(config, with_refusing, campaign_cells(config), 2,
+                                             [&](const std::string&, std::size_t) { ++records; });
+  ASSERT_TRUE(error);
+  EXPECT_THROW(std::rethrow_exception(error), std::invalid_argument);
+  EXPECT_LE(records, 3u);  // the random cells that ran before it
 }
 
 // Kill the real command with SIGKILL in the middle, resume it, and compare with a run that was
