@@ -23,6 +23,9 @@ option(QUADTUNE_BUILD_BENCHMARKS "Build the Google Benchmark binary quadtune-ben
 option(QUADTUNE_NATIVE "Compile for this machine's instruction set (-march=native)" ON)
 option(QUADTUNE_WITH_NLOPT "The nlopt:<ALGORITHM> optimizers (Debian libnlopt-cxx-dev)" ON)
 option(QUADTUNE_WITH_CERES "The ceres optimizers and automatic derivatives (Debian libceres-dev)" ON)
+# Off by default, since MPI is a heavy dependency; scripts/build.sh (and so CI) turns it on.
+option(QUADTUNE_WITH_MPI
+  "quadtune campaign under mpirun spreads the cells over the ranks (Debian libopenmpi-dev)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
@@ -33,6 +36,11 @@ if(QUADTUNE_WITH_NLOPT)
 endif()
 if(QUADTUNE_WITH_CERES)
   find_package(Ceres REQUIRED)
+endif()
+if(QUADTUNE_WITH_MPI)
+  # Only MPI's C API is used; FindMPI needs the C compiler to find it.
+  enable_language(C)
+  find_package(MPI REQUIRED COMPONENTS C)
 endif()
 
 # Flags shared by every quadtune target.
@@ -99,6 +107,12 @@ endif()
 if(QUADTUNE_WITH_NLOPT)
   target_compile_definitions(quadtune PUBLIC QUADTUNE_HAVE_NLOPT)
   target_link_libraries(quadtune PUBLIC NLopt::nlopt)
+endif()
+if(QUADTUNE_WITH_MPI)
+  # mpi.h stays inside campaign_mpi.cpp: users of the library need MPI to link, not to compile.
+  target_sources(quadtune PRIVATE benchmarks/campaign_mpi.cpp)
+  target_compile_definitions(quadtune PUBLIC QUADTUNE_HAVE_MPI)
+  target_link_libraries(quadtune PRIVATE MPI::MPI_C)
 endif()
 
 # The command line as a library (quadtune::run_cli), so that out-of-tree programs can offer every

@@ -30,3 +30,12 @@ add_test(NAME OutOfTree.CompassSearchOnSphere
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/out_of_tree
           -P ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree/run_test.cmake)
 set_tests_properties(OutOfTree.CompassSearchOnSphere PROPERTIES TIMEOUT 300)
+
+# `quadtune campaign` under mpirun on two ranks against a single process, resume, and failures.
+if(QUADTUNE_WITH_MPI)
+  add_test(NAME Mpi.CampaignOnTwoRanks
+    COMMAND ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DQUADTUNE=$<TARGET_FILE:quadtune_cli>
+            -DSANITIZE=${QUADTUNE_SANITIZE} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/mpi
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi/run_test.cmake)
+  set_tests_properties(Mpi.CampaignOnTwoRanks PROPERTIES TIMEOUT 600)
+endif()

@@ -5,8 +5,10 @@
 // stderr with exit status 2 (DESIGN.md section 5): a command signals it by throwing UsageError or
 // std::invalid_argument.
 
+#include <exception>
 #include <functional>
 #include <stdexcept>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -22,6 +24,14 @@ class UsageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// What run_cli reports for an error a command threw: the exit status (kExitUsage for a
+// UsageError or std::invalid_argument, otherwise 1) and the one line for stderr.
+struct ErrorReport {
+  int status = 1;
+  std::string line;
+};
+ErrorReport describe_error(const std::exception_ptr& error);
 
 void add_list_command(CLI::App& app, CommandAction& action, const OptimizerRegistry& registry);
 void add_simulate_command(CLI::App& app, CommandAction& action);
