@@ -220,7 +220,7 @@ std::string compiler_description() {
 struct CampaignWriter::State {
   std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
   std::vector<CampaignCell> cells;
-  std::vector<std::size_t> todo;
+  std::vector<std::size_t> remaining;
   std::size_t already_done = 0;
   std::size_t appended = 0;
   std::optional<ResultWriter> writer;
@@ -245,9 +245,10 @@ CampaignWriter::CampaignWriter(const CampaignConfig& config, const CampaignRunOp
     if (done.count(cell_key(config, s.cells[i])))
       ++s.already_done;
     else
-      s.todo.push_back(i);
+      s.remaining.push_back(i);
   }
-  if (options.max_cells > 0 && s.todo.size() > options.max_cells) s.todo.resize(options.max_cells);
+  if (options.max_cells > 0 && s.remaining.size() > options.max_cells)
+    s.remaining.resize(options.max_cells);
   s.writer.emplace(results);
   s.progress.emplace(s.cells.size(), s.already_done, options.progress, log);
 }
@@ -257,8 +258,8 @@ CampaignWriter::~CampaignWriter() = default;
 const std::vector<CampaignCell>& CampaignWriter::cells() const {
   return state_->cells;
 }
-const std::vector<std::size_t>& CampaignWriter::todo() const {
-  return state_->todo;
+const std::vector<std::size_t>& CampaignWriter::remaining() const {
+  return state_->remaining;
 }
 
 void CampaignWriter::append(const std::string& record, std::size_t evaluations) {
@@ -279,10 +280,11 @@ CampaignOutcome CampaignWriter::finish() {
 }
 
 std::vector<CampaignCell> share_of(const std::vector<CampaignCell>& cells,
-                                   const std::vector<std::size_t>& todo, std::size_t rank,
+                                   const std::vector<std::size_t>& remaining, std::size_t rank,
                                    std::size_t ranks) {
   std::vector<CampaignCell> share;
-  for (std::size_t i = rank; i < todo.size(); i += ranks) share.push_back(cells.at(todo[i]));
+  for (std::size_t i = rank; i < remaining.size(); i += ranks)
+    share.push_back(cells.at(remaining[i]));
   return share;
 }
 
@@ -375,7 +377,7 @@ CampaignOutcome run_campaign(const CampaignConfig& config, const OptimizerRegist
                              const CampaignRunOptions& options, std::ostream& log) {
   CampaignWriter writer(config, options, log);
   const std::exception_ptr error =
-      run_cells(config, registry, share_of(writer.cells(), writer.todo(), 0, 1), options.jobs,
+      run_cells(config, registry, share_of(writer.cells(), writer.remaining(), 0, 1), options.jobs,
                 [&](const std::string& record, std::size_t evaluations) {
                   writer.append(record, evaluations);
                 });

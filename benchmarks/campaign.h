@@ -64,7 +64,7 @@ class CampaignWriter {
   // Every cell of the campaign, and the indices into it of those still to run, in order (at most
   // options.max_cells of them).
   const std::vector<CampaignCell>& cells() const;
-  const std::vector<std::size_t>& todo() const;
+  const std::vector<std::size_t>& remaining() const;
 
   // Appends one record (a JSON object on one line); `evaluations` feeds the progress rate. From
   // one thread at a time.
@@ -77,11 +77,11 @@ class CampaignWriter {
   std::unique_ptr<State> state_;
 };
 
-// The share of `todo` (indices into `cells`) that rank `rank` of `ranks` runs: every ranks-th
+// The share of `remaining` (indices into `cells`) that rank `rank` of `ranks` runs: every ranks-th
 // entry, from the rank-th. Round robin over a grid ordered optimizer, problem, repetition gives
 // each rank a mix of every optimizer and problem. run_campaign runs share_of(..., 0, 1).
 std::vector<CampaignCell> share_of(const std::vector<CampaignCell>& cells,
-                                   const std::vector<std::size_t>& todo, std::size_t rank,
+                                   const std::vector<std::size_t>& remaining, std::size_t rank,
                                    std::size_t ranks);
 
 // Called with each finished cell's record (one JSON line) and its evaluation count.

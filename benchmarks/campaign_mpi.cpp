@@ -282,7 +282,7 @@ CampaignOutcome run_campaign_mpi(const CampaignConfig& config, const OptimizerRe
     nlohmann::json plan;
     try {
       writer.emplace(config, options, log);
-      plan = {{"config", config_text}, {"todo", writer->todo()}};
+      plan = {{"config", config_text}, {"remaining", writer->remaining()}};
     } catch (...) {
       plan = {{"failure", failure_json(failure_of(std::current_exception()))}};
     }
@@ -301,7 +301,7 @@ CampaignOutcome run_campaign_mpi(const CampaignConfig& config, const OptimizerRe
   if (const std::optional<Failure> failure = agree(mismatch)) raise(*failure);
 
   const std::vector<CampaignCell> share =
-      share_of(campaign_cells(config), plan.at("todo").get<std::vector<std::size_t>>(),
+      share_of(campaign_cells(config), plan.at("remaining").get<std::vector<std::size_t>>(),
                static_cast<std::size_t>(rank), static_cast<std::size_t>(size));
   const nlohmann::json end = rank == 0 ? lead(*writer, config, registry, share, options.jobs)
                                        : follow(config, registry, share, options.jobs);
