@@ -111,7 +111,10 @@ target_link_libraries(quadtune PUBLIC nlohmann_json::nlohmann_json Threads::Thre
 target_include_directories(quadtune SYSTEM PRIVATE ${QUADTUNE_XSIMD_INCLUDE_DIRS})
 target_compile_features(quadtune PUBLIC cxx_std_20)
 if(QUADTUNE_WITH_CERES)
-  target_sources(quadtune PRIVATE benchmarks/quadrotor_derivatives.cpp optimizers/ceres_optimizer.cpp)
+  # One Jet size per file, so they compile in parallel.
+  target_sources(quadtune PRIVATE benchmarks/quadrotor_derivatives.cpp
+    benchmarks/quadrotor_derivatives_3.cpp benchmarks/quadrotor_derivatives_12.cpp
+    benchmarks/quadrotor_derivatives_18.cpp optimizers/ceres_optimizer.cpp)
   target_compile_definitions(quadtune PUBLIC QUADTUNE_HAVE_CERES)
   target_link_libraries(quadtune PUBLIC Ceres::ceres)
 endif()
