@@ -76,6 +76,7 @@ include(cmake/GitRevision.cmake)
 add_library(quadtune
   plant/trajectory.cpp
   plant/reference_table.cpp
+  plant/reference_table_cache.cpp
   controllers/gains.cpp
   optimizers/problem.cpp
   optimizers/summary.cpp

@@ -9,6 +9,7 @@
 #endif
 #include "benchmarks/quadrotor_simulation.h"
 #include "optimizers/test_functions.h"
+#include "plant/reference_table_cache.h"
 #include "util/join.h"
 
 namespace quadtune {
@@ -110,9 +111,9 @@ std::vector<std::pair<std::string, double>> generalisation(
   const ModelSettings& settings = problem.settings();
   std::vector<std::pair<std::string, double>> out;
   for (const std::string& scenario : scenarios) {
-    const ReferenceTable table(make_scenario(scenario), settings.plant.prefilter,
-                               settings.plant.dt);
-    out.emplace_back(scenario, fitness(simulate_quadrotor(settings, table, gains),
+    const auto table =
+        shared_reference_table(scenario, settings.plant.prefilter, settings.plant.dt);
+    out.emplace_back(scenario, fitness(simulate_quadrotor(settings, *table, gains),
                                        kJointFitnessLoops, settings.divergence_penalty));
   }
   return out;

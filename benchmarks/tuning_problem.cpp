@@ -7,6 +7,7 @@
 #include "benchmarks/fitness.h"
 #include "benchmarks/quadrotor_residuals.h"
 #include "benchmarks/quadrotor_simulation.h"
+#include "plant/reference_table_cache.h"
 
 namespace quadtune {
 
@@ -20,8 +21,8 @@ QuadrotorTuningProblem::QuadrotorTuningProblem(TuningProblemDefinition definitio
     definition_.tuned_gains.resize(static_cast<std::size_t>(count));
     std::iota(definition_.tuned_gains.begin(), definition_.tuned_gains.end(), 0);
   }
-  table_ = std::make_shared<const ReferenceTable>(make_scenario(definition_.scenario),
-                                                  settings_.plant.prefilter, settings_.plant.dt);
+  table_ =
+      shared_reference_table(definition_.scenario, settings_.plant.prefilter, settings_.plant.dt);
   base_gains_ = paper_gains(definition_.layout);
   const std::vector<double> upper = gain_upper_bounds(definition_.layout, settings_.box);
   for (int index : definition_.tuned_gains) {

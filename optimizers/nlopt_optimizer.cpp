@@ -8,6 +8,7 @@
 #include <new>
 #include <span>
 #include <stdexcept>
+#include <thread>
 
 #include <nlopt.hpp>
 
@@ -30,10 +31,53 @@ std::string NloptOptions::validate() const {
 
 namespace {
 
-// NLopt's generator may be one per process: one NLopt run at a time (see the header).
+// NLopt's generator may be one per process: then one NLopt run at a time (see the header).
 std::mutex& nlopt_mutex() {
   static std::mutex mutex;
   return mutex;
+}
+
+// The points a short CRS2 run (a method that draws from NLopt's generator) evaluates, from the
+// generator's current state.
+std::vector<double> random_probe() {
+  nlopt::opt opt(nlopt::GN_CRS2_LM, 2);
+  opt.set_lower_bounds(std::vector<double>{-1.0, -1.0});
+  opt.set_upper_bounds(std::vector<double>{1.0, 1.0});
+  opt.set_maxeval(24);
+  std::vector<double> points;
+  opt.set_min_objective(
+      [](unsigned n, const double* x, double*, void* data) {
+        auto& seen = *static_cast<std::vector<double>*>(data);
+        seen.insert(seen.end(), x, x + n);
+        return x[0] * x[0] + x[1] * x[1];
+      },
+      &points);
+  std::vector<double> x{0.5, 0.5};
+  double f = 0.0;
+  try {
+    opt.optimize(x, f);
+  } catch (const std::exception&) {
+    // Only the points matter.
+  }
+  return points;
+}
+
+// Whether this NLopt keeps its generator per thread, tested once with the public API only: a
+// thread that reseeds and draws between our seeding and our run must leave our run as it was.
+bool nlopt_generator_is_thread_local() {
+  static const bool thread_local_generator = [] {
+    const std::lock_guard<std::mutex> lock(nlopt_mutex());
+    nlopt::srand(12345);
+    const std::vector<double> alone = random_probe();
+    nlopt::srand(12345);
+    std::thread other([] {
+      nlopt::srand(54321);
+      random_probe();
+    });
+    other.join();
+    return random_probe() == alone;
+  }();
+  return thread_local_generator;
 }
 
 std::string algorithm_string(int a) {
@@ -256,7 +300,8 @@ RunEnd run_once(Context& context, const NloptOptions& options, int main, int loc
     const unsigned long seed = static_cast<unsigned long>(context.random().next());
     double f = 0.0;
     {
-      const std::lock_guard<std::mutex> lock(nlopt_mutex());
+      std::unique_lock<std::mutex> lock(nlopt_mutex(), std::defer_lock);
+      if (!nlopt_generator_is_thread_local()) lock.lock();
       nlopt::srand(seed);
       end.result = opt.optimize(x, f);
     }

@@ -106,11 +106,12 @@
 // called with a seed drawn from the run's own generator: the same quadtune seed gives the same
 // run. That generator is one per process, or one per thread where NLopt was compiled with
 // thread-local storage (its mt19937ar.c does so for GCC, MSVC and Intel; Debian's 2.7.1 is such a
-// build). So that a seed means the same run on any build, every NLopt run (seeding plus the whole
-// optimization, its objective evaluations included) holds one process-wide mutex: concurrent
-// nlopt runs in one process are serialised. The lock is taken per NLopt run, so two restarting
-// runs interleave between their NLopt runs; other optimizers on other threads run freely. An
-// objective or observer that starts an nlopt run from inside one would deadlock.
+// build). The first NLopt run of a process tests which it is, with a short CRS2 run that another
+// thread reseeds under: with a thread-local generator NLopt runs on several threads run freely;
+// otherwise, so that a seed means the same run on any build, every NLopt run (seeding plus the
+// whole optimization, its objective evaluations included) holds one process-wide mutex, taken
+// per NLopt run. Under that mutex an objective or observer that starts an nlopt run from inside
+// one would deadlock.
 
 #include <cstddef>
 #include <string>

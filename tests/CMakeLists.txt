@@ -17,7 +17,8 @@ add_executable(quadtune-tests
   test_quadrotor_tuning.cpp
   test_campaign.cpp
   test_fpa.cpp
-  test_batch_fitness.cpp)
+  test_batch_fitness.cpp
+  test_reference_table_cache.cpp)
 if(QUADTUNE_WITH_CERES)
   target_sources(quadtune-tests PRIVATE test_ceres.cpp test_quadrotor_derivatives.cpp)
 endif()

@@ -283,8 +283,8 @@ TEST(Nlopt, NonFiniteGradientFailsWithWhere) {
   EXPECT_EQ(s.evaluations, 1u);
 }
 
-// Runs on threads give what they give alone (the mutex; this NLopt's generator is also
-// thread-local, so the test cannot tell the two apart).
+// Runs on threads give what they give alone. With this NLopt's thread-local generator the runs
+// are not serialised, so this checks that nothing else in NLopt is shared between them.
 TEST(Nlopt, ConcurrentRunsMatchSequentialOnes) {
   const Problem problem = make_test_function("rastrigin:5");
   const Optimizer crs = make("GN_CRS2_LM");

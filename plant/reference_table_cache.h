@@ -1,0 +1,22 @@
+#pragma once
+
+// Building a scenario's ReferenceTable (the prefilter integrated at every RK4 stage) costs more
+// than one closed-loop simulation on it, and a campaign needs the same few tables in every cell:
+// the training scenario, and figure8, helix and square for the generalisation scores. Tables
+// depend only on (scenario, prefilter, dt), so one process-wide cache serves them all.
+
+#include <memory>
+#include <string_view>
+
+#include "plant/prefilter.h"
+#include "plant/reference_table.h"
+
+namespace quadtune {
+
+// The table of the named scenario (make_scenario) for this prefilter and step, built on first
+// use and shared afterwards. Thread-safe. Throws what make_scenario or ReferenceTable throw.
+std::shared_ptr<const ReferenceTable> shared_reference_table(std::string_view scenario,
+                                                             const PrefilterSettings& filter,
+                                                             double dt);
+
+}  // namespace quadtune
