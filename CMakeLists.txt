@@ -130,6 +130,18 @@ if(QUADTUNE_WITH_MPI)
   target_link_libraries(quadtune PRIVATE MPI::MPI_C)
 endif()
 
+# The statistics and runtime profiles of the report: the standard library only, and no header of
+# plant/, controllers/, optimizers/ or benchmarks/.
+add_library(quadtune_reports STATIC
+  reports/statistics.cpp)
+add_library(quadtune::reports ALIAS quadtune_reports)
+set_target_properties(quadtune_reports PROPERTIES EXPORT_NAME reports)
+target_include_directories(quadtune_reports PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:include/quadtune>)
+target_link_libraries(quadtune_reports PRIVATE $<BUILD_INTERFACE:quadtune_flags>)
+target_compile_features(quadtune_reports PUBLIC cxx_std_20)
+
 # The command line as a library (quadtune::run_cli), so that out-of-tree programs can offer every
 # subcommand for optimizers of their own.
 add_library(quadtune_cli_library
@@ -162,12 +174,12 @@ endif()
 # package so that `find_package(quadtune CONFIG)` works from a user's own project.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS quadtune quadtune_cli_library quadtune_cli
+install(TARGETS quadtune quadtune_reports quadtune_cli_library quadtune_cli
   EXPORT quadtuneTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY plant controllers optimizers benchmarks util
+install(DIRECTORY plant controllers optimizers benchmarks reports util
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quadtune
   FILES_MATCHING PATTERN "*.h")
 set(QUADTUNE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/quadtune)

@@ -17,14 +17,16 @@ add_executable(quadtune-tests
   test_quadrotor_tuning.cpp
   test_campaign.cpp
   test_fpa.cpp
-  test_batch_fitness.cpp)
+  test_batch_fitness.cpp
+  test_statistics.cpp)
 if(QUADTUNE_WITH_CERES)
   target_sources(quadtune-tests PRIVATE test_ceres.cpp test_quadrotor_derivatives.cpp)
 endif()
 if(QUADTUNE_WITH_NLOPT)
   target_sources(quadtune-tests PRIVATE test_nlopt.cpp)
 endif()
-target_link_libraries(quadtune-tests PRIVATE quadtune quadtune_flags GTest::gtest_main)
+target_link_libraries(quadtune-tests PRIVATE quadtune quadtune_reports quadtune_flags
+  GTest::gtest_main)
 target_include_directories(quadtune-tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_include_directories(quadtune-tests SYSTEM PRIVATE ${QUADTUNE_XSIMD_INCLUDE_DIRS})
 target_compile_definitions(quadtune-tests PRIVATE
