@@ -133,7 +133,8 @@ endif()
 # The statistics and runtime profiles of the report: the standard library only, and no header of
 # plant/, controllers/, optimizers/ or benchmarks/.
 add_library(quadtune_reports STATIC
-  reports/statistics.cpp)
+  reports/statistics.cpp
+  reports/runtime_profiles.cpp)
 add_library(quadtune::reports ALIAS quadtune_reports)
 set_target_properties(quadtune_reports PROPERTIES EXPORT_NAME reports)
 target_include_directories(quadtune_reports PUBLIC

@@ -18,7 +18,8 @@ add_executable(quadtune-tests
   test_campaign.cpp
   test_fpa.cpp
   test_batch_fitness.cpp
-  test_statistics.cpp)
+  test_statistics.cpp
+  test_runtime_profiles.cpp)
 if(QUADTUNE_WITH_CERES)
   target_sources(quadtune-tests PRIVATE test_ceres.cpp test_quadrotor_derivatives.cpp)
 endif()
