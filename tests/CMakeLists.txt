@@ -29,6 +29,8 @@ if(QUADTUNE_WITH_NLOPT)
 endif()
 target_link_libraries(quadtune-tests PRIVATE quadtune quadtune_reports quadtune_flags
   GTest::gtest_main)
+# The CLI tests run the built `quadtune`.
+add_dependencies(quadtune-tests quadtune_cli)
 target_include_directories(quadtune-tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_include_directories(quadtune-tests SYSTEM PRIVATE ${QUADTUNE_XSIMD_INCLUDE_DIRS})
 target_compile_definitions(quadtune-tests PRIVATE
