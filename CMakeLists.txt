@@ -100,6 +100,7 @@ add_library(quadtune
   benchmarks/tuning_run.cpp
   benchmarks/campaign_config.cpp
   benchmarks/campaign.cpp
+  benchmarks/flight_recording.cpp
   ${QUADTUNE_GIT_REVISION_SOURCE})
 add_library(quadtune::quadtune ALIAS quadtune)
 add_dependencies(quadtune quadtune_git_revision)

@@ -16,6 +16,7 @@
 
 #include "benchmarks/cli/command.h"
 #include "benchmarks/fitness.h"
+#include "benchmarks/flight_recording.h"
 #include "benchmarks/model_settings.h"
 #include "benchmarks/quadrotor_simulation.h"
 #include "benchmarks/version.h"
@@ -55,15 +56,13 @@ class CsvTimeSeries {
     }
   }
 
-  template <class State, class Evaluation>
-  void write_row(double t, const State& y, const Evaluation& e, const RawReference& raw,
-                 const FilteredReference& ref) {
-    fmt::print(file_, "{}", t);
-    for (int i = 0; i < kPlantStateSize; ++i) fmt::print(file_, ",{}", y[i]);
-    fmt::print(file_, ",{},{},{},{}", raw.x, raw.y, raw.z, raw.psi);
-    for (double v : ref.value) fmt::print(file_, ",{}", v);
-    fmt::print(file_, ",{},{},{},{},{},{}\n", e.control.phi_command, e.control.theta_command,
-               e.body.u1, e.body.u2, e.body.u3, e.body.u4);
+  void write_row(const FlightSample& s) {
+    fmt::print(file_, "{}", s.t);
+    for (double v : s.state) fmt::print(file_, ",{}", v);
+    fmt::print(file_, ",{},{},{},{}", s.raw.x, s.raw.y, s.raw.z, s.raw.psi);
+    for (double v : s.filtered) fmt::print(file_, ",{}", v);
+    fmt::print(file_, ",{},{},{},{},{},{}\n", s.phi_command, s.theta_command, s.body.u1, s.body.u2,
+               s.body.u3, s.body.u4);
   }
 
   void commit() {
@@ -103,11 +102,8 @@ int run_simulate(const SimulateOptions& options) {
   if (!options.csv_path.empty()) csv = std::make_unique<CsvTimeSeries>(options.csv_path);
   SimulationResult<double> run;
   if (csv) {
-    run = simulate_quadrotor(
-        settings, table, loop_gains,
-        [&](long n, double t, const auto& y, const auto& e, const FilteredReference& ref) {
-          csv->write_row(t, y, e, table.raw_at_node(n), ref);
-        });
+    run = simulate_recorded(settings, table, loop_gains,
+                            [&](const FlightSample& sample) { csv->write_row(sample); });
     csv->commit();
   } else {
     run = simulate_quadrotor(settings, table, loop_gains);

@@ -1,0 +1,26 @@
+#include "benchmarks/flight_recording.h"
+
+#include "benchmarks/quadrotor_simulation.h"
+
+namespace quadtune {
+
+SimulationResult<double> simulate_recorded(const ModelSettings& settings,
+                                           const ReferenceTable& table,
+                                           const LoopGains<double>& gains,
+                                           const FlightSampleSink& sink) {
+  FlightSample sample;
+  return simulate_quadrotor(
+      settings, table, gains,
+      [&](long n, double t, const auto& y, const auto& e, const FilteredReference& ref) {
+        sample.t = t;
+        for (int i = 0; i < kPlantStateSize; ++i) sample.state[i] = y[i];
+        sample.raw = table.raw_at_node(n);
+        for (int c = 0; c < kReferenceChannels; ++c) sample.filtered[c] = ref.value[c];
+        sample.phi_command = e.control.phi_command;
+        sample.theta_command = e.control.theta_command;
+        sample.body = e.body;
+        sink(sample);
+      });
+}
+
+}  // namespace quadtune
