@@ -131,16 +131,32 @@ if(QUADTUNE_WITH_MPI)
   target_link_libraries(quadtune PRIVATE MPI::MPI_C)
 endif()
 
-# The statistics and runtime profiles of the report: the standard library only, and no header of
-# plant/, controllers/, optimizers/ or benchmarks/.
+# The report (DESIGN.md section 7): its statistics and runtime profiles, reading the result files,
+# the tables, findings, figures (gnuplot) and the HTML and Markdown writers. The standard library
+# and nlohmann/json only, and no header of plant/, controllers/, optimizers/ or benchmarks/: the
+# flights it plots come through reports/flight_simulator.h, implemented in
+# benchmarks/report_flights.cpp.
 add_library(quadtune_reports STATIC
-  reports/statistics.cpp)
+  reports/statistics.cpp
+  reports/campaign_data.cpp
+  reports/benchmark_data.cpp
+  reports/analysis.cpp
+  reports/format.cpp
+  reports/tables.cpp
+  reports/findings.cpp
+  reports/flights.cpp
+  reports/gnuplot.cpp
+  reports/figures.cpp
+  reports/html_writer.cpp
+  reports/markdown_writer.cpp
+  reports/report.cpp)
 add_library(quadtune::reports ALIAS quadtune_reports)
 set_target_properties(quadtune_reports PROPERTIES EXPORT_NAME reports)
 target_include_directories(quadtune_reports PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:include/quadtune>)
-target_link_libraries(quadtune_reports PRIVATE $<BUILD_INTERFACE:quadtune_flags>)
+target_link_libraries(quadtune_reports PUBLIC nlohmann_json::nlohmann_json
+  PRIVATE $<BUILD_INTERFACE:quadtune_flags>)
 target_compile_features(quadtune_reports PUBLIC cxx_std_20)
 
 # The command line as a library (quadtune::run_cli), so that out-of-tree programs can offer every
@@ -150,10 +166,12 @@ add_library(quadtune_cli_library
   benchmarks/cli/list_command.cpp
   benchmarks/cli/simulate_command.cpp
   benchmarks/cli/tune_command.cpp
-  benchmarks/cli/campaign_command.cpp)
+  benchmarks/cli/campaign_command.cpp
+  benchmarks/cli/report_command.cpp
+  benchmarks/report_flights.cpp)
 add_library(quadtune::cli ALIAS quadtune_cli_library)
 set_target_properties(quadtune_cli_library PROPERTIES OUTPUT_NAME quadtune_cli EXPORT_NAME cli)
-target_link_libraries(quadtune_cli_library PUBLIC quadtune
+target_link_libraries(quadtune_cli_library PUBLIC quadtune quadtune_reports
   PRIVATE $<BUILD_INTERFACE:quadtune_flags> CLI11::CLI11 fmt::fmt)
 
 add_executable(quadtune_cli benchmarks/cli/main.cpp)

@@ -1,0 +1,107 @@
+#include "reports/benchmark_data.h"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace quadtune::reports {
+namespace {
+
+double seconds_per_unit(const std::string& unit) {
+  if (unit == "ns") return 1e-9;
+  if (unit == "us") return 1e-6;
+  if (unit == "ms") return 1e-3;
+  if (unit == "s") return 1.0;
+  throw std::invalid_argument("unknown time_unit '" + unit + "'");
+}
+
+std::optional<double> counter(const BenchmarkFile& file, const std::string& name,
+                              const std::string& key) {
+  const auto it = file.entries.find(name);
+  if (it == file.entries.end()) return std::nullopt;
+  const auto c = it->second.counters.find(key);
+  if (c == it->second.counters.end()) return std::nullopt;
+  return c->second;
+}
+
+}  // namespace
+
+std::optional<double> BenchmarkFile::tune_seconds_per_run(const std::string& optimizer) const {
+  const auto it = entries.find("BM_TuneStep/" + optimizer);
+  if (it == entries.end()) return std::nullopt;
+  return it->second.real_time_s;
+}
+
+std::optional<double> BenchmarkFile::tune_evaluations(const std::string& optimizer) const {
+  return counter(*this, "BM_TuneStep/" + optimizer, "evaluations");
+}
+
+std::optional<double> BenchmarkFile::tune_seconds_per_evaluation(
+    const std::string& optimizer) const {
+  const std::optional<double> run = tune_seconds_per_run(optimizer);
+  const std::optional<double> evaluations = tune_evaluations(optimizer);
+  if (!run || !evaluations || *evaluations <= 0) return std::nullopt;
+  return *run / *evaluations;
+}
+
+std::optional<double> BenchmarkFile::overhead_seconds_per_evaluation(
+    const std::string& optimizer) const {
+  const std::optional<double> whole =
+      counter(*this, "BM_OptimizerOverhead/" + optimizer, "s_per_eval");
+  const std::optional<double> objective = counter(*this, "BM_Sphere12Objective", "s_per_eval");
+  if (!whole || !objective) return std::nullopt;
+  return *whole - *objective;
+}
+
+std::optional<double> BenchmarkFile::step_evaluation_seconds() const {
+  return counter(*this, "BM_StepEvaluation", "s_per_eval");
+}
+
+BenchmarkFile load_benchmark_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in || std::filesystem::is_directory(path))
+    throw std::invalid_argument("cannot read --bench file " + path.string());
+  std::stringstream text;
+  text << in.rdbuf();
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(text.str());
+  } catch (const nlohmann::json::exception&) {
+    throw std::invalid_argument("--bench file " + path.string() + " is not valid JSON");
+  }
+  if (!doc.is_object() || !doc.contains("benchmarks") || !doc["benchmarks"].is_array())
+    throw std::invalid_argument("--bench file " + path.string() +
+                                " has no \"benchmarks\" list (is it Google Benchmark JSON?)");
+  BenchmarkFile file;
+  file.path = path.string();
+  if (const auto c = doc.find("context"); c != doc.end() && c->is_object())
+    file.git_revision = c->value("git_revision", "");
+  try {
+    for (const nlohmann::json& b : doc["benchmarks"]) {
+      // Repetition aggregates (mean, median, stddev) would shadow the runs they summarise.
+      if (b.value("run_type", "iteration") != "iteration") continue;
+      BenchmarkEntry entry;
+      entry.real_time_s =
+          b.at("real_time").get<double>() * seconds_per_unit(b.value("time_unit", "ns"));
+      // Counters are the numeric fields Google Benchmark does not define itself.
+      static const char* kOwnFields[] = {
+          "real_time",        "cpu_time", "iterations",   "repetitions",
+          "repetition_index", "threads",  "family_index", "per_family_instance_index"};
+      for (const auto& [key, value] : b.items()) {
+        if (!value.is_number()) continue;
+        bool own = false;
+        for (const char* f : kOwnFields) own = own || key == f;
+        if (!own) entry.counters[key] = value.get<double>();
+      }
+      file.entries[b.at("name").get<std::string>()] = std::move(entry);
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument("--bench file " + path.string() + " has a malformed benchmark (" +
+                                e.what() + ")");
+  }
+  return file;
+}
+
+}  // namespace quadtune::reports

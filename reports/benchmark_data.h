@@ -1,0 +1,38 @@
+#pragma once
+
+// Google Benchmark JSON from quadtune-bench (`--benchmark_out=F --benchmark_out_format=json`, see
+// benchmarks/bench/quadtune_bench.cpp): the measurements the cost table uses.
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+
+namespace quadtune::reports {
+
+struct BenchmarkEntry {
+  double real_time_s = 0.0;                // per iteration
+  std::map<std::string, double> counters;  // e.g. s_per_eval, best_J, evaluations
+};
+
+struct BenchmarkFile {
+  std::string path;
+  std::string git_revision;                       // from the context, when recorded
+  std::map<std::string, BenchmarkEntry> entries;  // by benchmark name; iteration runs only
+
+  // BM_TuneStep/<optimizer>: seconds per evaluation and per run of one `step` tune at its budget.
+  std::optional<double> tune_seconds_per_evaluation(const std::string& optimizer) const;
+  std::optional<double> tune_seconds_per_run(const std::string& optimizer) const;
+  std::optional<double> tune_evaluations(const std::string& optimizer) const;
+  // BM_OptimizerOverhead/<optimizer> less BM_Sphere12Objective: the optimizer's own seconds per
+  // evaluation.
+  std::optional<double> overhead_seconds_per_evaluation(const std::string& optimizer) const;
+  // BM_StepEvaluation's seconds per `step` evaluation.
+  std::optional<double> step_evaluation_seconds() const;
+};
+
+// Throws std::invalid_argument with one line for a missing file, malformed JSON or a file without
+// a "benchmarks" list.
+BenchmarkFile load_benchmark_file(const std::filesystem::path& path);
+
+}  // namespace quadtune::reports

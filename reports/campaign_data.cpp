@@ -1,0 +1,196 @@
+#include "reports/campaign_data.h"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace quadtune::reports {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_text(const fs::path& path, const std::string& what) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in || fs::is_directory(path))
+    throw std::invalid_argument("cannot read " + what + " " + path.string());
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string string_or_empty(const nlohmann::json& object, const char* key) {
+  const auto it = object.find(key);
+  return it != object.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
+// One optimizer of the config: its name and resolved options, and the label the report uses.
+struct ConfiguredOptimizer {
+  std::string name;
+  nlohmann::json options;
+  std::string label;
+};
+
+std::vector<ConfiguredOptimizer> configured_optimizers(const nlohmann::json& config) {
+  std::vector<ConfiguredOptimizer> out;
+  const auto it = config.find("optimizers");
+  if (it == config.end() || !it->is_array()) return out;
+  std::map<std::string, int> occurrences;
+  for (const nlohmann::json& entry : *it) {
+    if (!entry.is_object() || !entry.contains("name") || !entry["name"].is_string()) continue;
+    ConfiguredOptimizer o;
+    o.name = entry["name"].get<std::string>();
+    o.options = entry.value("options", nlohmann::json::object());
+    // The same optimizer with other options gets its occurrence number, e.g. "pso (2)".
+    const int n = ++occurrences[o.name];
+    o.label = n == 1 ? o.name : o.name + " (" + std::to_string(n) + ")";
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
+double number(const nlohmann::json& record, const char* key) {
+  const nlohmann::json& v = record.at(key);
+  if (!v.is_number()) throw std::invalid_argument(std::string("'") + key + "' is not a number");
+  return v.get<double>();
+}
+
+// Parses one record; throws for a line that is not one.
+RunRecord parse_record(const nlohmann::json& j) {
+  if (!j.is_object()) throw std::invalid_argument("not a JSON object");
+  RunRecord r;
+  r.optimizer = j.at("optimizer").get<std::string>();
+  r.problem = j.at("problem").get<std::string>();
+  r.seed = j.at("seed").get<unsigned long long>();
+  r.budget = number(j, "budget");
+  r.evaluations = number(j, "evaluations");
+  r.wall_s = number(j, "wall_s");
+  const nlohmann::json& best = j.at("best_f");
+  if (best.is_number() && std::isfinite(best.get<double>())) r.best_f = best.get<double>();
+  r.termination = string_or_empty(j, "termination");
+  if (const auto g = j.find("best_gains"); g != j.end() && g->is_array())
+    r.best_gains = g->get<std::vector<double>>();
+  for (const nlohmann::json& entry : j.at("history")) {
+    if (!entry.is_array() || entry.size() != 2 || !entry[0].is_number())
+      throw std::invalid_argument("a history entry is not [evaluations, best_f]");
+    if (entry[1].is_number())
+      r.history.emplace_back(entry[0].get<double>(), entry[1].get<double>());
+  }
+  if (const auto g = j.find("generalisation"); g != j.end() && g->is_object())
+    for (const auto& [scenario, value] : g->items())
+      r.generalisation[scenario] =
+          value.is_number() ? value.get<double>() : std::numeric_limits<double>::infinity();
+  return r;
+}
+
+Provenance parse_provenance(const nlohmann::json& manifest) {
+  Provenance p;
+  if (const auto it = manifest.find("provenance"); it != manifest.end() && it->is_object()) {
+    p.version = string_or_empty(*it, "version");
+    p.compiler = string_or_empty(*it, "compiler");
+    p.host = string_or_empty(*it, "host");
+    p.started = string_or_empty(*it, "started");
+  }
+  return p;
+}
+
+}  // namespace
+
+bool RunRecord::diverged() const {
+  return !best_f || *best_f >= kDivergencePenalty;
+}
+
+double RunRecord::final_j() const {
+  return best_f ? *best_f : std::numeric_limits<double>::infinity();
+}
+
+std::vector<const RunRecord*> CampaignData::runs(const std::string& optimizer,
+                                                 const std::string& problem) const {
+  std::vector<const RunRecord*> out;
+  for (const RunRecord& r : records)
+    if (r.optimizer == optimizer && r.problem == problem) out.push_back(&r);
+  return out;
+}
+
+CampaignData load_campaign(const fs::path& directory) {
+  CampaignData data;
+  data.directory = directory;
+  if (!fs::is_directory(directory))
+    throw std::invalid_argument("campaign directory " + directory.string() + " does not exist");
+  const fs::path manifest_path = directory / "campaign.json";
+  if (!fs::exists(manifest_path))
+    throw std::invalid_argument(manifest_path.string() +
+                                " is missing (is this a `quadtune campaign` directory?)");
+  nlohmann::ordered_json manifest;
+  try {
+    manifest = nlohmann::ordered_json::parse(read_text(manifest_path, "campaign file"));
+  } catch (const nlohmann::json::exception&) {
+    throw std::invalid_argument(manifest_path.string() + " is not valid JSON");
+  }
+  if (!manifest.is_object() || !manifest.contains("config") || !manifest["config"].is_object())
+    throw std::invalid_argument(manifest_path.string() + " has no \"config\" object");
+  data.config = manifest["config"];
+  data.provenance = parse_provenance(manifest);
+
+  const std::vector<ConfiguredOptimizer> configured = configured_optimizers(data.config);
+  for (const ConfiguredOptimizer& o : configured) data.optimizers.push_back(o.label);
+
+  const fs::path results_path = directory / "results.jsonl";
+  if (!fs::exists(results_path))
+    throw std::invalid_argument(results_path.string() + " is missing: the campaign has no results");
+  std::istringstream lines(read_text(results_path, "results file"));
+  std::string line;
+  for (std::size_t line_number = 1; std::getline(lines, line); ++line_number) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    try {
+      const nlohmann::json j = nlohmann::json::parse(line);
+      RunRecord record = parse_record(j);
+      // The label of the configured optimizer with this name and these options.
+      const nlohmann::json options = j.value("options", nlohmann::json::object());
+      bool matched = false;
+      for (const ConfiguredOptimizer& o : configured)
+        if (o.name == record.optimizer && o.options == options) {
+          record.optimizer = o.label;
+          matched = true;
+          break;
+        }
+      if (!matched) {
+        bool known = false;
+        for (const std::string& label : data.optimizers) known = known || label == record.optimizer;
+        if (!known) data.optimizers.push_back(record.optimizer);
+      }
+      data.records.push_back(std::move(record));
+    } catch (const std::exception& e) {
+      data.warnings.push_back(results_path.string() + ": line " + std::to_string(line_number) +
+                              " is not a result record (" + e.what() + "); skipped");
+    }
+  }
+  if (data.records.empty())
+    throw std::invalid_argument(results_path.string() + " holds no result records");
+
+  // Problems in the config's order, then any only the records name.
+  std::vector<std::string> order;
+  if (const auto it = data.config.find("problems"); it != data.config.end() && it->is_array())
+    for (const auto& p : *it)
+      if (p.is_string()) order.push_back(p.get<std::string>());
+  for (const RunRecord& r : data.records) order.push_back(r.problem);
+  for (const std::string& p : order) {
+    bool seen = false;
+    for (const std::string& q : data.problems) seen = seen || q == p;
+    bool has_records = false;
+    for (const RunRecord& r : data.records) has_records = has_records || r.problem == p;
+    if (!seen && has_records) data.problems.push_back(p);
+  }
+  // Optimizers without a single record are left out.
+  std::vector<std::string> present;
+  for (const std::string& o : data.optimizers) {
+    bool has_records = false;
+    for (const RunRecord& r : data.records) has_records = has_records || r.optimizer == o;
+    if (has_records) present.push_back(o);
+  }
+  data.optimizers = std::move(present);
+  return data;
+}
+
+}  // namespace quadtune::reports

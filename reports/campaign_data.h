@@ -1,0 +1,63 @@
+#pragma once
+
+// A campaign directory as the report reads it: DIR/campaign.json (the resolved config and its
+// provenance) and DIR/results.jsonl (one result record per line, DESIGN.md section 6). Fields the
+// report does not know are ignored.
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace quadtune::reports {
+
+// MODEL.md section 7: a diverged run scores this penalty plus (T - t_f) / T, so any J at or above
+// it marks a diverged point.
+inline constexpr double kDivergencePenalty = 1e3;
+
+struct RunRecord {
+  std::string optimizer;  // the report's label for the optimizer (see CampaignData::optimizers)
+  std::string problem;
+  unsigned long long seed = 0;
+  double budget = 0.0;
+  double evaluations = 0.0;
+  std::optional<double> best_f;  // nullopt where the record holds null
+  std::vector<double> best_gains;
+  std::vector<std::pair<double, double>> history;  // (evaluations, best_f), finite entries only
+  double wall_s = 0.0;
+  std::string termination;
+  std::map<std::string, double> generalisation;
+
+  // The run's best point is diverged: no finite J, or J at the divergence penalty.
+  bool diverged() const;
+  // best_f, or +infinity where there is none.
+  double final_j() const;
+};
+
+struct Provenance {
+  std::string version, compiler, host, started;
+};
+
+struct CampaignData {
+  std::filesystem::path directory;
+  nlohmann::ordered_json config;  // campaign.json's "config"
+  Provenance provenance;
+  std::vector<std::string> optimizers;  // labels in the config's order
+  std::vector<std::string> problems;    // in the config's order, those with records
+  std::vector<RunRecord> records;
+  std::vector<std::string> warnings;  // one line each, e.g. a corrupt line skipped
+
+  std::vector<const RunRecord*> runs(const std::string& optimizer,
+                                     const std::string& problem) const;
+};
+
+// Reads DIR. Throws std::invalid_argument with one line for a missing or malformed campaign.json,
+// a missing results.jsonl or one without a single usable record. A line that is not a record is
+// skipped with a warning naming its line number.
+CampaignData load_campaign(const std::filesystem::path& directory);
+
+}  // namespace quadtune::reports

@@ -1,0 +1,251 @@
+#include "reports/figures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace quadtune::reports {
+namespace {
+
+// Distinct on white and for the common colour-vision deficiencies as far as twelve colours allow.
+constexpr const char* kPalette[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
+                                    "#9467bd", "#8c564b", "#e377c2", "#17becf",
+                                    "#bcbd22", "#393b79", "#637939", "#ad494a"};
+
+std::ostringstream numbers() {
+  std::ostringstream s;
+  s.precision(10);
+  return s;
+}
+
+std::string axes(const Labels& labels) {
+  return "set title " + gnuplot_quote(labels.title) + "\nset xlabel " + gnuplot_quote(labels.x) +
+         "\nset ylabel " + gnuplot_quote(labels.y) + "\n";
+}
+
+std::string line_style(const std::string& colour, const std::string& extra = "lw 2") {
+  return "lc rgb " + gnuplot_quote(colour) + " " + extra;
+}
+
+// "plot a, b, c", or an empty frame when there is nothing to draw.
+std::string plot_command(const std::string& verb, const std::vector<std::string>& items) {
+  if (items.empty())
+    return "set label 1 'no data' at graph 0.5, graph 0.5 center\n" + verb + " NaN notitle\n";
+  std::string out = verb + " ";
+  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? ", \\\n  " : "") + items[i];
+  return out + "\n";
+}
+
+std::string data_name(std::size_t i) {
+  return "series-" + std::to_string(i) + ".dat";
+}
+
+constexpr const char* kTraceColumns =
+    "# t u1 u2 u3 u4 phi theta psi phi_c theta_c psi_ref x y z x_ref y_ref z_ref\n";
+enum TraceColumn {
+  kT = 1,
+  kU1,
+  kU2,
+  kU3,
+  kU4,
+  kPhi,
+  kTheta,
+  kPsi,
+  kPhiC,
+  kThetaC,
+  kPsiRef,
+  kX,
+  kY,
+  kZ,
+  kXRef,
+  kYRef,
+  kZRef
+};
+
+std::string trace_table(const FlightTrace& f) {
+  std::ostringstream s = numbers();
+  s << kTraceColumns;
+  for (std::size_t i = 0; i < f.t.size(); ++i)
+    s << f.t[i] << ' ' << f.u1[i] << ' ' << f.u2[i] << ' ' << f.u3[i] << ' ' << f.u4[i] << ' '
+      << f.phi[i] << ' ' << f.theta[i] << ' ' << f.psi[i] << ' ' << f.phi_c[i] << ' '
+      << f.theta_c[i] << ' ' << f.psi_ref[i] << ' ' << f.x[i] << ' ' << f.y[i] << ' ' << f.z[i]
+      << ' ' << f.x_ref[i] << ' ' << f.y_ref[i] << ' ' << f.z_ref[i] << '\n';
+  return s.str();
+}
+
+GnuplotFigure flight_figure_base(const std::vector<FlightSeries>& series) {
+  GnuplotFigure figure;
+  for (std::size_t i = 0; i < series.size(); ++i)
+    figure.data_files.emplace_back(data_name(i), trace_table(series[i].trace));
+  return figure;
+}
+
+// One panel of a multiplot: each series' column, optionally with its command dashed.
+std::string trace_panel(const std::vector<FlightSeries>& series, const std::string& ylabel,
+                        int column, int command_column, bool key) {
+  std::string out = "set ylabel " + gnuplot_quote(ylabel) + "\n" +
+                    (key ? "set key outside right top\n" : "unset key\n");
+  std::vector<std::string> items;
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    const std::string file = gnuplot_quote(data_name(i));
+    items.push_back(file + " using 1:" + std::to_string(column) + " with lines " +
+                    line_style(series[i].colour, "lw 1.5") + " title " +
+                    gnuplot_quote(series[i].label));
+    if (command_column > 0)
+      items.push_back(file + " using 1:" + std::to_string(command_column) + " with lines " +
+                      line_style(series[i].colour, "lw 1 dt 2") + " title " +
+                      gnuplot_quote(series[i].label + " command"));
+  }
+  return out + plot_command("plot", items);
+}
+
+}  // namespace
+
+std::string optimizer_colour(std::size_t index) {
+  return kPalette[index % (sizeof(kPalette) / sizeof(kPalette[0]))];
+}
+
+GnuplotFigure ecdf_figure(const Labels& labels, const std::vector<EcdfSeries>& series, double x_min,
+                          double x_max) {
+  GnuplotFigure figure;
+  std::ostringstream script = numbers();
+  script << gnuplot_preamble(900, 480) << axes(labels) << "set logscale x\nset xrange [" << x_min
+         << ":" << x_max << "]\nset yrange [0:1.02]\nset key right bottom inside\n";
+  std::vector<std::string> items;
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    // From (x_min, 0) through every step to the end of the axis.
+    std::ostringstream data = numbers();
+    data << x_min << " 0\n";
+    double last = 0.0;
+    for (const EcdfPoint& p : series[i].points) {
+      data << std::max(p.x, x_min) << ' ' << p.fraction << '\n';
+      last = p.fraction;
+    }
+    data << x_max << ' ' << last << '\n';
+    figure.data_files.emplace_back(data_name(i), data.str());
+    items.push_back(gnuplot_quote(data_name(i)) + " using 1:2 with steps " +
+                    line_style(series[i].colour) + " title " + gnuplot_quote(series[i].label));
+  }
+  figure.script = script.str() + plot_command("plot", items);
+  return figure;
+}
+
+GnuplotFigure convergence_figure(const Labels& labels, const std::vector<BandSeries>& series) {
+  GnuplotFigure figure;
+  std::string script = gnuplot_preamble(900, 520) + axes(labels) +
+                       "set logscale x\nset logscale y\nset format y '%g'\n";
+  std::vector<std::string> items;
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    std::ostringstream data = numbers();
+    std::size_t rows = 0;
+    for (const ConvergencePoint& p : series[i].points) {
+      if (!(p.q1 > 0) || !std::isfinite(p.q3)) continue;  // a log axis shows positive J only
+      data << p.evaluations << ' ' << p.q1 << ' ' << p.median << ' ' << p.q3 << '\n';
+      ++rows;
+    }
+    if (rows == 0) continue;
+    figure.data_files.emplace_back(data_name(i), data.str());
+    const std::string file = gnuplot_quote(data_name(i));
+    items.push_back(file + " using 1:2:4 with filledcurves fc rgb " +
+                    gnuplot_quote(series[i].colour) +
+                    " fs transparent solid 0.18 noborder notitle");
+    items.push_back(file + " using 1:3 with lines " + line_style(series[i].colour) + " title " +
+                    gnuplot_quote(series[i].label));
+  }
+  figure.script = script + plot_command("plot", items);
+  return figure;
+}
+
+GnuplotFigure box_figure(const Labels& labels, const std::vector<BoxSeries>& series) {
+  GnuplotFigure figure;
+  bool positive = true;
+  for (const BoxSeries& s : series)
+    for (double v : s.values) positive = positive && v > 0;
+  std::ostringstream script = numbers();
+  script << gnuplot_preamble(900, 520) << axes(labels) << (positive ? "set logscale y\n" : "")
+         << "set format y '%g'\nset style fill solid 0.35 border -1\n"
+         << "set style boxplot outliers pointtype 7\nset boxwidth 0.5\nunset key\n"
+         << "set xrange [0.3:" << static_cast<double>(series.size()) + 0.7 << "]\nset xtics (";
+  for (std::size_t i = 0; i < series.size(); ++i)
+    script << (i ? ", " : "") << gnuplot_quote(series[i].label) << ' ' << i + 1;
+  script << ") rotate by -30 left\n";
+  std::vector<std::string> items;
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    std::ostringstream data = numbers();
+    for (double v : series[i].values) data << v << '\n';
+    figure.data_files.emplace_back(data_name(i), data.str());
+    items.push_back(gnuplot_quote(data_name(i)) + " using (" + std::to_string(i + 1) +
+                    "):1 with boxplot " + line_style(series[i].colour, "lw 1.5") + " fc rgb " +
+                    gnuplot_quote(series[i].colour) + " title " + gnuplot_quote(series[i].label));
+  }
+  figure.script = script.str() + plot_command("plot", items);
+  return figure;
+}
+
+FlightTrace thin_trace(const FlightTrace& trace, std::size_t max_points) {
+  const std::size_t n = trace.t.size();
+  const std::size_t stride =
+      std::max<std::size_t>(1, (n + max_points - 1) / std::max<std::size_t>(1, max_points));
+  FlightTrace out = trace;
+  std::vector<std::vector<double>*> columns = {
+      &out.t,     &out.u1,  &out.u2,    &out.u3,      &out.u4,      &out.phi,
+      &out.theta, &out.psi, &out.phi_c, &out.theta_c, &out.psi_ref, &out.x,
+      &out.y,     &out.z,   &out.x_ref, &out.y_ref,   &out.z_ref};
+  for (std::vector<double>* column : columns) {
+    std::vector<double> kept;
+    for (std::size_t i = 0; i < column->size(); i += stride) kept.push_back((*column)[i]);
+    if (!column->empty() && (column->size() - 1) % stride != 0) kept.push_back(column->back());
+    *column = std::move(kept);
+  }
+  return out;
+}
+
+GnuplotFigure inputs_figure(const std::string& title, const std::vector<FlightSeries>& series) {
+  GnuplotFigure figure = flight_figure_base(series);
+  std::string script =
+      gnuplot_preamble(1100, 760) + "set xlabel 'time t (s)'\n" +
+      "set multiplot layout 2,2 title " + gnuplot_quote(title) + "\n" +
+      "set title 'u1, total thrust'\n" + trace_panel(series, "u1 (N)", kU1, 0, false) +
+      "set title 'u2, roll input'\n" + trace_panel(series, "u2 (N)", kU2, 0, false) +
+      "set title 'u3, pitch input'\n" + trace_panel(series, "u3 (N)", kU3, 0, false) +
+      "set title 'u4, yaw moment'\n" + trace_panel(series, "u4 (N m)", kU4, 0, true) +
+      "unset multiplot\n";
+  figure.script = script;
+  return figure;
+}
+
+GnuplotFigure attitude_figure(const std::string& title, const std::vector<FlightSeries>& series) {
+  GnuplotFigure figure = flight_figure_base(series);
+  figure.script = gnuplot_preamble(1100, 900) + "set xlabel 'time t (s)'\n" +
+                  "set multiplot layout 3,1 title " + gnuplot_quote(title) + "\n" +
+                  "set title 'roll phi (solid) and its command phi_d (dashed)'\n" +
+                  trace_panel(series, "phi (rad)", kPhi, kPhiC, true) +
+                  "set title 'pitch theta (solid) and its command theta_d (dashed)'\n" +
+                  trace_panel(series, "theta (rad)", kTheta, kThetaC, false) +
+                  "set title 'yaw psi (solid) and its prefiltered reference (dashed)'\n" +
+                  trace_panel(series, "psi (rad)", kPsi, kPsiRef, false) + "unset multiplot\n";
+  return figure;
+}
+
+GnuplotFigure path_figure(const std::string& title, const std::vector<FlightSeries>& series) {
+  GnuplotFigure figure = flight_figure_base(series);
+  std::string script =
+      gnuplot_preamble(1000, 760) + "set title " + gnuplot_quote(title) +
+      "\nset xlabel 'x (m)'\nset ylabel 'y (m)'\nset zlabel 'z (m)' rotate parallel\n"
+      "set view 60, 35\nset ticslevel 0\n";
+  std::vector<std::string> items;
+  if (!series.empty())
+    items.push_back(gnuplot_quote(data_name(0)) + " using " + std::to_string(kXRef) + ":" +
+                    std::to_string(kYRef) + ":" + std::to_string(kZRef) + " with lines " +
+                    line_style(kReferenceColour, "lw 2.5 dt 2") +
+                    " title 'reference (prefiltered)'");
+  for (std::size_t i = 0; i < series.size(); ++i)
+    items.push_back(gnuplot_quote(data_name(i)) + " using " + std::to_string(kX) + ":" +
+                    std::to_string(kY) + ":" + std::to_string(kZ) + " with lines " +
+                    line_style(series[i].colour, "lw 1.5") + " title " +
+                    gnuplot_quote(series[i].label));
+  figure.script = script + plot_command("splot", items);
+  return figure;
+}
+
+}  // namespace quadtune::reports

@@ -1,0 +1,60 @@
+#pragma once
+
+// The report's figures as gnuplot scripts with their data (reports/gnuplot.h draws them): runtime
+// ECDFs, convergence bands, box plots, and the seed paper's flight figures (control inputs,
+// attitude against its commands, 3D path against the reference; paper Fig. 3-11). Every series
+// carries its optimizer's colour, the same in every figure.
+
+#include <string>
+#include <vector>
+
+#include "reports/flight_simulator.h"
+#include "reports/gnuplot.h"
+#include "reports/runtime_profiles.h"
+
+namespace quadtune::reports {
+
+// A fixed colour per optimizer, by its position in the campaign's list; the paper's gains are
+// black and references grey.
+std::string optimizer_colour(std::size_t index);
+inline constexpr const char* kPaperColour = "#000000";
+inline constexpr const char* kReferenceColour = "#7a7a7a";
+
+struct Labels {
+  std::string title, x, y;  // axis labels with their units
+};
+
+struct EcdfSeries {
+  std::string label, colour;
+  std::vector<EcdfPoint> points;
+};
+// Step ECDFs on a log x axis from x_min to x_max.
+GnuplotFigure ecdf_figure(const Labels& labels, const std::vector<EcdfSeries>& series, double x_min,
+                          double x_max);
+
+struct BandSeries {
+  std::string label, colour;
+  std::vector<ConvergencePoint> points;
+};
+// Median lines with interquartile bands, log x and log y.
+GnuplotFigure convergence_figure(const Labels& labels, const std::vector<BandSeries>& series);
+
+struct BoxSeries {
+  std::string label, colour;
+  std::vector<double> values;
+};
+// One box per optimizer, log y where every value is positive.
+GnuplotFigure box_figure(const Labels& labels, const std::vector<BoxSeries>& series);
+
+struct FlightSeries {
+  std::string label, colour;
+  FlightTrace trace;  // already thinned for plotting (thin_trace)
+};
+// At most about max_points samples of a trace, evenly spaced, the last one kept.
+FlightTrace thin_trace(const FlightTrace& trace, std::size_t max_points);
+
+GnuplotFigure inputs_figure(const std::string& title, const std::vector<FlightSeries>& series);
+GnuplotFigure attitude_figure(const std::string& title, const std::vector<FlightSeries>& series);
+GnuplotFigure path_figure(const std::string& title, const std::vector<FlightSeries>& series);
+
+}  // namespace quadtune::reports

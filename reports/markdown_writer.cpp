@@ -1,0 +1,62 @@
+#include "reports/markdown_writer.h"
+
+#include <sstream>
+
+namespace quadtune::reports {
+namespace {
+
+// A table cell: pipes escaped, no line breaks.
+std::string cell(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '|')
+      out += "\\|";
+    else if (c == '\n')
+      out += ' ';
+    else
+      out += c;
+  }
+  return out;
+}
+
+void write_row(std::ostringstream& out, const std::vector<std::string>& cells) {
+  out << "|";
+  for (const std::string& c : cells) out << " " << cell(c) << " |";
+  out << "\n";
+}
+
+void write_table(std::ostringstream& out, const Table& table) {
+  if (!table.caption.empty()) out << "*" << table.caption << "*\n\n";
+  write_row(out, table.header);
+  out << "|";
+  for (std::size_t i = 0; i < table.header.size(); ++i) out << (i == 0 ? " --- |" : " ---: |");
+  out << "\n";
+  for (const auto& row : table.rows) write_row(out, row);
+  out << "\n";
+}
+
+}  // namespace
+
+std::string render_markdown(const Document& document) {
+  std::ostringstream out;
+  out << "# " << document.title << "\n\n";
+  for (const Section& section : document.sections) {
+    out << std::string(static_cast<std::size_t>(section.level), '#') << " " << section.heading()
+        << "\n\n";
+    for (const std::string& note : section.notes) out << note << "\n\n";
+    for (const Table& table : section.tables) write_table(out, table);
+    for (const Figure& figure : section.figures)
+      out << "![" << figure.caption << "](" << figure.file << ")\n\n";
+  }
+  out << "## Provenance\n\n";
+  write_table(out, Table{"", {"what", "value"}, [&] {
+                           std::vector<std::vector<std::string>> rows;
+                           for (const auto& [what, value] : document.provenance)
+                             rows.push_back({what, value});
+                           return rows;
+                         }()});
+  out << "Campaign config:\n\n```json\n" << document.config_json << "\n```\n";
+  return out.str();
+}
+
+}  // namespace quadtune::reports

@@ -1,0 +1,301 @@
+#include "reports/report.h"
+
+#include <unistd.h>
+
+#include <fstream>
+#include <map>
+#include <optional>
+#include <stdexcept>
+
+#include "reports/analysis.h"
+#include "reports/benchmark_data.h"
+#include "reports/campaign_data.h"
+#include "reports/figures.h"
+#include "reports/findings.h"
+#include "reports/flights.h"
+#include "reports/format.h"
+#include "reports/gnuplot.h"
+#include "reports/html_writer.h"
+#include "reports/markdown_writer.h"
+#include "reports/tables.h"
+
+namespace quadtune::reports {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A name usable in a file name: letters, digits and '-' only.
+std::string slug(const std::string& text) {
+  std::string out;
+  for (char c : text) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '-';
+  return out;
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+
+// A folder beside the report that is removed unless it is committed.
+class StagingDir {
+ public:
+  explicit StagingDir(fs::path path) : path_(std::move(path)) {
+    fs::remove_all(path_);
+    std::error_code error;
+    fs::create_directories(path_ / "figures", error);
+    if (error)
+      throw std::invalid_argument("cannot create " + path_.string() + ": " + error.message());
+  }
+  StagingDir(const StagingDir&) = delete;
+  StagingDir& operator=(const StagingDir&) = delete;
+  ~StagingDir() {
+    std::error_code ignored;
+    if (!committed_) fs::remove_all(path_, ignored);
+  }
+  const fs::path& path() const { return path_; }
+
+  // Puts the finished report in place of `target` (an older report there is replaced).
+  void commit(const fs::path& target) {
+    const fs::path old = target.string() + ".old-" + std::to_string(::getpid());
+    const bool replacing = fs::exists(target);
+    if (replacing) fs::rename(target, old);
+    fs::rename(path_, target);
+    committed_ = true;
+    std::error_code ignored;
+    if (replacing) fs::remove_all(old, ignored);
+  }
+
+ private:
+  fs::path path_;
+  bool committed_ = false;
+};
+
+// Refuses to replace a folder that is neither empty nor a report.
+void check_replaceable(const fs::path& dir) {
+  if (!fs::exists(dir)) return;
+  if (!fs::is_directory(dir))
+    throw std::invalid_argument("--out " + dir.string() + " exists and is not a directory");
+  const bool empty = fs::directory_iterator(dir) == fs::directory_iterator();
+  if (!empty && !fs::exists(dir / "index.html") && !fs::exists(dir / "report.md"))
+    throw std::invalid_argument("--out " + dir.string() +
+                                " holds files that are not a report; choose another directory");
+}
+
+class ReportBuilder {
+ public:
+  ReportBuilder(const CampaignData& data, const BenchmarkFile* bench,
+                const FlightSimulator& simulator, const fs::path& staging,
+                const std::string& gnuplot)
+      : data_(data),
+        bench_(bench),
+        simulator_(simulator),
+        staging_(staging),
+        gnuplot_(staging / ".gnuplot-work", gnuplot) {
+    for (std::size_t i = 0; i < data.optimizers.size(); ++i)
+      colours_[data.optimizers[i]] = optimizer_colour(i);
+  }
+
+  Document build() {
+    Document doc;
+    doc.title = "quadtune report: " + data_.directory.filename().string();
+    std::vector<ProblemAnalysis> problems;
+    for (const std::string& problem : data_.problems)
+      problems.push_back(analyse_problem(data_, problem));
+    const std::optional<CrossProblemRanking> ranking = rank_across_problems(problems);
+
+    Section overview{2, ranking_finding(problems, ranking), "overall ranking", {}, {}, {}};
+    overview.notes.push_back(std::to_string(data_.records.size()) + " runs of " +
+                             std::to_string(data_.optimizers.size()) + " optimizers on " +
+                             std::to_string(problems.size()) + " problems, from " +
+                             data_.directory.string() + ".");
+    if (ranking) overview.tables.push_back(ranking_table(*ranking));
+    for (const std::string& warning : data_.warnings)
+      overview.notes.push_back("Warning: " + warning);
+    doc.sections.push_back(std::move(overview));
+
+    for (const ProblemAnalysis& a : problems) add_problem(doc, a);
+    doc.provenance = provenance();
+    doc.config_json = data_.config.dump(2);
+    return doc;
+  }
+
+  std::size_t figures() const { return figures_; }
+
+ private:
+  Figure render(const GnuplotFigure& figure, const std::string& name, const std::string& caption) {
+    const std::string file = "figures/" + name + ".svg";
+    gnuplot_.render(figure, staging_ / file);
+    ++figures_;
+    return {file, caption};
+  }
+
+  std::string colour(const std::string& optimizer) const { return colours_.at(optimizer); }
+
+  void add_problem(Document& doc, const ProblemAnalysis& a) {
+    const std::string p = slug(a.problem);
+    doc.sections.push_back({2, problem_finding(a), "problem " + a.problem, {}, {}, {}});
+
+    Section accuracy{3, accuracy_finding(a), a.problem + ": accuracy", {}, {accuracy_table(a)}, {}};
+    doc.sections.push_back(std::move(accuracy));
+
+    Section target{3, target_finding(a), a.problem + ": fixed target", {}, {target_table(a)}, {}};
+    std::vector<EcdfSeries> by_evaluations, by_seconds;
+    double min_seconds = a.max_seconds;
+    for (const OptimizerResults& o : a.optimizers) {
+      by_evaluations.push_back({o.optimizer, colour(o.optimizer), o.ecdf_evaluations});
+      by_seconds.push_back({o.optimizer, colour(o.optimizer), o.ecdf_seconds});
+      for (const EcdfPoint& point : o.ecdf_seconds)
+        if (point.x > 0) min_seconds = std::min(min_seconds, point.x);
+    }
+    const std::string targets =
+        "targets " + target_name(0) + " to " + target_name(kTargetCount - 1);
+    target.figures.push_back(
+        render(ecdf_figure({a.problem + ": runtime ECDF over " + targets, "evaluations (log)",
+                            "fraction of (run, target) pairs solved"},
+                           by_evaluations, 1.0, std::max(2.0, a.max_evaluations)),
+               p + "-ecdf-evaluations",
+               "Runtime ECDF on evaluations, aggregated over the four targets (COCO)."));
+    const double seconds_max = std::max(a.max_seconds, 1e-9);
+    target.figures.push_back(render(
+        ecdf_figure({a.problem + ": runtime ECDF over " + targets, "wall time (s, log)",
+                     "fraction of (run, target) pairs solved"},
+                    by_seconds, std::min(min_seconds, seconds_max) / 2.0, seconds_max * 1.01),
+        p + "-ecdf-seconds",
+        "Runtime ECDF on seconds, each run's hits at its mean time per evaluation."));
+    doc.sections.push_back(std::move(target));
+
+    Section budget{3, budget_finding(a), a.problem + ": fixed budget", {}, {}, {}};
+    std::vector<BandSeries> bands;
+    std::vector<BoxSeries> boxes;
+    for (const OptimizerResults& o : a.optimizers) {
+      bands.push_back({o.optimizer, colour(o.optimizer), o.convergence});
+      boxes.push_back({o.optimizer, colour(o.optimizer), o.final_j});
+    }
+    budget.figures.push_back(render(
+        convergence_figure({a.problem + ": median best-so-far J with interquartile band",
+                            "evaluations (log)", "best-so-far J (log)"},
+                           bands),
+        p + "-convergence", "Median best-so-far J over seeds, shaded between the quartiles."));
+    budget.figures.push_back(
+        render(box_figure({a.problem + ": final J over seeds", "optimizer", "final J"}, boxes),
+               p + "-final-j",
+               "Box plots of the final J over seeds (whiskers 1.5 IQR, outliers as dots)."));
+    doc.sections.push_back(std::move(budget));
+
+    Section statistics{3, statistics_finding(a), a.problem + ": statistics", {}, {}, {}};
+    if (!a.comparisons.empty()) statistics.tables.push_back(comparison_table(a));
+    doc.sections.push_back(std::move(statistics));
+
+    doc.sections.push_back(
+        {3, cost_finding(a, bench_), a.problem + ": cost", {}, {cost_table(a, bench_)}, {}});
+
+    const ProblemFlights flights = fly_best_gains(a, simulator_, colours_, paper_flights_);
+    Section generalisation{
+        3, generalisation_finding(flights), a.problem + ": generalisation", {}, {}, {}};
+    if (!flights.flown.empty()) generalisation.tables.push_back(generalisation_table(flights));
+    doc.sections.push_back(std::move(generalisation));
+    if (!flights.flown.empty()) doc.sections.push_back(paper_figures(a, flights));
+  }
+
+  Section paper_figures(const ProblemAnalysis& a, const ProblemFlights& flights) {
+    Section s{3, paper_figures_finding(flights), a.problem + ": the paper's figures", {}, {}, {}};
+    s.notes.push_back(
+        "Each optimizer's best gains and the paper's gains flown on the paper's "
+        "trajectories (Table II): control inputs as paper Fig. 3, 6, 9, attitude "
+        "against its commands as Fig. 4, 7, 10, and the 3D path against the "
+        "reference as Fig. 5, 8, 11.");
+    const std::string p = slug(a.problem);
+    for (const std::string& scenario : kPaperTrajectories) {
+      std::vector<FlightSeries> series;
+      for (const FlownGains& f : flights.flown) {
+        const FlightTrace& trace = f.traces.at(scenario);
+        const std::string label = trace.diverged ? f.label + " (diverged at " +
+                                                       format_number(trace.failure_time, 3) + " s)"
+                                                 : f.label;
+        series.push_back({label, f.colour, trace});
+      }
+      const std::string what = a.problem + " best gains on " + scenario;
+      s.figures.push_back(render(inputs_figure("Control inputs, " + what, series),
+                                 p + "-" + scenario + "-inputs",
+                                 "Control inputs u1-u4 on " + scenario + "."));
+      s.figures.push_back(render(attitude_figure("Attitude angles, " + what, series),
+                                 p + "-" + scenario + "-attitude",
+                                 "Attitude angles and their commands on " + scenario + "."));
+      s.figures.push_back(render(path_figure("3D path, " + what, series),
+                                 p + "-" + scenario + "-path",
+                                 "3D path against the prefiltered reference on " + scenario + "."));
+    }
+    return s;
+  }
+
+  std::vector<std::pair<std::string, std::string>> provenance() const {
+    const Provenance& p = data_.provenance;
+    std::vector<std::pair<std::string, std::string>> out = {
+        {"campaign directory", data_.directory.string()},
+        {"git revision", p.version.empty() ? "not recorded" : p.version},
+        {"host", p.host.empty() ? "not recorded" : p.host},
+        {"campaign started", p.started.empty() ? "not recorded" : p.started},
+        {"compiler", p.compiler.empty() ? "not recorded" : p.compiler},
+        {"records", std::to_string(data_.records.size())}};
+    if (bench_)
+      out.emplace_back(
+          "Google Benchmark file",
+          bench_->path +
+              (bench_->git_revision.empty() ? "" : " (git revision " + bench_->git_revision + ")"));
+    return out;
+  }
+
+  const CampaignData& data_;
+  const BenchmarkFile* bench_;
+  const FlightSimulator& simulator_;
+  fs::path staging_;
+  GnuplotRunner gnuplot_;
+  std::map<std::string, std::string> colours_;
+  std::map<std::string, FlightTrace> paper_flights_;
+  std::size_t figures_ = 0;
+};
+
+}  // namespace
+
+std::string ReportOptions::validate() const {
+  if (campaign_dir.empty()) return "the campaign directory DIR is missing";
+  if (gnuplot.empty()) return "the gnuplot executable is empty";
+  return "";
+}
+
+fs::path ReportOptions::report_dir() const {
+  return out_dir.empty() ? campaign_dir / "report" : out_dir;
+}
+
+ReportOutcome write_report(const ReportOptions& options, const FlightSimulator& simulator) {
+  if (const std::string error = options.validate(); !error.empty())
+    throw std::invalid_argument(error);
+  const CampaignData data = load_campaign(options.campaign_dir);
+  std::optional<BenchmarkFile> bench;
+  if (!options.bench_path.empty()) bench = load_benchmark_file(options.bench_path);
+  fs::path target = fs::absolute(options.report_dir()).lexically_normal();
+  if (target.filename().empty()) target = target.parent_path();  // "out/report/"
+  check_replaceable(target);
+
+  fs::create_directories(target.parent_path());
+  StagingDir staging(target.parent_path() /
+                     ("." + target.filename().string() + ".partial-" + std::to_string(::getpid())));
+  ReportOutcome outcome;
+  {
+    ReportBuilder builder(data, bench ? &*bench : nullptr, simulator, staging.path(),
+                          options.gnuplot);
+    const Document doc = builder.build();
+    write_text(staging.path() / "index.html", render_html(doc));
+    write_text(staging.path() / "report.md", render_markdown(doc));
+    outcome.figures = builder.figures();
+  }  // the gnuplot work folder goes here
+  staging.commit(target);
+  outcome.index_html = target / "index.html";
+  outcome.markdown = target / "report.md";
+  outcome.warnings = data.warnings;
+  return outcome;
+}
+
+}  // namespace quadtune::reports

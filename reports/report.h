@@ -1,0 +1,38 @@
+#pragma once
+
+// `quadtune report`: reads a campaign directory (and optionally Google Benchmark JSON) and writes
+// REPORTDIR/index.html, REPORTDIR/report.md and REPORTDIR/figures/*.svg (DESIGN.md section 7).
+// The report is assembled in a sibling folder and renamed into place only when complete, so a
+// failure never leaves half a report.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "reports/flight_simulator.h"
+
+namespace quadtune::reports {
+
+struct ReportOptions {
+  std::filesystem::path campaign_dir;
+  std::filesystem::path out_dir;     // empty: campaign_dir / "report"
+  std::filesystem::path bench_path;  // empty: no Google Benchmark file
+  std::string gnuplot = "gnuplot";   // the gnuplot executable
+
+  // An empty string when usable, or a one-line reason why not.
+  std::string validate() const;
+  std::filesystem::path report_dir() const;
+};
+
+struct ReportOutcome {
+  std::filesystem::path index_html, markdown;
+  std::size_t figures = 0;
+  std::vector<std::string> warnings;  // one line each (e.g. a corrupt record skipped)
+};
+
+// Throws std::invalid_argument with one line for bad input (options, a missing or unusable
+// campaign, a bad --bench file, a REPORTDIR that holds something other than a report) and
+// std::runtime_error when gnuplot or the file system fails.
+ReportOutcome write_report(const ReportOptions& options, const FlightSimulator& simulator);
+
+}  // namespace quadtune::reports
