@@ -138,6 +138,7 @@ endif()
 # benchmarks/report_flights.cpp.
 add_library(quadtune_reports STATIC
   reports/statistics.cpp
+  reports/runtime_profiles.cpp
   reports/campaign_data.cpp
   reports/benchmark_data.cpp
   reports/analysis.cpp
