@@ -29,7 +29,12 @@ struct Section {
   std::vector<Table> tables;
   std::vector<Figure> figures;
 
-  std::string heading() const { return topic.empty() ? finding : finding + " (" + topic + ")"; }
+  // The finding, then the topic in parentheses (the finding's full stop dropped before it).
+  std::string heading() const {
+    if (topic.empty()) return finding;
+    const bool stop = !finding.empty() && finding.back() == '.';
+    return finding.substr(0, finding.size() - (stop ? 1 : 0)) + " (" + topic + ")";
+  }
 };
 
 struct Document {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace quadtune::reports {
@@ -159,11 +160,26 @@ GnuplotFigure convergence_figure(const Labels& labels, const std::vector<BandSer
 GnuplotFigure box_figure(const Labels& labels, const std::vector<BoxSeries>& series) {
   GnuplotFigure figure;
   bool positive = true;
+  double low = std::numeric_limits<double>::infinity(), high = -low;
   for (const BoxSeries& s : series)
-    for (double v : s.values) positive = positive && v > 0;
+    for (double v : s.values) {
+      positive = positive && v > 0;
+      low = std::min(low, v);
+      high = std::max(high, v);
+    }
   std::ostringstream script = numbers();
-  script << gnuplot_preamble(900, 520) << axes(labels) << (positive ? "set logscale y\n" : "")
-         << "set format y '%g'\nset style fill solid 0.35 border -1\n"
+  script << gnuplot_preamble(900, 520) << axes(labels);
+  // A range fitted to the values, so that boxes of close values do not shrink to lines.
+  if (positive) {
+    script << "set logscale y\n";
+    if (low < high)
+      script << "set yrange [" << low / std::pow(high / low, 0.1) << ":"
+             << high * std::pow(high / low, 0.1) << "]\n";
+  } else if (low < high) {
+    script << "set yrange [" << low - 0.1 * (high - low) << ":" << high + 0.1 * (high - low)
+           << "]\n";
+  }
+  script << "set format y '%g'\nset style fill solid 0.35 border -1\n"
          << "set style boxplot outliers pointtype 7\nset boxwidth 0.5\nunset key\n"
          << "set xrange [0.3:" << static_cast<double>(series.size()) + 0.7 << "]\nset xtics (";
   for (std::size_t i = 0; i < series.size(); ++i)

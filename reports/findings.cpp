@@ -128,7 +128,7 @@ std::string statistics_finding(const ProblemAnalysis& a) {
   if (!by_verdict[Verdict::tie].empty())
     parts.push_back(list_names(by_verdict[Verdict::tie]) +
                     (by_verdict[Verdict::tie].size() == 1 ? " is" : " are") +
-                    " not significantly different");
+                    " not significantly different from it");
   std::string s = "At " + format_number(kSignificance) + " after Holm's correction, ";
   for (std::size_t i = 0; i < parts.size(); ++i)
     s += (i == 0 ? "" : i + 1 == parts.size() ? " and " : ", ") + parts[i];
@@ -211,7 +211,9 @@ std::string ranking_finding(const std::vector<ProblemAnalysis>& problems,
     if (ranking->mean_ranks[i] < ranking->mean_ranks[first]) first = i;
   return ranking->optimizers[first] + " has the best Friedman mean rank over " +
          std::to_string(ranking->problems) + " problems, " +
-         format_number(ranking->mean_ranks[first], 3) + " (p = " + format_p(ranking->p_value) + ")";
+         format_number(ranking->mean_ranks[first], 3) + " of " +
+         std::to_string(ranking->optimizers.size()) +
+         ", Friedman p = " + format_p(ranking->p_value);
 }
 
 }  // namespace quadtune::reports

@@ -36,7 +36,7 @@ struct ProblemFlights {
 };
 
 // Samples kept per trace for the figures.
-inline constexpr std::size_t kPlotSamples = 900;
+inline constexpr std::size_t kPlotSamples = 600;
 
 // Flies the best gains of every optimizer of `analysis` that recorded them. `colours` maps each
 // optimizer to its colour; `paper` caches the paper's gains' flights across problems.

@@ -34,8 +34,8 @@ body { font-family: "DejaVu Sans", Helvetica, Arial, sans-serif; max-width: 1180
 h1 { border-bottom: 2px solid #444; padding-bottom: .2em; }
 h2 { border-bottom: 1px solid #bbb; margin-top: 2.2em; }
 h3 { margin-top: 1.6em; }
-table { border-collapse: collapse; margin: .8em 0 1.4em; font-size: .92em; }
-caption { text-align: left; font-style: italic; padding-bottom: .3em; }
+table { border-collapse: collapse; margin: .3em 0 1.4em; font-size: .92em; }
+p.caption { font-style: italic; margin-bottom: .2em; }
 th, td { border: 1px solid #c8c8c8; padding: .25em .6em; text-align: right; }
 th { background: #f0f0f0; }
 td:first-child, th:first-child { text-align: left; }
@@ -68,8 +68,9 @@ constexpr const char* kCheckScript = R"(
 )";
 
 void write_table(std::ostringstream& out, const Table& table) {
+  // The caption as a paragraph above the table: a <caption> would wrap to a narrow table's width.
+  if (!table.caption.empty()) out << "<p class=\"caption\">" << escape(table.caption) << "</p>\n";
   out << "<table>\n";
-  if (!table.caption.empty()) out << "<caption>" << escape(table.caption) << "</caption>\n";
   out << "<thead><tr>";
   for (const std::string& h : table.header) out << "<th>" << escape(h) << "</th>";
   out << "</tr></thead>\n<tbody>\n";
