@@ -19,7 +19,8 @@ add_executable(quadtune-tests
   test_fpa.cpp
   test_batch_fitness.cpp
   test_statistics.cpp
-  test_runtime_profiles.cpp)
+  test_runtime_profiles.cpp
+  test_report.cpp)
 if(QUADTUNE_WITH_CERES)
   target_sources(quadtune-tests PRIVATE test_ceres.cpp test_quadrotor_derivatives.cpp)
 endif()
@@ -31,8 +32,11 @@ target_link_libraries(quadtune-tests PRIVATE quadtune quadtune_reports quadtune_
 target_include_directories(quadtune-tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_include_directories(quadtune-tests SYSTEM PRIVATE ${QUADTUNE_XSIMD_INCLUDE_DIRS})
 target_compile_definitions(quadtune-tests PRIVATE
-  QUADTUNE_CLI="$<TARGET_FILE:quadtune_cli>" QUADTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  QUADTUNE_CLI="$<TARGET_FILE:quadtune_cli>" QUADTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  QUADTUNE_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 gtest_discover_tests(quadtune-tests DISCOVERY_TIMEOUT 60)
+# The report's tests run the quadtune tool, which must be built first.
+add_dependencies(quadtune-tests quadtune_cli)
 
 # An optimizer written out of tree against the installed package (README: "Your own optimizer").
 add_test(NAME OutOfTree.CompassSearchOnSphere
@@ -50,3 +54,13 @@ if(QUADTUNE_WITH_MPI)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/mpi/run_test.cmake)
   set_tests_properties(Mpi.CampaignOnTwoRanks PROPERTIES TIMEOUT 600)
 endif()
+
+# The report opened in headless Chromium: every figure loads, the page's script logs no error, and a
+# screenshot is kept in the build tree (tests/report-browser/screenshot.png).
+find_program(QUADTUNE_CHROMIUM NAMES chromium chromium-browser google-chrome)
+add_test(NAME Report.OpensInHeadlessChromium
+  COMMAND ${CMAKE_COMMAND} -DQUADTUNE=$<TARGET_FILE:quadtune_cli> -DCHROMIUM=${QUADTUNE_CHROMIUM}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/report-browser
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/report/run_browser_test.cmake)
+set_tests_properties(Report.OpensInHeadlessChromium PROPERTIES TIMEOUT 180
+  SKIP_REGULAR_EXPRESSION "SKIPPED: no chromium")

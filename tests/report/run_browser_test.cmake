@@ -1,0 +1,62 @@
+# CTest script: the report of a small campaign opened in headless Chromium. Fails if any figure is
+# missing or does not decode, or if the page's script reports an error (index.html records both in
+# #report-check's data-status, see reports/html_writer.h); keeps a screenshot in WORK_DIR.
+#   cmake -DQUADTUNE=... -DCHROMIUM=... -DWORK_DIR=... -P run_browser_test.cmake
+if(NOT CHROMIUM OR NOT EXISTS "${CHROMIUM}")
+  message("SKIPPED: no chromium (Debian package chromium) to open the report in")
+  return()
+endif()
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+
+function(run_checked)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err
+                  TIMEOUT 120)
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "exit status ${status}: ${ARGN}\n${out}\n${err}")
+  endif()
+  set(stdout "${out}" PARENT_SCOPE)
+endfunction()
+
+# Two optimizers with fpa, a joint and a per-loop problem, 2 seeds: a few seconds.
+file(WRITE ${WORK_DIR}/config.json [=[
+{"optimizers": [{"name": "fpa"}, {"name": "pso", "options": {"population": 8}}, {"name": "random"}],
+ "problems": ["step", "loop:altitude"], "seeds": 2, "budget": 40, "seed": 5}
+]=])
+run_checked(${QUADTUNE} campaign ${WORK_DIR}/config.json --out ${WORK_DIR}/campaign --jobs 2 --quiet)
+run_checked(${QUADTUNE} report ${WORK_DIR}/campaign --out ${WORK_DIR}/report)
+string(STRIP "${stdout}" index)
+if(NOT index STREQUAL "${WORK_DIR}/report/index.html" OR NOT EXISTS "${index}")
+  message(FATAL_ERROR "quadtune report printed '${index}', not the path of its index.html")
+endif()
+
+# A profile of its own, so parallel runs never share one; no first-run dialogs or network.
+set(browser ${CHROMIUM} --headless --no-sandbox --disable-gpu --no-first-run
+    --user-data-dir=${WORK_DIR}/profile --disable-background-networking
+    --virtual-time-budget=10000)
+run_checked(${browser} --dump-dom "file://${index}")
+set(dom "${stdout}")
+string(REGEX MATCH "id=\"report-check\"[^>]*" check "${dom}")
+if(NOT check)
+  message(FATAL_ERROR "the page has no #report-check element after loading:\n${dom}")
+endif()
+string(REGEX MATCH "data-status=\"([^\"]*)\"" status_attribute "${check}")
+set(page_status "${CMAKE_MATCH_1}")
+if(NOT page_status STREQUAL "ok")
+  message(FATAL_ERROR "the page's check reports '${page_status}'")
+endif()
+string(REGEX MATCH "data-images=\"([0-9]+)\"" images_attribute "${check}")
+set(images "${CMAKE_MATCH_1}")
+# Per problem: 2 ECDFs, convergence, box plot and the paper's 9 figures.
+if(NOT images EQUAL 26)
+  message(FATAL_ERROR "the page loaded ${images} images, not 26")
+endif()
+
+run_checked(${browser} --screenshot=${WORK_DIR}/screenshot.png --window-size=1280,3000
+            --hide-scrollbars "file://${index}")
+file(SIZE ${WORK_DIR}/screenshot.png screenshot_size)
+if(screenshot_size LESS 10000)
+  message(FATAL_ERROR "the screenshot is only ${screenshot_size} bytes")
+endif()
+message(STATUS "Chromium loaded all ${images} figures with no script error; "
+               "screenshot ${WORK_DIR}/screenshot.png")

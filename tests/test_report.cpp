@@ -1,0 +1,355 @@
+// `quadtune report` (DESIGN.md sections 5, 7 and 9): the report of a small campaign that the test
+// runs itself has every table and figure, well formed, with headings computed from the data; bad
+// input exits with status 2 and one line, and never leaves half a report.
+
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "tests/xml_check.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliResult {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_file(const fs::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
+}
+
+const fs::path& work_dir() {
+  static const fs::path dir = [] {
+    const fs::path d = fs::path(QUADTUNE_TEST_WORK_DIR) / "report";
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+// A folder of this test process's own.
+fs::path scratch(const std::string& name) {
+  const fs::path dir = work_dir() / (name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+CliResult run_quadtune(const std::string& args) {
+  const fs::path dir = scratch("cli");
+  const std::string command = std::string(QUADTUNE_CLI) + " " + args + " >" +
+                              (dir / "out").string() + " 2>" + (dir / "err").string();
+  const int raw = std::system(command.c_str());
+  CliResult r{WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_file(dir / "out"),
+              read_file(dir / "err")};
+  fs::remove_all(dir);
+  return r;
+}
+
+int line_count(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+// Four optimizers with fpa, the joint problem and a per-loop one, 3 seeds, budget 60: a few
+// seconds. Every test process shares the one campaign; a lock keeps two from writing it at once,
+// and a finished campaign is only resumed (nothing to run).
+constexpr const char* kCampaignConfig = R"({
+  "optimizers": [{"name": "fpa"}, {"name": "pso", "options": {"population": 10}},
+                 {"name": "ga", "options": {"population": 10}}, {"name": "random"}],
+  "problems": ["step", "loop:yaw"], "seeds": 3, "budget": 60, "seed": 3})";
+const std::vector<std::string> kOptimizers = {"fpa", "pso", "ga", "random"};
+const std::vector<std::string> kProblems = {"step", "loop:yaw"};
+
+const fs::path& campaign_dir() {
+  static const fs::path dir = [] {
+    const fs::path d = work_dir() / "campaign";
+    const int lock = ::open((work_dir() / "campaign.lock").c_str(), O_CREAT | O_RDWR, 0644);
+    ::flock(lock, LOCK_EX);
+    write_file(work_dir() / "campaign-config.json", kCampaignConfig);
+    const std::string args = "campaign " + (work_dir() / "campaign-config.json").string() +
+                             " --out " + d.string() + " --jobs 2 --quiet";
+    CliResult r = run_quadtune(args);
+    if (r.status == 2) {  // a campaign of an older config of this test: start again
+      fs::remove_all(d);
+      r = run_quadtune(args);
+    }
+    ::flock(lock, LOCK_UN);
+    ::close(lock);
+    if (r.status != 0) ADD_FAILURE() << "campaign failed: " << r.err;
+    return d;
+  }();
+  return dir;
+}
+
+std::string slug(const std::string& problem) {
+  std::string s = problem;
+  std::replace(s.begin(), s.end(), ':', '-');
+  return s;
+}
+
+// The figures a problem must have: the fixed-target and fixed-budget plots, and for these
+// quadrotor problems the paper's three figures on its three trajectories.
+std::vector<std::string> expected_figures(const std::string& problem) {
+  const std::string p = "figures/" + slug(problem) + "-";
+  std::vector<std::string> files = {p + "ecdf-evaluations.svg", p + "ecdf-seconds.svg",
+                                    p + "convergence.svg", p + "final-j.svg"};
+  for (const char* scenario : {"figure8", "helix", "square"})
+    for (const char* kind : {"inputs", "attitude", "path"})
+      files.push_back(p + scenario + "-" + kind + ".svg");
+  return files;
+}
+
+std::vector<std::string> matches(const std::string& text, const std::string& pattern) {
+  std::vector<std::string> out;
+  const std::regex re(pattern);
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), re); it != std::sregex_iterator();
+       ++it)
+    out.push_back((*it)[1].str());
+  return out;
+}
+
+struct Report {
+  CliResult cli;
+  fs::path dir;
+};
+
+Report make_report(const std::string& name, const std::string& extra = "") {
+  const fs::path out = scratch(name) / "report";
+  return {
+      run_quadtune("report " + campaign_dir().string() + " --out " + out.string() + " " + extra),
+      out};
+}
+
+// Median final J per optimizer on `problem`, straight from the records.
+std::map<std::string, double> medians_from_records(const std::string& problem) {
+  std::map<std::string, std::vector<double>> values;
+  std::istringstream lines(read_file(campaign_dir() / "results.jsonl"));
+  std::string line;
+  while (std::getline(lines, line)) {
+    const nlohmann::json r = nlohmann::json::parse(line);
+    if (r.at("problem") == problem) values[r.at("optimizer")].push_back(r.at("best_f"));
+  }
+  std::map<std::string, double> medians;
+  for (auto& [optimizer, v] : values) {
+    std::sort(v.begin(), v.end());
+    medians[optimizer] =
+        v.size() % 2 ? v[v.size() / 2] : (v[v.size() / 2 - 1] + v[v.size() / 2]) / 2;
+  }
+  return medians;
+}
+
+TEST(Report, HasEveryTableAndFigureWellFormed) {
+  const Report report = make_report("full");
+  ASSERT_EQ(report.cli.status, 0) << report.cli.err;
+  // stdout is the one line naming index.html.
+  EXPECT_EQ(report.cli.out, (report.dir / "index.html").string() + "\n");
+
+  for (const std::string& problem : kProblems)
+    for (const std::string& figure : expected_figures(problem)) {
+      const fs::path svg = report.dir / figure;
+      ASSERT_TRUE(fs::exists(svg)) << figure;
+      const std::string text = read_file(svg);
+      ASSERT_GT(text.size(), 500u) << figure;
+      const quadtune::testing::XmlCheck xml = quadtune::testing::check_xml(text);
+      EXPECT_TRUE(xml.well_formed) << figure << ": " << xml.error;
+      EXPECT_EQ(xml.root, "svg") << figure;
+      // Every optimizer appears in the legend of every figure but the box plot's axis, too.
+      for (const std::string& optimizer : kOptimizers)
+        EXPECT_NE(text.find(">" + optimizer), std::string::npos) << optimizer << " in " << figure;
+    }
+  // No temporary file is left behind: only the expected figures.
+  std::set<std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(report.dir))
+    if (entry.is_regular_file()) files.insert(fs::relative(entry.path(), report.dir).string());
+  std::set<std::string> expected = {"index.html", "report.md"};
+  for (const std::string& problem : kProblems)
+    for (const std::string& figure : expected_figures(problem)) expected.insert(figure);
+  EXPECT_EQ(files, expected);
+  for (const auto& entry : fs::directory_iterator(report.dir.parent_path()))
+    EXPECT_EQ(entry.path().filename(), "report") << "left beside the report: " << entry.path();
+
+  // The HTML: the tables of each problem (accuracy, targets, statistics, cost, generalisation),
+  // the ranking across the two problems, provenance; every image an existing figure; no network.
+  const std::string html = read_file(report.dir / "index.html");
+  EXPECT_GE(matches(html, "(<table>)").size(), 5u * kProblems.size() + 2);
+  for (const char* header : {"median J", "IQR", "diverged best points", "ERT (evaluations)",
+                             "p (Holm)", "per evaluation (records)", "J on helix", "mean rank"})
+    EXPECT_NE(html.find(header), std::string::npos) << header;
+  const std::vector<std::string> images = matches(html, "<img src=\"([^\"]+)\"");
+  EXPECT_EQ(images.size(), expected.size() - 2);
+  for (const std::string& image : images) EXPECT_TRUE(fs::exists(report.dir / image)) << image;
+  EXPECT_EQ(html.find("http://"), std::string::npos);
+  EXPECT_EQ(html.find("https://"), std::string::npos);
+  EXPECT_NE(html.find("data-status=\"pending\""), std::string::npos);
+
+  // The Markdown: the same figures by relative link, and pipe tables.
+  const std::string md = read_file(report.dir / "report.md");
+  const std::vector<std::string> links = matches(md, R"(!\[[^\]]*\]\(([^)]+)\))");
+  EXPECT_EQ(links.size(), images.size());
+  for (const std::string& link : links) {
+    EXPECT_FALSE(fs::path(link).is_absolute()) << link;
+    EXPECT_TRUE(fs::exists(report.dir / link)) << link;
+  }
+  EXPECT_NE(md.find("| optimizer | runs | median J |"), std::string::npos);
+
+  // Provenance from campaign.json.
+  const nlohmann::json manifest =
+      nlohmann::json::parse(read_file(campaign_dir() / "campaign.json"));
+  for (const char* key : {"version", "host", "started"})
+    EXPECT_NE(md.find(manifest["provenance"][key].get<std::string>()), std::string::npos) << key;
+}
+
+TEST(Report, HeadingsOpenWithFindingsFromTheDataAndARerunReplacesTheReport) {
+  const Report report = make_report("findings");
+  ASSERT_EQ(report.cli.status, 0) << report.cli.err;
+  const std::string md = read_file(report.dir / "report.md");
+  for (const std::string& problem : kProblems) {
+    const std::map<std::string, double> medians = medians_from_records(problem);
+    ASSERT_EQ(medians.size(), kOptimizers.size());
+    const auto best =
+        std::min_element(medians.begin(), medians.end(),
+                         [](const auto& a, const auto& b) { return a.second < b.second; });
+    // The accuracy heading names the optimizer with the lowest median, found here independently.
+    const std::string heading = "### " + best->first + " has the lowest median final J";
+    const std::size_t at = md.find(heading);
+    ASSERT_NE(at, std::string::npos) << problem << ": expected '" << heading << "'";
+    EXPECT_NE(md.find("(" + problem + ": accuracy)", at), std::string::npos);
+  }
+  // Every heading below the title opens with a sentence, not a bare topic.
+  for (const std::string& heading : matches(md, "\n#{2,3} ([^\n]+)")) {
+    if (heading == "Provenance") continue;
+    EXPECT_GT(heading.size(), 25u) << heading;
+  }
+
+  // Run again into the same REPORTDIR, the report is replaced whole: nothing of the old one stays.
+  write_file(report.dir / "figures" / "stale.svg", "<svg/>");
+  const CliResult again =
+      run_quadtune("report " + campaign_dir().string() + " --out " + report.dir.string());
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_FALSE(fs::exists(report.dir / "figures" / "stale.svg"));
+  EXPECT_EQ(read_file(report.dir / "report.md"), md);
+}
+
+TEST(Report, CostsComeFromAGoogleBenchmarkFileWhenGiven) {
+  const fs::path bench = scratch("bench") / "bench.json";
+  // As quadtune-bench writes it: BM_TuneStep's real time per run and its evaluations counter.
+  write_file(bench, R"({"context": {"git_revision": "abc123"}, "benchmarks": [
+    {"name": "BM_TuneStep/pso", "run_type": "iteration", "iterations": 1, "real_time": 750.0,
+     "cpu_time": 740.0, "time_unit": "ms", "best_J": 0.5, "evaluations": 200},
+    {"name": "BM_TuneStep/fpa", "run_type": "iteration", "iterations": 1, "real_time": 1500.0,
+     "cpu_time": 1490.0, "time_unit": "ms", "best_J": 0.6, "evaluations": 200},
+    {"name": "BM_TuneStep/ga", "run_type": "iteration", "iterations": 1, "real_time": 1000.0,
+     "cpu_time": 990.0, "time_unit": "ms", "best_J": 0.6, "evaluations": 200},
+    {"name": "BM_TuneStep/random", "run_type": "iteration", "iterations": 1, "real_time": 2000.0,
+     "cpu_time": 1990.0, "time_unit": "ms", "best_J": 0.9, "evaluations": 200}]})");
+  const Report report = make_report("with-bench", "--bench " + bench.string());
+  ASSERT_EQ(report.cli.status, 0) << report.cli.err;
+  const std::string md = read_file(report.dir / "report.md");
+  // 750 ms / 200 evaluations and 2000 ms / 200, the cheapest and the dearest.
+  EXPECT_NE(md.find("pso is the cheapest per evaluation at 3.75 ms and random the dearest at 10 ms "
+                    "(from Google Benchmark)"),
+            std::string::npos);
+  EXPECT_NE(md.find("| pso |"), std::string::npos);
+  EXPECT_NE(md.find("abc123"), std::string::npos);
+  // loop:yaw is not what BM_TuneStep measures: its costs come from the records.
+  EXPECT_NE(md.find("(from the records' wall time) (loop:yaw: cost)"), std::string::npos);
+}
+
+TEST(Report, ACorruptLineIsSkippedWithAWarningNamingIt) {
+  const fs::path dir = scratch("corrupt") / "campaign";
+  fs::create_directories(dir);
+  fs::copy_file(campaign_dir() / "campaign.json", dir / "campaign.json");
+  std::istringstream lines(read_file(campaign_dir() / "results.jsonl"));
+  std::string line, text;
+  for (int n = 1; std::getline(lines, line); ++n)
+    text += (n == 3 ? "{\"optimizer\": \"pso\", oops\n" : "") + line + "\n";
+  write_file(dir / "results.jsonl", text);
+  const CliResult r = run_quadtune("report " + dir.string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(line_count(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("line 3 is not a result record"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "report" / "index.html"));  // the default REPORTDIR
+  EXPECT_NE(read_file(dir / "report" / "report.md").find("line 3"), std::string::npos);
+}
+
+// Bad input: status 2, one line on stderr, and no report directory.
+void expect_usage_error(const std::string& args, const std::string& what, const fs::path& no_dir) {
+  const CliResult r = run_quadtune(args);
+  EXPECT_EQ(r.status, 2) << args << "\n" << r.err;
+  EXPECT_EQ(line_count(r.err), 1) << args << "\n" << r.err;
+  EXPECT_NE(r.err.find(what), std::string::npos) << args << "\n" << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  if (!no_dir.empty()) {
+    EXPECT_FALSE(fs::exists(no_dir)) << no_dir;
+  }
+}
+
+TEST(Report, BadInputExitsWithStatusTwoAndOneLine) {
+  const fs::path root = scratch("bad");
+  const fs::path out = root / "out";
+
+  const fs::path empty = root / "empty";  // a campaign without results
+  fs::create_directories(empty);
+  fs::copy_file(campaign_dir() / "campaign.json", empty / "campaign.json");
+  write_file(empty / "results.jsonl", "");
+  expect_usage_error("report " + empty.string() + " --out " + out.string(), "no result records",
+                     out);
+  fs::remove(empty / "results.jsonl");
+  expect_usage_error("report " + empty.string() + " --out " + out.string(),
+                     "results.jsonl is missing", out);
+
+  const fs::path no_manifest = root / "no-manifest";
+  fs::create_directories(no_manifest);
+  fs::copy_file(campaign_dir() / "results.jsonl", no_manifest / "results.jsonl");
+  expect_usage_error("report " + no_manifest.string() + " --out " + out.string(),
+                     "campaign.json is missing", out);
+  expect_usage_error("report " + (root / "nowhere").string(), "does not exist", root / "nowhere");
+  expect_usage_error("report", "dir is required", {});
+  expect_usage_error("report " + campaign_dir().string() + " --colour red", "--colour", {});
+
+  const std::string good = "report " + campaign_dir().string() + " --out " + out.string();
+  expect_usage_error(good + " --bench " + (root / "missing.json").string(), "cannot read --bench",
+                     out);
+  write_file(root / "malformed.json", "{\"benchmarks\": [");
+  expect_usage_error(good + " --bench " + (root / "malformed.json").string(), "not valid JSON",
+                     out);
+  write_file(root / "other.json", "{\"results\": []}");
+  expect_usage_error(good + " --bench " + (root / "other.json").string(), "no \"benchmarks\" list",
+                     out);
+
+  // A directory that is not a report is never replaced.
+  const fs::path occupied = root / "occupied";
+  fs::create_directories(occupied);
+  write_file(occupied / "notes.txt", "mine");
+  expect_usage_error("report " + campaign_dir().string() + " --out " + occupied.string(),
+                     "not a report", {});
+  EXPECT_EQ(read_file(occupied / "notes.txt"), "mine");
+}
+
+}  // namespace
