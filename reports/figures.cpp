@@ -111,7 +111,7 @@ GnuplotFigure ecdf_figure(const Labels& labels, const std::vector<EcdfSeries>& s
   GnuplotFigure figure;
   std::ostringstream script = numbers();
   script << gnuplot_preamble(900, 480) << axes(labels) << "set logscale x\nset xrange [" << x_min
-         << ":" << x_max << "]\nset yrange [0:1.02]\nset key right bottom inside\n";
+         << ":" << x_max << "]\nset yrange [0:1.02]\n";
   std::vector<std::string> items;
   for (std::size_t i = 0; i < series.size(); ++i) {
     // From (x_min, 0) through every step to the end of the axis.

@@ -102,13 +102,21 @@ std::string budget_finding(const ProblemAnalysis& a) {
       if (!fresh && p.median < it->second.first) it->second = {p.median, o.optimizer};
     }
   if (leader.empty()) return "No run recorded a history.";
-  const std::string final_leader = leader.rbegin()->second.second;
-  double from = leader.rbegin()->first;
-  for (auto it = leader.rbegin(); it != leader.rend() && it->second.second == final_leader; ++it)
-    from = it->first;
-  return final_leader + " has the lowest median best-so-far J from " + format_number(from, 4) +
-         " evaluations to the end of the budget (" + format_number(leader.rbegin()->first, 4) +
-         "), where it is " + format_j(leader.rbegin()->second.first) + ".";
+  const auto last = leader.rbegin();
+  const std::string& final_leader = last->second.second;
+  auto first_of_lead = last;
+  while (std::next(first_of_lead) != leader.rend() &&
+         std::next(first_of_lead)->second.second == final_leader)
+    ++first_of_lead;
+  const std::string end = format_number(last->first, 4) + " evaluations";
+  const std::string value = format_j(last->second.first);
+  if (first_of_lead == last && std::next(last) != leader.rend())
+    return final_leader + " overtakes " + std::next(last)->second.second +
+           " only at the end of the budget, " + end + ", with a median best-so-far J of " + value +
+           ".";
+  return final_leader + " has the lowest median best-so-far J from " +
+         format_number(first_of_lead->first, 4) + " evaluations to the end of the budget (" + end +
+         "), where it is " + value + ".";
 }
 
 std::string statistics_finding(const ProblemAnalysis& a) {
@@ -121,10 +129,15 @@ std::string statistics_finding(const ProblemAnalysis& a) {
   std::map<Verdict, std::vector<std::string>> by_verdict;
   for (const Comparison& c : a.comparisons) by_verdict[c.verdict].push_back(c.optimizer);
   std::vector<std::string> parts;
+  const auto verb = [&](Verdict v, const char* one, const char* several) {
+    return std::string(by_verdict[v].size() == 1 ? one : several);
+  };
   if (!by_verdict[Verdict::won].empty())
-    parts.push_back(list_names(by_verdict[Verdict::won]) + " beat " + kReferenceOptimizer);
+    parts.push_back(list_names(by_verdict[Verdict::won]) + verb(Verdict::won, " beats ", " beat ") +
+                    kReferenceOptimizer);
   if (!by_verdict[Verdict::lost].empty())
-    parts.push_back(list_names(by_verdict[Verdict::lost]) + " lose to it");
+    parts.push_back(list_names(by_verdict[Verdict::lost]) +
+                    verb(Verdict::lost, " loses to it", " lose to it"));
   if (!by_verdict[Verdict::tie].empty())
     parts.push_back(list_names(by_verdict[Verdict::tie]) +
                     (by_verdict[Verdict::tie].size() == 1 ? " is" : " are") +

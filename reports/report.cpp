@@ -108,7 +108,8 @@ class ReportBuilder {
     Section overview{2, ranking_finding(problems, ranking), "overall ranking", {}, {}, {}};
     overview.notes.push_back(std::to_string(data_.records.size()) + " runs of " +
                              std::to_string(data_.optimizers.size()) + " optimizers on " +
-                             std::to_string(problems.size()) + " problems, from " +
+                             std::to_string(problems.size()) +
+                             (problems.size() == 1 ? " problem" : " problems") + ", from " +
                              data_.directory.string() + ".");
     if (ranking) overview.tables.push_back(ranking_table(*ranking));
     for (const std::string& warning : data_.warnings)
