@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# The main job: builds quadtune and simulates the paper's gains on the four scenarios of
-# MODEL.md section 6, printing each J (compare MODEL.md section 8).
+# The main job: builds quadtune, runs the built-in default campaign into out/default (resumed if
+# it was interrupted) and writes its comparison report; the last line printed is the path of the
+# report's index.html.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
-for scenario in step figure8 helix square; do
-  "${QUADTUNE_BUILD_DIR:-build}/quadtune" simulate --scenario "$scenario" --gains paper
-done
+quadtune="${QUADTUNE_BUILD_DIR:-build}/quadtune"
+"$quadtune" campaign --out out/default --jobs 2
+"$quadtune" report out/default
