@@ -1,6 +1,8 @@
 #include "reports/benchmark_data.h"
 
+#include <algorithm>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -24,6 +26,24 @@ std::optional<double> counter(const BenchmarkFile& file, const std::string& name
   const auto c = it->second.counters.find(key);
   if (c == it->second.counters.end()) return std::nullopt;
   return c->second;
+}
+
+// The benchmark's name without the run options Google Benchmark appends, such as
+// "BM_TuneStep/pso/iterations:1/real_time" -> "BM_TuneStep/pso".
+std::string family_and_arguments(const std::string& name) {
+  static const std::regex kRunOption(
+      "(iterations|threads|repeats):[0-9]+|real_time|manual_time|process_time|"
+      "(min_time|min_warmup_time):.*");
+  std::string out;
+  std::size_t start = 0;
+  while (start <= name.size()) {
+    const std::size_t slash = std::min(name.find('/', start), name.size());
+    const std::string segment = name.substr(start, slash - start);
+    if (out.empty() || !std::regex_match(segment, kRunOption))
+      out += (out.empty() ? "" : "/") + segment;
+    start = slash + 1;
+  }
+  return out;
 }
 
 }  // namespace
@@ -95,7 +115,7 @@ BenchmarkFile load_benchmark_file(const std::filesystem::path& path) {
         for (const char* f : kOwnFields) own = own || key == f;
         if (!own) entry.counters[key] = value.get<double>();
       }
-      file.entries[b.at("name").get<std::string>()] = std::move(entry);
+      file.entries[family_and_arguments(b.at("name").get<std::string>())] = std::move(entry);
     }
   } catch (const nlohmann::json::exception& e) {
     throw std::invalid_argument("--bench file " + path.string() + " has a malformed benchmark (" +

@@ -17,8 +17,9 @@ struct BenchmarkEntry {
 
 struct BenchmarkFile {
   std::string path;
-  std::string git_revision;                       // from the context, when recorded
-  std::map<std::string, BenchmarkEntry> entries;  // by benchmark name; iteration runs only
+  std::string git_revision;  // from the context, when recorded
+  // By benchmark name less its run options ("/iterations:1/real_time"); iteration runs only.
+  std::map<std::string, BenchmarkEntry> entries;
 
   // BM_TuneStep/<optimizer>: seconds per evaluation and per run of one `step` tune at its budget.
   std::optional<double> tune_seconds_per_evaluation(const std::string& optimizer) const;

@@ -38,15 +38,16 @@ std::string verdict_name(Verdict verdict) {
 
 std::vector<EvaluationCost> evaluation_costs(const ProblemAnalysis& analysis,
                                              const BenchmarkFile* bench) {
-  std::vector<EvaluationCost> costs;
+  // One source for all, so that the costs compare: the benchmark only where it measured every
+  // optimizer of the problem.
+  std::vector<EvaluationCost> from_records, from_benchmark;
   for (const OptimizerResults& o : analysis.optimizers) {
-    EvaluationCost c{o.optimizer, o.cost.median_evaluation_s, false};
+    from_records.push_back({o.optimizer, o.cost.median_evaluation_s, false});
     if (benchmarked(analysis, bench))
       if (const auto s = bench->tune_seconds_per_evaluation(o.optimizer))
-        c = {o.optimizer, *s, true};
-    costs.push_back(c);
+        from_benchmark.push_back({o.optimizer, *s, true});
   }
-  return costs;
+  return from_benchmark.size() == from_records.size() ? from_benchmark : from_records;
 }
 
 Table accuracy_table(const ProblemAnalysis& a) {

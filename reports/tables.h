@@ -16,8 +16,8 @@ namespace quadtune::reports {
 // The problem Google Benchmark's BM_TuneStep runs (benchmarks/bench/quadtune_bench.cpp).
 inline constexpr const char* kBenchmarkedProblem = "step";
 
-// Time per evaluation of one optimizer on one problem: from the Google Benchmark file where it
-// measured this optimizer on this problem, otherwise from the records' wall_s.
+// Time per evaluation of each optimizer on one problem: from the Google Benchmark file where it
+// measured every one of them on this problem, otherwise from the records' wall_s.
 struct EvaluationCost {
   std::string optimizer;
   double seconds = 0.0;

@@ -258,15 +258,16 @@ TEST(Report, HeadingsOpenWithFindingsFromTheDataAndARerunReplacesTheReport) {
 
 TEST(Report, CostsComeFromAGoogleBenchmarkFileWhenGiven) {
   const fs::path bench = scratch("bench") / "bench.json";
-  // As quadtune-bench writes it: BM_TuneStep's real time per run and its evaluations counter.
+  // As quadtune-bench writes it: BM_TuneStep's name with its run options, its real time per run
+  // and its evaluations counter.
   write_file(bench, R"({"context": {"git_revision": "abc123"}, "benchmarks": [
-    {"name": "BM_TuneStep/pso", "run_type": "iteration", "iterations": 1, "real_time": 750.0,
+    {"name": "BM_TuneStep/pso/iterations:1/real_time", "run_type": "iteration", "iterations": 1, "real_time": 750.0,
      "cpu_time": 740.0, "time_unit": "ms", "best_J": 0.5, "evaluations": 200},
-    {"name": "BM_TuneStep/fpa", "run_type": "iteration", "iterations": 1, "real_time": 1500.0,
+    {"name": "BM_TuneStep/fpa/iterations:1/real_time", "run_type": "iteration", "iterations": 1, "real_time": 1500.0,
      "cpu_time": 1490.0, "time_unit": "ms", "best_J": 0.6, "evaluations": 200},
-    {"name": "BM_TuneStep/ga", "run_type": "iteration", "iterations": 1, "real_time": 1000.0,
+    {"name": "BM_TuneStep/ga/iterations:1/real_time", "run_type": "iteration", "iterations": 1, "real_time": 1000.0,
      "cpu_time": 990.0, "time_unit": "ms", "best_J": 0.6, "evaluations": 200},
-    {"name": "BM_TuneStep/random", "run_type": "iteration", "iterations": 1, "real_time": 2000.0,
+    {"name": "BM_TuneStep/random/iterations:1/real_time", "run_type": "iteration", "iterations": 1, "real_time": 2000.0,
      "cpu_time": 1990.0, "time_unit": "ms", "best_J": 0.9, "evaluations": 200}]})");
   const Report report = make_report("with-bench", "--bench " + bench.string());
   ASSERT_EQ(report.cli.status, 0) << report.cli.err;
@@ -287,15 +288,24 @@ TEST(Report, ACorruptLineIsSkippedWithAWarningNamingIt) {
   fs::copy_file(campaign_dir() / "campaign.json", dir / "campaign.json");
   std::istringstream lines(read_file(campaign_dir() / "results.jsonl"));
   std::string line, text;
-  for (int n = 1; std::getline(lines, line); ++n)
-    text += (n == 3 ? "{\"optimizer\": \"pso\", oops\n" : "") + line + "\n";
+  for (int n = 1; std::getline(lines, line); ++n) {
+    // Line 3 is not JSON; the record after it carries a field from the future, which is ignored.
+    if (n == 3) {
+      text += "{\"optimizer\": \"pso\", oops\n";
+      line.insert(1, "\"from_a_later_version\": {\"x\": [1, 2]}, ");
+    }
+    text += line + "\n";
+  }
   write_file(dir / "results.jsonl", text);
   const CliResult r = run_quadtune("report " + dir.string());
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(line_count(r.err), 1) << r.err;
   EXPECT_NE(r.err.find("line 3 is not a result record"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::exists(dir / "report" / "index.html"));  // the default REPORTDIR
-  EXPECT_NE(read_file(dir / "report" / "report.md").find("line 3"), std::string::npos);
+  const std::string md = read_file(dir / "report" / "report.md");
+  EXPECT_NE(md.find("line 3"), std::string::npos);
+  // Every record is used, the one with the unknown field included.
+  EXPECT_NE(md.find("24 runs of 4 optimizers on 2 problems"), std::string::npos);
 }
 
 // Bad input: status 2, one line on stderr, and no report directory.
