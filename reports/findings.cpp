@@ -83,12 +83,14 @@ std::string target_finding(const ProblemAnalysis& a) {
     const auto reached = by_ert(a, k);
     if (reached.size() >= 2) return ert_comparison(*reached[0], *reached[1], k) + ".";
   }
+  // Here at most one optimizer reaches even the loosest target.
   for (int k = kTargetCount - 1; k >= 0; --k) {
     const auto reached = by_ert(a, k);
     if (!reached.empty())
-      return "Only " + reached.front()->optimizer + " reaches " + target_name(k) + " (ERT " +
+      return "Only " + reached.front()->optimizer + " reaches any target, up to " + target_name(k) +
+             " with an ERT of " +
              format_number(reached.front()->targets[static_cast<std::size_t>(k)].ert, 4) +
-             " evaluations).";
+             " evaluations.";
   }
   return "No optimizer reaches even " + target_name(0) + ".";
 }
@@ -137,11 +139,11 @@ std::string statistics_finding(const ProblemAnalysis& a) {
                     kReferenceOptimizer);
   if (!by_verdict[Verdict::lost].empty())
     parts.push_back(list_names(by_verdict[Verdict::lost]) +
-                    verb(Verdict::lost, " loses to it", " lose to it"));
+                    verb(Verdict::lost, " loses to ", " lose to ") + kReferenceOptimizer);
   if (!by_verdict[Verdict::tie].empty())
     parts.push_back(list_names(by_verdict[Verdict::tie]) +
                     (by_verdict[Verdict::tie].size() == 1 ? " is" : " are") +
-                    " not significantly different from it");
+                    " not significantly different from " + kReferenceOptimizer);
   std::string s = "At " + format_number(kSignificance) + " after Holm's correction, ";
   for (std::size_t i = 0; i < parts.size(); ++i)
     s += (i == 0 ? "" : i + 1 == parts.size() ? " and " : ", ") + parts[i];

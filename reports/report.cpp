@@ -158,13 +158,16 @@ class ReportBuilder {
                            by_evaluations, 1.0, std::max(2.0, a.max_evaluations)),
                p + "-ecdf-evaluations",
                "Runtime ECDF on evaluations, aggregated over the four targets (COCO)."));
+    // A log axis needs a positive start: half the first hit, or a thousandth of the longest run.
     const double seconds_max = std::max(a.max_seconds, 1e-9);
-    target.figures.push_back(render(
-        ecdf_figure({a.problem + ": runtime ECDF over " + targets, "wall time (s, log)",
-                     "fraction of (run, target) pairs solved"},
-                    by_seconds, std::min(min_seconds, seconds_max) / 2.0, seconds_max * 1.01),
-        p + "-ecdf-seconds",
-        "Runtime ECDF on seconds, each run's hits at its mean time per evaluation."));
+    const double seconds_min =
+        min_seconds > 0 && min_seconds <= seconds_max ? min_seconds / 2.0 : seconds_max / 1e3;
+    target.figures.push_back(
+        render(ecdf_figure({a.problem + ": runtime ECDF over " + targets, "wall time (s, log)",
+                            "fraction of (run, target) pairs solved"},
+                           by_seconds, seconds_min, seconds_max * 1.01),
+               p + "-ecdf-seconds",
+               "Runtime ECDF on seconds, each run's hits at its mean time per evaluation."));
     doc.sections.push_back(std::move(target));
 
     Section budget{3, budget_finding(a), a.problem + ": fixed budget", {}, {}, {}};
