@@ -117,6 +117,14 @@ if(QUADTUNE_WITH_CERES)
   target_sources(quadtune PRIVATE benchmarks/quadrotor_derivatives.cpp
     benchmarks/quadrotor_derivatives_3.cpp benchmarks/quadrotor_derivatives_12.cpp
     benchmarks/quadrotor_derivatives_18.cpp optimizers/ceres_optimizer.cpp)
+  if(QUADTUNE_SANITIZE)
+    # Under UBSan, GCC spends minutes on the inlined Jet simulations (over 4 minutes for
+    # Jet<18> at -O3, 8 s with ASan alone); without inlining they take seconds, still fully
+    # instrumented, and the derivative tests run at about the same speed.
+    set_source_files_properties(benchmarks/quadrotor_derivatives_3.cpp
+      benchmarks/quadrotor_derivatives_12.cpp benchmarks/quadrotor_derivatives_18.cpp
+      PROPERTIES COMPILE_OPTIONS "-O1;-fno-inline")
+  endif()
   target_compile_definitions(quadtune PUBLIC QUADTUNE_HAVE_CERES)
   target_link_libraries(quadtune PUBLIC Ceres::ceres)
 endif()
