@@ -66,9 +66,15 @@ if(QUADTUNE_WERROR)
   target_compile_options(quadtune_flags INTERFACE -Werror)
 endif()
 if(QUADTUNE_SANITIZE)
+  # The instrumented build is for finding faults, not for speed: -O1 compiles in about 60% of
+  # the time of -O3, and the suite still runs in minutes.
+  string(REPLACE "-O3" "-O1" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
   target_compile_options(quadtune_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                                                   -fno-sanitize-recover=all)
   target_link_options(quadtune_flags INTERFACE -fsanitize=address,undefined)
+  # GCC 12's flow analysis under the sanitizers reports std::regex's own std::function members
+  # as maybe-uninitialized (libstdc++ headers); the Release build keeps the warning.
+  target_compile_options(quadtune_flags INTERFACE -Wno-maybe-uninitialized)
 endif()
 
 include(cmake/GitRevision.cmake)

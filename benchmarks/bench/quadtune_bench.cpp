@@ -190,24 +190,36 @@ void tune_run(benchmark::State& state, const std::string& name) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(summary.evaluations));
 }
 
-// Thread scaling: `threads` independent runs (random search on `step`, as campaign cells are) on
-// as many threads. Items per second are `step` evaluations per second over all threads.
-void BM_CellThreadScaling(benchmark::State& state) {
+// Thread scaling: `threads` independent runs on `step` (as campaign cells are) on as many threads.
+// Items per second are `step` evaluations per second over all threads. Two kinds of cell:
+// random search evaluates SIMD batches, LN_BOBYQA one scalar point at a time.
+void BM_CellThreadScaling(benchmark::State& state, const char* optimizer_name) {
   const std::size_t threads = static_cast<std::size_t>(state.range(0));
-  const Optimizer random = builtin_optimizers().make("random");
+  const Optimizer optimizer = builtin_optimizers().make(optimizer_name);
   const Problem step = make_problem("step");
   constexpr std::size_t kBudget = 100;
   for (auto _ : state) {
     std::vector<std::thread> workers;
     for (std::size_t t = 0; t < threads; ++t)
       workers.emplace_back([&, t] {
-        benchmark::DoNotOptimize(minimize(random, step, {kBudget, t + 1, {}}).best_f);
+        benchmark::DoNotOptimize(minimize(optimizer, step, {kBudget, t + 1, {}}).best_f);
       });
     for (std::thread& w : workers) w.join();
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(threads * kBudget));
 }
-BENCHMARK(BM_CellThreadScaling)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_CellThreadScaling, batch_random, "random")
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+#ifdef QUADTUNE_HAVE_NLOPT
+BENCHMARK_CAPTURE(BM_CellThreadScaling, scalar_bobyqa, "nlopt:LN_BOBYQA")
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+#endif
 
 void register_optimizer_benchmarks() {
   const OptimizerRegistry registry = builtin_optimizers();
