@@ -30,7 +30,9 @@ struct OptimizerCase {
 };
 
 // gtest names a case by this, instead of printing its bytes.
-inline void PrintTo(const OptimizerCase& c, std::ostream* os) { *os << c.name; }
+inline void PrintTo(const OptimizerCase& c, std::ostream* os) {
+  *os << c.name;
+}
 
 #ifdef QUADTUNE_HAVE_NLOPT
 inline std::vector<std::vector<OptionAssignment>> nlopt_invalid_options() {

@@ -96,8 +96,8 @@ TEST_P(OptimizerSuite, RejectsInvalidOptions) {
   const OptimizerRegistry registry = builtin_optimizers();
   ASSERT_FALSE(GetParam().invalid_options.empty()) << "list at least one invalid option";
   for (const auto& assignments : GetParam().invalid_options)
-    EXPECT_THROW(registry.make(GetParam().name, assignments), std::invalid_argument)
-        << join_names(assignments, [](const OptionAssignment& a) { return a.first + "=" + a.second; });
+    EXPECT_THROW(registry.make(GetParam().name, assignments), std::invalid_argument) << join_names(
+        assignments, [](const OptionAssignment& a) { return a.first + "=" + a.second; });
   EXPECT_THROW(registry.make(GetParam().name, std::vector<OptionAssignment>{{"no_such_key", "1"}}),
                std::invalid_argument);
 }

@@ -20,7 +20,8 @@ struct CompassSearchOptions {
   }
   std::string validate() const {
     if (!(initial_step > 0.0 && initial_step <= 1.0)) return "initial_step must lie in (0, 1]";
-    if (!(min_step > 0.0 && min_step < initial_step)) return "min_step must lie in (0, initial_step)";
+    if (!(min_step > 0.0 && min_step < initial_step))
+      return "min_step must lie in (0, initial_step)";
     return "";
   }
 };
