@@ -203,6 +203,21 @@ TEST(Campaign, SameResultsAtAnyJobCount) {
   EXPECT_EQ(canonical_records(one / "results.jsonl"), canonical_records(two / "results.jsonl"));
 }
 
+#ifdef QUADTUNE_HAVE_NLOPT
+// NLopt cells run concurrently where NLopt's generator is per thread (Debian's): CRS2 draws from
+// it on every step and SBPLX from a random start, so any sharing would change the records.
+TEST(Campaign, SameNloptResultsAtAnyJobCount) {
+  const char* config = R"({
+    "optimizers": [{"name": "nlopt:GN_CRS2_LM"}, {"name": "nlopt:LN_SBPLX"}],
+    "problems": ["sphere:3", "rastrigin:2"], "seeds": 3, "budget": 300, "seed": 5})";
+  const fs::path one = fresh_dir("nlopt-jobs1"), two = fresh_dir("nlopt-jobs2");
+  run(config, one, 1);
+  run(config, two, 2);
+  EXPECT_EQ(lines_of(two / "results.jsonl").size(), 12u);
+  EXPECT_EQ(canonical_records(one / "results.jsonl"), canonical_records(two / "results.jsonl"));
+}
+#endif
+
 TEST(Campaign, ResumesAfterAPartialLineWithoutLosingOrDuplicatingCells) {
   const fs::path whole = fresh_dir("whole"), cut = fresh_dir("cut");
   run(kSmallConfig, whole, 1);
