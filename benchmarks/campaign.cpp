@@ -18,7 +18,6 @@
 #include <optional>
 #include <ostream>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -26,18 +25,12 @@
 #include "benchmarks/result_record.h"
 #include "benchmarks/tuning_run.h"
 #include "benchmarks/version.h"
+#include "util/file_text.h"
 
 namespace quadtune {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // Writes `text` to `path` through a temporary file and a rename, so a reader never sees half.
 void write_atomically(const fs::path& path, const std::string& text) {
@@ -63,7 +56,7 @@ void prepare_manifest(const fs::path& dir, const nlohmann::ordered_json& config)
   if (fs::exists(manifest)) {
     nlohmann::json existing;
     try {
-      existing = nlohmann::json::parse(read_text(manifest));
+      existing = nlohmann::json::parse(read_file_text(manifest).value_or(""));
     } catch (const nlohmann::json::parse_error&) {
       throw std::invalid_argument(manifest.string() + " is not valid JSON");
     }
@@ -87,7 +80,7 @@ void prepare_manifest(const fs::path& dir, const nlohmann::ordered_json& config)
 std::set<std::string> finished_cells(const fs::path& results, std::ostream& log) {
   std::set<std::string> done;
   if (!fs::exists(results)) return done;
-  const std::string text = read_text(results);
+  const std::string text = read_file_text(results).value_or("");
   std::size_t start = 0, line_number = 0, kept = 0;
   while (start < text.size()) {
     ++line_number;

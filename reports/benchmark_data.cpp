@@ -1,12 +1,13 @@
 #include "reports/benchmark_data.h"
 
 #include <algorithm>
-#include <fstream>
+#include <optional>
 #include <regex>
-#include <sstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
+
+#include "util/file_text.h"
 
 namespace quadtune::reports {
 namespace {
@@ -80,14 +81,11 @@ std::optional<double> BenchmarkFile::step_evaluation_seconds() const {
 }
 
 BenchmarkFile load_benchmark_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in || std::filesystem::is_directory(path))
-    throw std::invalid_argument("cannot read --bench file " + path.string());
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::optional<std::string> text = read_file_text(path);
+  if (!text) throw std::invalid_argument("cannot read --bench file " + path.string());
   nlohmann::json doc;
   try {
-    doc = nlohmann::json::parse(text.str());
+    doc = nlohmann::json::parse(*text);
   } catch (const nlohmann::json::exception&) {
     throw std::invalid_argument("--bench file " + path.string() + " is not valid JSON");
   }

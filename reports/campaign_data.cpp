@@ -1,10 +1,12 @@
 #include "reports/campaign_data.h"
 
 #include <cmath>
-#include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+
+#include "util/file_text.h"
 
 namespace quadtune::reports {
 namespace {
@@ -12,12 +14,9 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string read_text(const fs::path& path, const std::string& what) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in || fs::is_directory(path))
-    throw std::invalid_argument("cannot read " + what + " " + path.string());
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  std::optional<std::string> text = read_file_text(path);
+  if (!text) throw std::invalid_argument("cannot read " + what + " " + path.string());
+  return std::move(*text);
 }
 
 std::string string_or_empty(const nlohmann::json& object, const char* key) {

@@ -5,16 +5,15 @@
 
 #include <charconv>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
 
 #include "benchmarks/campaign.h"
 #include "benchmarks/cli/command.h"
+#include "util/file_text.h"
 #ifdef QUADTUNE_HAVE_MPI
 #include "benchmarks/campaign_mpi.h"
 #endif
@@ -40,12 +39,9 @@ std::size_t parse_jobs(const std::string& text) {
 
 CampaignConfig load_config(const std::string& path, const OptimizerRegistry& registry) {
   if (path.empty()) return default_campaign_config(registry);
-  std::ifstream in(path);
-  if (!in || std::filesystem::is_directory(path))
-    throw UsageError("cannot read config file '" + path + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_campaign_config(text.str(), registry);
+  const std::optional<std::string> text = read_file_text(path);
+  if (!text) throw UsageError("cannot read config file '" + path + "'");
+  return parse_campaign_config(*text, registry);
 }
 
 void print_summary(const CampaignOutcome& outcome, const std::string& out_dir) {
