@@ -99,6 +99,14 @@ add_library(quadtune
   optimizers/levy.cpp
   optimizers/fpa.cpp
   optimizers/fpa_yang.cpp
+  optimizers/ellipsoid.cpp
+  optimizers/symmetric_eigen.cpp
+  optimizers/cmaes_state.cpp
+  optimizers/cmaes_boundary.cpp
+  optimizers/cmaes_termination.cpp
+  optimizers/cmaes.cpp
+  optimizers/lshade_memory.cpp
+  optimizers/lshade.cpp
   benchmarks/model_settings.cpp
   benchmarks/tuning_problem.cpp
   benchmarks/quadrotor_batch.cpp

@@ -67,7 +67,8 @@ QuadrotorTuningProblem make_quadrotor_problem(std::string_view name,
   const std::string valid = join_names(quadrotor_problem_definitions(),
                                        [](const TuningProblemDefinition& d) { return d.name; });
   throw std::invalid_argument("unknown problem '" + std::string(name) + "' (valid: " + valid +
-                              ", sphere:N, rosenbrock:N, rastrigin:N, ackley:N)");
+                              ", sphere:N, rosenbrock:N, rastrigin:N, ackley:N, ellipsoid:N, "
+                              "ellipsoid_rotated:N)");
 }
 
 Problem as_generic_problem(std::shared_ptr<const QuadrotorTuningProblem> problem) {

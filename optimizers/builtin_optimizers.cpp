@@ -1,12 +1,14 @@
 // Every optimizer that ships with quadtune: one line each, in the order `quadtune list` shows.
 
 #include "optimizers/bat.h"
+#include "optimizers/cmaes.h"
 #ifdef QUADTUNE_HAVE_CERES
 #include "optimizers/ceres_optimizer.h"
 #endif
 #include "optimizers/fpa.h"
 #include "optimizers/fpa_yang.h"
 #include "optimizers/genetic_algorithm.h"
+#include "optimizers/lshade.h"
 #ifdef QUADTUNE_HAVE_NLOPT
 #include "optimizers/nlopt_optimizer.h"
 #endif
@@ -24,6 +26,8 @@ OptimizerRegistry builtin_optimizers() {
   registry.add<ParticleSwarm>();
   registry.add<BatAlgorithm>();
   registry.add<RandomSearch>();
+  registry.add<Cmaes>();
+  registry.add<Lshade>();
 #ifdef QUADTUNE_HAVE_CERES
   registry.add<CeresNumeric>();
   registry.add<CeresAutodiff>();

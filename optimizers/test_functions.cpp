@@ -6,6 +6,8 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "optimizers/ellipsoid.h"
+
 namespace quadtune {
 namespace {
 
@@ -126,6 +128,12 @@ const Family kFamilies[] = {
      1},
     {"ackley", "Ackley, a flat outer region and a deep centre, [-32.768, 32.768]^N, f* = 0 at 0",
      -32.768, 32.768, 1},
+    {"ellipsoid", "ellipsoid of condition 1e6, separable, [-5, 5]^N, f* = 0 at 0 (residual form)",
+     -5.0, 5.0, 1},
+    {"ellipsoid_rotated",
+     "ellipsoid of condition 1e6 under a fixed random rotation, [-5, 5]^N, f* = 0 at 0 (residual "
+     "form)",
+     -5.0, 5.0, 1},
 };
 
 const Family* find_family(std::string_view name) {
@@ -160,8 +168,10 @@ Problem make_test_function(std::string_view name) {
   const Family* family =
       colon == std::string_view::npos ? nullptr : find_family(name.substr(0, colon));
   if (!family)
-    throw std::invalid_argument("unknown test function '" + std::string(name) +
-                                "' (valid: sphere:N, rosenbrock:N, rastrigin:N, ackley:N)");
+    throw std::invalid_argument(
+        "unknown test function '" + std::string(name) +
+        "' (valid: sphere:N, rosenbrock:N, rastrigin:N, ackley:N, ellipsoid:N, "
+        "ellipsoid_rotated:N)");
   const std::string_view digits = name.substr(colon + 1);
   std::size_t n = 0;
   const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
@@ -192,6 +202,8 @@ Problem make_test_function(std::string_view name) {
     p.gradient = rosenbrock_gradient;
     residual_form(2 * (n - 1), rosenbrock_residuals);
     for (std::size_t i = 0; i < n; ++i) p.start.push_back(i % 2 == 0 ? -1.2 : 1.0);
+  } else if (kind == "ellipsoid" || kind == "ellipsoid_rotated") {
+    set_ellipsoid(p, n, kind == "ellipsoid_rotated");
   } else if (kind == "rastrigin") {
     p.objective = rastrigin;
     p.gradient = rastrigin_gradient;

@@ -149,6 +149,42 @@ inline const std::vector<OptimizerCase>& optimizer_cases() {
         {{"lambda", "3"}},
         {{"gamma", "0"}},
         {{"gamma", "-1"}}}},
+      // CMA-ES with IPOP restarts. Medians over seeds 1-5: sphere:10 at 2,000 evaluations 1.0e-11,
+      // rosenbrock:5 at 5,000 1.0e-15 (worst 5e-12): each run converges until tolfun (1e-12) ends
+      // it. Thresholds 5x and 1,000x those (the latter still asks for convergence to 1e-12).
+      {"cmaes",
+       2000,
+       5e-11,
+       5000,
+       1e-12,
+       {{{"population", "1"}},
+        {{"population", "-2"}},
+        {{"sigma0", "0"}},
+        {{"sigma0", "1.5"}},
+        {{"restarts", "always"}},
+        {{"restarts", ""}},
+        {{"population_increase", "0.5"}},
+        {{"population_increase", "11"}},
+        {{"covariance", "sparse"}},
+        {{"tolfun", "-1"}},
+        {{"tolx", "-1e-12"}},
+        {{"max_condition", "1"}}}},
+      // L-SHADE, its population reduced over the whole budget. Medians over seeds 1-5 at 5,000
+      // evaluations: sphere:10 6.0e-5, rosenbrock:5 9.1e-4 (spread 3e-6 to 2e-3). Thresholds
+      // about 3x.
+      {"lshade",
+       5000,
+       2e-4,
+       5000,
+       3e-3,
+       {{{"population_factor", "0"}},
+        {{"population_factor", "-1"}},
+        {{"min_population", "3"}},
+        {{"memory_size", "0"}},
+        {{"archive_rate", "-0.1"}},
+        {{"pbest_rate", "0"}},
+        {{"pbest_rate", "1.5"}},
+        {{"min_population", "many"}}}},
 #ifdef QUADTUNE_HAVE_CERES
       // Levenberg-Marquardt solves both: sphere:10 from its start, the box centre (its minimum),
       // and after each restart in one step; rosenbrock:5 from (-1.2, 1, -1.2, 1, -1.2) within 193

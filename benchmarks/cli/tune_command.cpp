@@ -83,7 +83,7 @@ void add_tune_command(CLI::App& app, CommandAction& action, const OptimizerRegis
       ->required();
   tune->add_option("--problem", options->problem,
                    "Problem name: step, step18, loop:..., sphere:N, rosenbrock:N, rastrigin:N, "
-                   "ackley:N")
+                   "ackley:N, ellipsoid:N, ellipsoid_rotated:N")
       ->capture_default_str();
   tune->add_option("--budget", options->budget, "Objective evaluations allowed (at least 1)")
       ->capture_default_str();
