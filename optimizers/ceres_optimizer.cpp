@@ -17,6 +17,8 @@ namespace quadtune {
 std::string CeresOptions::validate() const {
   if (start != "centre" && start != "random")
     return "start must be centre or random, got '" + start + "'";
+  if (differences != "forward" && differences != "central")
+    return "differences must be forward or central, got '" + differences + "'";
   if (max_iterations < 1 || max_iterations > static_cast<std::size_t>(INT_MAX))
     return "max_iterations must be at least 1";
   if (!(function_tolerance >= 0.0) || !(gradient_tolerance >= 0.0) || !(parameter_tolerance >= 0.0))
@@ -71,10 +73,12 @@ struct PointResiduals {
 // The methods throw RunInterrupted like the context; the callbacks catch it.
 class CountedResiduals {
  public:
-  CountedResiduals(Context& context, CeresDerivatives derivatives, double relative_step)
+  CountedResiduals(Context& context, CeresDerivatives derivatives, double relative_step,
+                   bool forward)
       : context_(context),
         derivatives_(derivatives),
         relative_step_(relative_step),
+        forward_(forward && derivatives == CeresDerivatives::kDifferences),
         n_(context.dimension()),
         m_(context.problem().residual_count) {
     for (PointResiduals* p : {&last_, &last_jacobian_}) {
@@ -103,10 +107,12 @@ class CountedResiduals {
   std::size_t jacobian_cost(std::span<const double> x) const {
     if (last_jacobian_.at(x)) return 0;
     if (exact()) return 1;
-    return 2 * n_ + (last_.at(x) ? 0 : 1);
+    return stencil_cost() + (last_.at(x) ? 0 : 1);
   }
   // What the first Jacobian at a new point costs, its residuals included.
-  std::size_t new_point_jacobian_cost() const { return exact() ? 1 : 2 * n_ + 1; }
+  std::size_t new_point_jacobian_cost() const { return exact() ? 1 : stencil_cost() + 1; }
+  // The evaluations of a difference Jacobian beyond the point's own: n forward, 2n central.
+  std::size_t stencil_cost() const { return forward_ ? n_ : 2 * n_; }
 
   // The residuals at x: one counted evaluation unless x was the last point seen.
   const PointResiduals& residuals(std::span<const double> x) {
@@ -136,7 +142,7 @@ class CountedResiduals {
       // A Jacobian with non-finite entries (say a Jet through sqrt at 0) is replaced by
       // differences, if the budget can pay for them.
       if (out.valid && !all_finite(out.jacobian)) {
-        if (context_.remaining() < 2 * n_) throw BudgetExhausted{};
+        if (context_.remaining() < stencil_cost()) throw BudgetExhausted{};
         differences = true;
         ++replaced_jacobians_;
       }
@@ -155,12 +161,17 @@ class CountedResiduals {
   }
 
  private:
-  // Column j of out.jacobian by differences of the residuals: two evaluations.
+  // Column j of out.jacobian by differences of the residuals: one evaluation forward, two
+  // central.
   void difference_column(PointResiduals& out, std::size_t j) {
     const double xj = out.x[j];
     const double lower = context_.lower()[j], upper = context_.upper()[j];
     const double step =
         std::min(relative_step_ * std::max(1.0, std::abs(xj)), 0.25 * (upper - lower));
+    if (forward_) {
+      forward_column(out, j, xj + step <= upper ? step : -step);
+      return;
+    }
     // +1: central (x + h, x - h); otherwise one-sided towards `direction` (x + s h, x + 2 s h).
     const bool central = xj + step <= upper && xj - step >= lower;
     const double direction = central || xj + step <= upper ? 1.0 : -1.0;
@@ -187,9 +198,23 @@ class CountedResiduals {
     }
   }
 
+  // (r(x + h e_j) - r(x)) / h, h pointing into the box; a zero column where r(x + h e_j) is
+  // undefined.
+  void forward_column(PointResiduals& out, std::size_t j, double step) {
+    const double xj = out.x[j];
+    const double h = (xj + step) - xj;  // the step as represented
+    std::copy(out.x.begin(), out.x.end(), probe_x_.begin());
+    probe_x_[j] = xj + h;
+    double f = 0.0;
+    const bool valid = context_.evaluate_residuals(probe_x_, probe_a_, f) && all_finite(probe_a_);
+    for (std::size_t i = 0; i < m_; ++i)
+      out.jacobian[i * n_ + j] = valid ? (probe_a_[i] - out.residuals[i]) / h : 0.0;
+  }
+
   Context& context_;
   CeresDerivatives derivatives_;
   double relative_step_;
+  bool forward_;  // forward differences (else central)
   std::size_t n_, m_;
   std::size_t replaced_jacobians_ = 0;
   PointResiduals last_, last_jacobian_;
@@ -311,7 +336,8 @@ class CeresRun {
       : context_(context),
         options_(options),
         irls_(options.irls && !context.problem().residual_groups.empty()),
-        residuals_(context, derivatives, options.numeric_relative_step),
+        residuals_(context, derivatives, options.numeric_relative_step,
+                   options.differences == "forward"),
         scales_(context.problem().residual_groups, context.problem().residual_count),
         block_(residuals_, scales_, latch_, context.dimension(), context.problem().residual_count),
         iteration_end_(context, latch_),

@@ -73,15 +73,18 @@
 namespace quadtune {
 
 enum class CeresDerivatives {
-  kCentral,  // `ceres`: central differences of the residuals
-  kExact,    // `ceres-autodiff`: the problem's residual Jacobian
+  kDifferences,  // `ceres`: differences of the residuals, forward or central
+  kExact,        // `ceres-autodiff`: the problem's residual Jacobian
 };
 
 struct CeresOptions {
   bool irls = true;
   bool restarts = true;
-  std::string start = "centre";
-  std::size_t max_iterations = 100;  // LM iterations per start
+  // The defaults by measurement on `step` (README, Optimizers): a random start per seed, forward
+  // differences.
+  std::string start = "random";
+  std::string differences = "forward";  // `ceres` only
+  std::size_t max_iterations = 100;     // LM iterations per start
   // Ceres' own defaults (Solver::Options).
   double function_tolerance = 1e-6;
   double gradient_tolerance = 1e-10;
@@ -101,9 +104,12 @@ struct CeresOptions {
     v("function_tolerance", function_tolerance, "Ceres: stop when |cost change| / cost is below");
     v("gradient_tolerance", gradient_tolerance, "Ceres: stop when the projected gradient is below");
     v("parameter_tolerance", parameter_tolerance, "Ceres: stop when |step| / |x| is below");
-    if (numeric)
+    if (numeric) {
+      v("differences", differences,
+        "Jacobians by forward (n + 1 evaluations) or central (2n + 1) differences");
       v("numeric_relative_step", numeric_relative_step,
-        "central-difference step relative to max(1, |x_j|)");
+        "difference step relative to max(1, |x_j|)");
+    }
     v("initial_trust_region_radius", initial_trust_region_radius, "Ceres: the first trust region");
   }
   std::string validate() const;
@@ -115,7 +121,7 @@ template <CeresDerivatives D>
 struct CeresOptionsFor : CeresOptions {
   template <class Visitor>
   void visit(Visitor& v) {
-    CeresOptions::visit(v, D == CeresDerivatives::kCentral);
+    CeresOptions::visit(v, D == CeresDerivatives::kDifferences);
   }
 };
 
@@ -126,10 +132,10 @@ Outcome run_ceres(Context& context, const CeresOptions& options, CeresDerivative
 template <CeresDerivatives D>
 class CeresLevenbergMarquardt {
  public:
-  static constexpr bool kCentral = D == CeresDerivatives::kCentral;
-  static constexpr const char* kName = kCentral ? "ceres" : "ceres-autodiff";
+  static constexpr bool kNumeric = D == CeresDerivatives::kDifferences;
+  static constexpr const char* kName = kNumeric ? "ceres" : "ceres-autodiff";
   static constexpr const char* kDescription =
-      kCentral ? "Levenberg-Marquardt on the residuals, central differences, restarts (Ceres)"
+      kNumeric ? "Levenberg-Marquardt on the residuals, difference Jacobians, restarts (Ceres)"
                : "Levenberg-Marquardt on the residuals, exact residual Jacobian, restarts (Ceres)";
   using Options = CeresOptionsFor<D>;
 
@@ -142,7 +148,7 @@ class CeresLevenbergMarquardt {
   Options options_;
 };
 
-using CeresNumeric = CeresLevenbergMarquardt<CeresDerivatives::kCentral>;
+using CeresNumeric = CeresLevenbergMarquardt<CeresDerivatives::kDifferences>;
 using CeresAutodiff = CeresLevenbergMarquardt<CeresDerivatives::kExact>;
 
 }  // namespace quadtune

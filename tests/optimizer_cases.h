@@ -186,12 +186,14 @@ inline const std::vector<OptimizerCase>& optimizer_cases() {
         {{"pbest_rate", "1.5"}},
         {{"min_population", "many"}}}},
 #ifdef QUADTUNE_HAVE_CERES
-      // Levenberg-Marquardt solves both: sphere:10 from its start, the box centre (its minimum),
-      // and after each restart in one step; rosenbrock:5 from (-1.2, 1, -1.2, 1, -1.2) within 193
-      // evaluations (ceres) or 39 (ceres-autodiff) for seeds 1..5, to about 2e-21, then the
-      // restarts. Medians at 300 evaluations: sphere:10 0, rosenbrock:5 2.3e-21 (ceres) and
-      // 4.9e-28 (ceres-autodiff). It never spends an evaluation on a Jacobian it cannot finish:
-      // a difference Jacobian takes 2n.
+      // Levenberg-Marquardt from its default random starts (forward differences for ceres):
+      // sphere:10 in one or two steps from any start, rosenbrock:5 from most. Medians over seeds
+      // 1..5 at 300 evaluations: sphere:10 8.5e-26 (ceres) and 5.7e-26 (ceres-autodiff);
+      // rosenbrock:5 7.4e-24 and 4.9e-28, where ceres leaves seeds 1 and 3 at 3.2 and 103 (a
+      // start that has not reached the valley's end within the budget). Before the defaults
+      // changed (start=centre, central differences) the medians were 0 and 2.3e-21. It never
+      // spends an evaluation on a Jacobian it cannot finish: one by differences takes n (forward)
+      // or 2n (central).
       {"ceres",
        300,
        1e-20,

@@ -26,6 +26,27 @@ Optimizer make(const std::string& name, std::vector<OptionAssignment> options = 
   return builtin_optimizers().make(name, options);
 }
 
+// Started where the problem says (the default start is random), without restarts.
+const std::vector<OptionAssignment> kFromTheStart = {{"start", "centre"}, {"restarts", "false"}};
+
+// The three ways of taking a Jacobian: `ceres` with each difference scheme, and `ceres-autodiff`.
+struct Variant {
+  const char* name;
+  std::vector<OptionAssignment> options;
+  std::string label() const {
+    return options.empty() ? name : std::string(name) + " " + options.front().second;
+  }
+};
+const Variant kVariants[] = {{"ceres", {{"differences", "forward"}}},
+                             {"ceres", {{"differences", "central"}}},
+                             {"ceres-autodiff", {}}};
+
+std::vector<OptionAssignment> with(std::vector<OptionAssignment> a,
+                                   const std::vector<OptionAssignment>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
 // Counts every call of the problem's residual functions.
 struct Calls {
   std::shared_ptr<std::size_t> residuals = std::make_shared<std::size_t>(0);
@@ -64,11 +85,11 @@ TEST(Ceres, RefusesProblemsWithoutWhatItNeeds) {
 
 // Levenberg-Marquardt solves Rosenbrock from (-1.2, 1) in 35 iterations, to 3e-24: 133
 // evaluations with central differences (a trial point, then 4 for the Jacobian where it is
-// accepted), 60 with the exact Jacobian. The budget of 300 leaves room; without restarts it
-// stops there.
+// accepted), 85 with forward differences (2 for the Jacobian), 60 with the exact Jacobian. The budget of 300 leaves room; without restarts it stops there.
 TEST(Ceres, ConvergesOnRosenbrockFromTheStandardStart) {
-  for (const char* name : kBoth) {
-    const Summary s = minimize(make(name, {{"restarts", "false"}}),
+  for (const Variant& v : kVariants) {
+    const char* name = v.name;
+    const Summary s = minimize(make(name, with(kFromTheStart, v.options)),
                                make_test_function("rosenbrock:2"), {300, 1, {}});
     EXPECT_EQ(s.termination, Termination::kConverged) << name << ": " << s.message;
     EXPECT_LT(s.best_f, 1e-10) << name;
@@ -83,7 +104,8 @@ TEST(Ceres, ConvergesOnRosenbrockFromTheStandardStart) {
       EXPECT_EQ(s.gradient_evaluations, 0u);
     }
     // With restarts (the default) it goes on until the budget is spent.
-    const Summary again = minimize(make(name), make_test_function("rosenbrock:2"), {300, 1, {}});
+    const Summary again = minimize(make(name, with({{"start", "centre"}}, v.options)),
+                                   make_test_function("rosenbrock:2"), {300, 1, {}});
     EXPECT_EQ(again.termination, Termination::kBudgetExhausted) << name;
     EXPECT_GE(again.restarts, 1u) << name;
     EXPECT_LE(again.best_f, s.best_f) << name;
@@ -131,8 +153,8 @@ double two_groups_slope(double x) {
 
 // Tight tolerances, for the fixed points: with Ceres' defaults LM stops 1e-4 short.
 TEST(Ceres, IrlsMinimizesTheSumOfNormsNotOfSquares) {
-  const std::vector<OptionAssignment> tight = {
-      {"restarts", "false"}, {"function_tolerance", "1e-15"}, {"parameter_tolerance", "1e-14"}};
+  const std::vector<OptionAssignment> tight =
+      with(kFromTheStart, {{"function_tolerance", "1e-15"}, {"parameter_tolerance", "1e-14"}});
   std::vector<OptionAssignment> squares_only = tight;
   squares_only.emplace_back("irls", "false");
   for (const char* name : kBoth) {
@@ -150,7 +172,8 @@ TEST(Ceres, IrlsMinimizesTheSumOfNormsNotOfSquares) {
 
 // Rosenbrock whose residuals are undefined (a "diverged simulation", objective 1e6) wherever
 // x_2 < -2: the first LM trial from (-1.2, 1), the Gauss-Newton step to (1, -3.84), lands there,
-// and started at (-1.2, -2 + 1e-7) the first difference Jacobian's stencil crosses x_2 = -2.
+// and started at (-1.2, -2 + 1e-7) the first central difference Jacobian's stencil crosses
+// x_2 = -2 (a forward one does not, and finds its trial there).
 Problem rosenbrock_with_a_diverging_region(std::shared_ptr<std::size_t> diverged) {
   Problem p = make_test_function("rosenbrock:2");
   p.name = "rosenbrock-diverging";
@@ -178,13 +201,14 @@ Problem rosenbrock_with_a_diverging_region(std::shared_ptr<std::size_t> diverged
 }
 
 TEST(Ceres, ADivergedPointNeitherAbortsNorPoisonsTheRun) {
-  for (const char* name : kBoth) {
+  for (const Variant& v : kVariants) {
+    const std::string name = v.label();
     for (const std::vector<double>& start :
          {std::vector<double>{-1.2, 1.0}, std::vector<double>{-1.2, -2.0 + 1e-7}}) {
       auto diverged = std::make_shared<std::size_t>(0);
       Problem p = rosenbrock_with_a_diverging_region(diverged);
       p.start = start;
-      const Summary s = minimize(make(name, {{"restarts", "false"}}), p, {400, 1, {}});
+      const Summary s = minimize(make(v.name, with(kFromTheStart, v.options)), p, {400, 1, {}});
       EXPECT_GT(*diverged, 0u) << name << " from " << start[1];
       EXPECT_EQ(s.termination, Termination::kConverged) << name << ": " << s.message;
       EXPECT_LT(s.best_f, 1e-10) << name << " from " << start[1];
@@ -198,7 +222,7 @@ TEST(Ceres, ADivergedStartIsReplacedByARandomOne) {
     auto diverged = std::make_shared<std::size_t>(0);
     Problem p = rosenbrock_with_a_diverging_region(diverged);
     p.start = {0.0, -3.0};  // undefined
-    const Summary s = minimize(make(name, {{"restarts", "false"}}), p, {400, 3, {}});
+    const Summary s = minimize(make(name, kFromTheStart), p, {400, 3, {}});
     EXPECT_NE(s.termination, Termination::kFailed) << name << ": " << s.message;
     EXPECT_GE(s.restarts, 1u) << name;
     EXPECT_LT(s.best_f, 1e-10) << name;
@@ -214,7 +238,7 @@ TEST(Ceres, StartsAgainWhereTheQuadrotorDiverges) {
   std::vector<double> r(attitude.residual_count);
   double f = 0;
   ASSERT_FALSE(attitude.residuals(attitude.start, r, f)) << "the start must diverge";
-  const Summary s = minimize(make("ceres"), attitude, {60, 1, {}});
+  const Summary s = minimize(make("ceres", {{"start", "centre"}}), attitude, {60, 1, {}});
   EXPECT_EQ(s.termination, Termination::kBudgetExhausted) << s.message;
   EXPECT_LE(s.evaluations, 60u);
   EXPECT_GE(s.restarts, 1u);
@@ -223,10 +247,12 @@ TEST(Ceres, StartsAgainWhereTheQuadrotorDiverges) {
 }
 
 // The minimum of (x_1^2 - 9)^2 + (x_2 + 2)^2 over [0, 1]^2 is the corner (1, 0), f = 68: the
-// steps are projected onto the box, and at a bound the difference stencil turns one-sided
-// (second order, exact on these quadratics), so every point evaluated stays inside.
+// steps are projected onto the box, and at a bound the difference stencil turns one-sided (central:
+// second order, exact on these quadratics; forward: pointing into the box), so every point
+// evaluated stays inside.
 TEST(Ceres, StaysInsideTheBoxAndStopsAtTheActiveBounds) {
-  for (const char* name : kBoth) {
+  for (const Variant& v : kVariants) {
+    const std::string name = v.label();
     Problem p;
     p.name = "corner";
     p.lower = {0.0, 0.0};
@@ -257,7 +283,7 @@ TEST(Ceres, StaysInsideTheBoxAndStopsAtTheActiveBounds) {
       return form(x, r, {}, f);
     };
     p.residual_jacobian = form;
-    const Summary s = minimize(make(name, {{"restarts", "false"}}), p, {200, 1, {}});
+    const Summary s = minimize(make(v.name, with(kFromTheStart, v.options)), p, {200, 1, {}});
     EXPECT_EQ(s.termination, Termination::kConverged) << name << ": " << s.message;
     EXPECT_EQ(*outside, 0u) << name;
     EXPECT_NEAR(s.best_f, 68.0, 1e-9) << name;
@@ -265,17 +291,20 @@ TEST(Ceres, StaysInsideTheBoxAndStopsAtTheActiveBounds) {
   }
 }
 
-// With central differences a Jacobian takes 2n evaluations (2n + 1 at a new start), and none is
-// begun that the budget cannot finish: at most 2n are left unspent. Exact Jacobians spend all.
+// A difference Jacobian takes n evaluations forward, 2n central (n + 1 and 2n + 1 at a new
+// start), and none is begun that the budget cannot finish: at most that many are left unspent.
+// Exact Jacobians spend all.
 TEST(Ceres, BudgetIsNeverExceededAndSpentWhereItCanBe) {
-  for (const char* name : kBoth) {
+  for (const Variant& v : kVariants) {
+    const std::string name = v.name;
+    const bool forward = v.label() == "ceres forward";
+    const std::size_t stencil = forward ? 3 : 2 * 3;
     for (const char* problem : {"sphere:3", "rosenbrock:3"}) {
-      for (std::size_t budget : {1u, 2u, 6u, 7u, 8u, 13u, 50u, 333u}) {
+      for (std::size_t budget : {1u, 2u, 3u, 4u, 5u, 6u, 7u, 8u, 13u, 50u, 333u}) {
         const Calls calls;
-        const Summary s =
-            minimize(make(name), counted(make_test_function(problem), calls), {budget, 2, {}});
-        const std::string what =
-            std::string(name) + " " + problem + " budget " + std::to_string(budget);
+        const Summary s = minimize(make(v.name, v.options),
+                                   counted(make_test_function(problem), calls), {budget, 2, {}});
+        const std::string what = v.label() + " " + problem + " budget " + std::to_string(budget);
         EXPECT_EQ(s.termination, Termination::kBudgetExhausted) << what << ": " << s.message;
         EXPECT_EQ(s.evaluations, calls.total()) << what;
         EXPECT_LE(s.evaluations, budget) << what;
@@ -284,10 +313,10 @@ TEST(Ceres, BudgetIsNeverExceededAndSpentWhereItCanBe) {
           EXPECT_EQ(s.evaluations, budget) << what;
           EXPECT_EQ(s.gradient_evaluations, *calls.jacobians) << what;
         } else {
-          EXPECT_GE(s.evaluations + 2 * 3, budget) << what;
+          EXPECT_GE(s.evaluations + stencil, budget) << what;
           EXPECT_EQ(*calls.jacobians, 0u) << what;
-          if (budget < 7) {
-            EXPECT_EQ(s.evaluations, 1u) << what;  // 1 + 2n = 7 for a Jacobian
+          if (budget < 1 + stencil) {
+            EXPECT_EQ(s.evaluations, 1u) << what;  // 1 + n or 1 + 2n for a Jacobian
           }
         }
       }
@@ -305,20 +334,25 @@ TEST(Ceres, RestartsUntilTheBudgetIsSpent) {
     EXPECT_EQ(without.termination, Termination::kConverged) << name;
     EXPECT_EQ(without.restarts, 0u) << name;
     EXPECT_LT(without.evaluations, 300u) << name;
-    // A random start differs with the seed, the centre does not.
-    const Summary a = minimize(make(name, {{"start", "random"}, {"restarts", "false"}}),
+    // A random start (the default) differs with the seed, the centre does not.
+    const Summary a = minimize(make(name, {{"restarts", "false"}}),
                                make_test_function("rosenbrock:3"), {300, 1, {}});
-    const Summary b = minimize(make(name, {{"start", "random"}, {"restarts", "false"}}),
+    const Summary b = minimize(make(name, {{"restarts", "false"}}),
                                make_test_function("rosenbrock:3"), {300, 2, {}});
     EXPECT_NE(a.history.front(), b.history.front()) << name;
+    const Summary c =
+        minimize(make(name, kFromTheStart), make_test_function("rosenbrock:3"), {300, 1, {}});
+    const Summary d =
+        minimize(make(name, kFromTheStart), make_test_function("rosenbrock:3"), {300, 2, {}});
+    EXPECT_EQ(c.history, d.history) << name;
   }
 }
 
 TEST(Ceres, AnObserverStopsTheRun) {
   for (const char* name : kBoth) {
     TargetObserver target(1e-8);
-    const Summary s =
-        minimize(make(name), make_test_function("rosenbrock:2"), {100000, 1, {&target}});
+    const Summary s = minimize(make(name, {{"start", "centre"}}),
+                               make_test_function("rosenbrock:2"), {100000, 1, {&target}});
     EXPECT_EQ(s.termination, Termination::kStoppedByObserver) << name;
     EXPECT_LE(s.best_f, 1e-8) << name;
     EXPECT_LT(s.evaluations, 300u) << name;
@@ -326,8 +360,8 @@ TEST(Ceres, AnObserverStopsTheRun) {
   // A stop in the middle of a difference Jacobian: the first stencil point (-1.2 + 1.2e-6, 1)
   // already improves on the start's 24.2.
   TargetObserver early(24.2 - 1e-6);
-  const Summary s =
-      minimize(make("ceres"), make_test_function("rosenbrock:2"), {100000, 1, {&early}});
+  const Summary s = minimize(make("ceres", {{"start", "centre"}}),
+                             make_test_function("rosenbrock:2"), {100000, 1, {&early}});
   EXPECT_EQ(s.termination, Termination::kStoppedByObserver);
   EXPECT_EQ(s.evaluations, 2u);
 }
