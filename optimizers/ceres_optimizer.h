@@ -5,17 +5,20 @@
 // Solver", http://ceres-solver.org; K. Levenberg, Quart. Appl. Math. 2:164-168, 1944;
 // D. W. Marquardt, J. SIAM 11(2):431-441, 1963). Built only with Ceres (QUADTUNE_WITH_CERES).
 //
-//   ceres           Jacobians by central differences of the residuals, written here rather than
-//                   taken from ceres::NumericDiffCostFunction so that every evaluation is
-//                   counted and the stencil stays inside the box: each Jacobian costs 2n
-//                   residual evaluations, plus one at the point unless it was just evaluated
-//                   (it always was at an accepted step, so an LM iteration costs 2n + 1).
-//                   Step h_j = numeric_relative_step * max(1, |x_j|) (at most a quarter of the
-//                   box); within h of a bound the one-sided second-order formula
-//                   (-3 r(x) + 4 r(x + h) - r(x + 2h)) / 2h, h pointing into the box, replaces
-//                   the central one, still 2 evaluations. A stencil point whose residuals are
-//                   undefined (a diverged simulation) falls back to a one-sided first-order
-//                   difference, or a zero column when both sides diverge.
+//   ceres           Jacobians by differences of the residuals, written here rather than taken
+//                   from ceres::NumericDiffCostFunction so that every evaluation is counted and
+//                   the stencil stays inside the box. Step h_j = numeric_relative_step *
+//                   max(1, |x_j|) (at most a quarter of the box). `differences`:
+//                   forward (the default): (r(x + h) - r(x)) / h, h pointing into the box, n
+//                   evaluations per Jacobian; a stencil point whose residuals are undefined (a
+//                   diverged simulation) gives a zero column.
+//                   central: (r(x + h) - r(x - h)) / 2h, 2n evaluations; within h of a bound the
+//                   one-sided second-order formula (-3 r(x) + 4 r(x + h) - r(x + 2h)) / 2h, h
+//                   pointing into the box, still 2 evaluations. A stencil point whose residuals
+//                   are undefined falls back to a one-sided first-order difference, or a zero
+//                   column when both sides diverge.
+//                   Either way one more evaluation at the point unless it was just evaluated (it
+//                   always was at an accepted step, so an LM iteration costs n + 1 or 2n + 1).
 //   ceres-autodiff  The problem's exact residual Jacobian (Problem::residual_jacobian, e.g.
 //                   forward-mode Jets): one evaluation and one gradient evaluation each. Where
 //                   it has non-finite entries (a guard: the quadrotor's no longer do), that
@@ -38,15 +41,16 @@
 // acceptance compares costs), so with irls each Ceres solve is one LM iteration, and the weights
 // are recomputed at the point it ends on (the cached residuals: no extra evaluation); the trust
 // region radius carries over from one solve to the next. irls has no effect without groups.
-// It is the default: on `step` (budget 2000, seed 1) it ends lower for both, `ceres` J = 0.729
-// against 0.769 and `ceres-autodiff` 0.0477 against 0.0525 (README, Optimizers).
+// It is the default: on `step` (budget 2000, seed 1, start=centre and for `ceres` central
+// differences) it ends lower for both, `ceres` J = 0.729 against 0.769 and `ceres-autodiff` 0.0477
+// against 0.0525 (README, Optimizers).
 //
 // Bounds: SetParameterLowerBound/UpperBound; Ceres projects each trust-region step onto the box.
 // Its projected line search for bounded problems is turned off (a search iteration limit of 0),
 // so every trial point is exactly the projected step. Every evaluated point lies in the box.
 //
-// Starts: `start` = centre (Context::start(): the problem's start, or the box centre) or random
-// (uniform in the box, from the run's generator). A start whose residuals are undefined is
+// Starts: `start` = random (the default: uniform in the box, from the run's generator, so each
+// seed starts elsewhere) or centre (Context::start(): the problem's start, or the box centre). A start whose residuals are undefined is
 // replaced by a random point (counted as a restart, whatever `restarts` says): Ceres needs a
 // Jacobian there. With `restarts`, each time Ceres stops by itself (CONVERGENCE, or
 // max_iterations LM iterations from that start) the run restarts from a uniform random point,
@@ -56,9 +60,10 @@
 // Budget: the context refuses every evaluation past the budget. The callbacks Ceres calls never
 // let that (or an observer's stop) unwind through Ceres: they latch it and tell Ceres to stop
 // (a failed evaluation, then SOLVER_ABORT), and the run rethrows it once Ceres has returned.
-// `ceres` never spends evaluations on a Jacobian it cannot finish: a new start needs 2n + 1 left,
-// and once a trial point leaves fewer than 2n (what its Jacobian would cost if Ceres accepted
-// it), the run ends as budget exhausted. So it may leave up to 2n evaluations unspent.
+// `ceres` never spends evaluations on a Jacobian it cannot finish: a new start needs s + 1 left
+// (s = n forward, 2n central), and once a trial point leaves fewer than s (what its Jacobian
+// would cost if Ceres accepted it), the run ends as budget exhausted. So it may leave up to s
+// evaluations unspent.
 // `ceres-autodiff` spends its whole budget (unless a non-finite Jacobian's differences do not
 // fit). A Jacobian interrupted by an observer's stop is answered with the point's residuals and
 // zeros, so that Ceres goes on to its iteration callback (a failed Jacobian is fatal to Ceres, and
