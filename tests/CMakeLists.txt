@@ -22,7 +22,8 @@ add_executable(quadtune-tests
   test_statistics.cpp
   test_runtime_profiles.cpp
   test_report.cpp
-  test_cmaes.cpp)
+  test_cmaes.cpp
+  test_lshade.cpp)
 if(QUADTUNE_WITH_CERES)
   target_sources(quadtune-tests PRIVATE test_ceres.cpp test_quadrotor_derivatives.cpp)
 endif()
