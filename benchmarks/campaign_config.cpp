@@ -152,7 +152,7 @@ CampaignConfig parse_campaign_config(const std::string& text, const OptimizerReg
 CampaignConfig default_campaign_config(const OptimizerRegistry& registry) {
   CampaignConfig config;
   for (const char* name : {"fpa", "fpa-yang", "ga", "pso", "bat", "random", "nlopt:LN_BOBYQA",
-                           "nlopt:LN_SBPLX", "nlopt:GN_CRS2_LM", "ceres"}) {
+                           "nlopt:LN_SBPLX", "nlopt:GN_CRS2_LM", "ceres", "cmaes", "lshade"}) {
     try {
       config.optimizers.push_back({name, {}, registry.make(name).options()});
     } catch (const std::invalid_argument&) {

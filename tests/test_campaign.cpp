@@ -77,6 +77,11 @@ TEST(CampaignConfig, DefaultCampaign) {
   ASSERT_GE(c.optimizers.size(), 6u);
   EXPECT_EQ(c.optimizers[0].name, "fpa");
   EXPECT_EQ(campaign_cells(c).size(), c.optimizers.size() * 10);
+  // The strongest baselines are in every build.
+  for (const char* name : {"cmaes", "lshade"})
+    EXPECT_TRUE(std::any_of(c.optimizers.begin(), c.optimizers.end(),
+                            [&](const CampaignOptimizer& o) { return o.name == name; }))
+        << name;
 }
 
 #if defined(QUADTUNE_HAVE_NLOPT) && defined(QUADTUNE_HAVE_CERES)
