@@ -50,12 +50,12 @@
 // so every trial point is exactly the projected step. Every evaluated point lies in the box.
 //
 // Starts: `start` = random (the default: uniform in the box, from the run's generator, so each
-// seed starts elsewhere) or centre (Context::start(): the problem's start, or the box centre). A start whose residuals are undefined is
-// replaced by a random point (counted as a restart, whatever `restarts` says): Ceres needs a
-// Jacobian there. With `restarts`, each time Ceres stops by itself (CONVERGENCE, or
-// max_iterations LM iterations from that start) the run restarts from a uniform random point,
-// until the budget is spent; without, the run ends there as converged, with Ceres' message.
-// Ceres' FAILURE ends the run as failed with Ceres' message (the best point is kept).
+// seed starts elsewhere) or centre (Context::start(): the problem's start, or the box centre). A
+// start whose residuals are undefined is replaced by a random point (counted as a restart, whatever
+// `restarts` says): Ceres needs a Jacobian there. With `restarts`, each time Ceres stops by itself
+// (CONVERGENCE, or max_iterations LM iterations from that start) the run restarts from a uniform
+// random point, until the budget is spent; without, the run ends there as converged, with Ceres'
+// message. Ceres' FAILURE ends the run as failed with Ceres' message (the best point is kept).
 //
 // Budget: the context refuses every evaluation past the budget. The callbacks Ceres calls never
 // let that (or an observer's stop) unwind through Ceres: they latch it and tell Ceres to stop

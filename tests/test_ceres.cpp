@@ -85,7 +85,8 @@ TEST(Ceres, RefusesProblemsWithoutWhatItNeeds) {
 
 // Levenberg-Marquardt solves Rosenbrock from (-1.2, 1) in 35 iterations, to 3e-24: 133
 // evaluations with central differences (a trial point, then 4 for the Jacobian where it is
-// accepted), 85 with forward differences (2 for the Jacobian), 60 with the exact Jacobian. The budget of 300 leaves room; without restarts it stops there.
+// accepted), 85 with forward differences (2 for the Jacobian), 60 with the exact Jacobian. The
+// budget of 300 leaves room; without restarts it stops there.
 TEST(Ceres, ConvergesOnRosenbrockFromTheStandardStart) {
   for (const Variant& v : kVariants) {
     const char* name = v.name;

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <string>
 #include <vector>
 
 #include "optimizers/cmaes_boundary.h"
@@ -61,6 +62,53 @@ TEST(SymmetricEigen, RecoversAnIllConditionedSpectrum) {
         sum += vectors[i * n + k] * values[k] * vectors[j * n + k];
       EXPECT_NEAR(sum, a[i * n + j], 1e-14) << i << " " << j;
     }
+}
+
+// The ellipsoids: f* = 0 at 0, condition 1e6 along the axes or the rotated ones, and the gradient
+// and residual form agree with f (central differences, and f = sum r^2).
+TEST(Ellipsoid, RotatedAxesCarryTheConditionAndTheDerivativesAgree) {
+  constexpr std::size_t n = 6;
+  const std::vector<double> r = ellipsoid_rotation(n);
+  for (const char* name : {"ellipsoid:6", "ellipsoid_rotated:6"}) {
+    const Problem p = make_test_function(name);
+    EXPECT_EQ(p.objective(std::vector<double>(n, 0.0)), 0.0) << name;
+    const bool rotated = std::string(name) == "ellipsoid_rotated:6";
+    // Along its first and last axes f is x^2 and 1e6 x^2.
+    std::vector<double> first(n), last(n);
+    for (std::size_t j = 0; j < n; ++j) {
+      first[j] = rotated ? r[0 * n + j] : (j == 0 ? 1.0 : 0.0);
+      last[j] = rotated ? r[(n - 1) * n + j] : (j == n - 1 ? 1.0 : 0.0);
+    }
+    EXPECT_NEAR(p.objective(first), 1.0, 1e-12) << name;
+    EXPECT_NEAR(p.objective(last), 1e6, 1e-6) << name;
+
+    const std::vector<double> x = {0.3, -1.2, 2.0, 0.7, -0.4, 1.1};
+    std::vector<double> g(n), residuals(n);
+    const double f = p.gradient(x, g);
+    EXPECT_EQ(f, p.objective(x)) << name;
+    for (std::size_t j = 0; j < n; ++j) {
+      std::vector<double> up = x, down = x;
+      up[j] += 1e-6;
+      down[j] -= 1e-6;
+      EXPECT_NEAR(g[j], (p.objective(up) - p.objective(down)) / 2e-6, 1e-6 * std::abs(g[j]) + 1e-3)
+          << name << " " << j;
+    }
+    double fr = 0.0, squares = 0.0;
+    ASSERT_TRUE(p.residuals(x, residuals, fr));
+    for (double v : residuals) squares += v * v;
+    EXPECT_EQ(fr, f) << name;
+    EXPECT_NEAR(squares, f, 1e-12 * f) << name;
+  }
+  // The rotation is orthogonal and not the identity.
+  double off_diagonal = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < n; ++k) {
+      double dot = 0.0;
+      for (std::size_t j = 0; j < n; ++j) dot += r[i * n + j] * r[k * n + j];
+      EXPECT_NEAR(dot, i == k ? 1.0 : 0.0, 1e-14);
+      if (i != k) off_diagonal = std::max(off_diagonal, std::abs(r[i * n + k]));
+    }
+  EXPECT_GT(off_diagonal, 0.1);
 }
 
 // Table 1 of Hansen's tutorial at n = 10, lambda = 10, its formulas evaluated by hand:
