@@ -23,6 +23,7 @@ option(QUADTUNE_BUILD_BENCHMARKS "Build the Google Benchmark binary quadtune-ben
 option(QUADTUNE_NATIVE "Compile for this machine's instruction set (-march=native)" ON)
 option(QUADTUNE_WITH_NLOPT "The nlopt:<ALGORITHM> optimizers (Debian libnlopt-cxx-dev)" ON)
 option(QUADTUNE_WITH_CERES "The ceres optimizers and automatic derivatives (Debian libceres-dev)" ON)
+option(QUADTUNE_WITH_PAGMO "The pagmo:<algorithm> optimizers (Debian libpagmo-dev)" ON)
 # Off by default, since MPI is a heavy dependency; scripts/build.sh (and so CI) turns it on.
 option(QUADTUNE_WITH_MPI
   "quadtune campaign under mpirun spreads the cells over the ranks (Debian libopenmpi-dev)" OFF)
@@ -40,6 +41,9 @@ if(QUADTUNE_WITH_NLOPT)
 endif()
 if(QUADTUNE_WITH_CERES)
   find_package(Ceres REQUIRED)
+endif()
+if(QUADTUNE_WITH_PAGMO)
+  find_package(pagmo 2.18 REQUIRED)
 endif()
 if(QUADTUNE_WITH_MPI)
   # Only MPI's C API is used; FindMPI needs the C compiler to find it.
@@ -138,6 +142,22 @@ if(QUADTUNE_WITH_NLOPT)
   target_sources(quadtune PRIVATE optimizers/nlopt_optimizer.cpp)
   target_compile_definitions(quadtune PUBLIC QUADTUNE_HAVE_NLOPT)
   target_link_libraries(quadtune PUBLIC NLopt::nlopt)
+endif()
+if(QUADTUNE_WITH_PAGMO)
+  target_sources(quadtune PRIVATE optimizers/pagmo_options.cpp optimizers/pagmo_adapter.cpp)
+  # Every pagmo include is in pagmo_adapter.cpp, compiled as Debian's generic libpagmo is: without
+  # AVX, so that Eigen allocates pagmo's cmaes and xnes members as libpagmo frees them (the last
+  # -march wins). Under AddressSanitizer Eigen would switch to its own aligned allocator unless
+  # told that malloc already aligns. See optimizers/pagmo_adapter.cpp.
+  set_source_files_properties(optimizers/pagmo_adapter.cpp PROPERTIES
+    COMPILE_OPTIONS "-march=x86-64-v2;-mno-avx")
+  if(QUADTUNE_SANITIZE)
+    set_source_files_properties(optimizers/pagmo_adapter.cpp PROPERTIES
+      COMPILE_DEFINITIONS EIGEN_MALLOC_ALREADY_ALIGNED=1)
+  endif()
+  target_compile_definitions(quadtune PUBLIC QUADTUNE_HAVE_PAGMO)
+  # PRIVATE: users compile against the pagmo-free header and only link libpagmo.
+  target_link_libraries(quadtune PRIVATE Pagmo::pagmo)
 endif()
 if(QUADTUNE_WITH_MPI)
   # mpi.h stays inside campaign_mpi.cpp: users of the library need MPI to link, not to compile.

@@ -151,12 +151,13 @@ CampaignConfig parse_campaign_config(const std::string& text, const OptimizerReg
 
 CampaignConfig default_campaign_config(const OptimizerRegistry& registry) {
   CampaignConfig config;
-  for (const char* name : {"fpa", "fpa-yang", "ga", "pso", "bat", "random", "nlopt:LN_BOBYQA",
-                           "nlopt:LN_SBPLX", "nlopt:GN_CRS2_LM", "ceres"}) {
+  for (const char* name :
+       {"fpa", "fpa-yang", "ga", "pso", "bat", "random", "nlopt:LN_BOBYQA", "nlopt:LN_SBPLX",
+        "nlopt:GN_CRS2_LM", "ceres", "pagmo:de", "pagmo:sade"}) {
     try {
       config.optimizers.push_back({name, {}, registry.make(name).options()});
     } catch (const std::invalid_argument&) {
-      // Not in this build (QUADTUNE_WITH_NLOPT or QUADTUNE_WITH_CERES off).
+      // Not in this build (QUADTUNE_WITH_NLOPT, QUADTUNE_WITH_CERES or QUADTUNE_WITH_PAGMO off).
     }
   }
   config.problems = {"step"};

@@ -10,6 +10,9 @@
 #ifdef QUADTUNE_HAVE_NLOPT
 #include "optimizers/nlopt_optimizer.h"
 #endif
+#ifdef QUADTUNE_HAVE_PAGMO
+#include "optimizers/pagmo_optimizer.h"
+#endif
 #include "optimizers/pso.h"
 #include "optimizers/random_search.h"
 #include "optimizers/registry.h"
@@ -39,6 +42,18 @@ OptimizerRegistry builtin_optimizers() {
             algorithm, OptimizerRegistry::resolve_options<NloptOptions>(named.name(), assignments));
         const std::string name = nlopt.name();
         return Optimizer(std::move(nlopt), name);
+      });
+#endif
+#ifdef QUADTUNE_HAVE_PAGMO
+  registry.add_family(
+      PagmoOptimizer::kPrefix,
+      {PagmoOptimizer::kName, PagmoOptimizer::kDescription, {}, PagmoOptimizer::member_infos()},
+      [](std::string_view member, std::span<const OptionAssignment> assignments) {
+        const PagmoOptions defaults = PagmoOptimizer::defaults(member);  // an unknown name first
+        PagmoOptimizer pagmo(OptimizerRegistry::resolve_options<PagmoOptions>(
+            std::string(PagmoOptimizer::kPrefix) + std::string(member), assignments, defaults));
+        const std::string name = pagmo.name();
+        return Optimizer(std::move(pagmo), name);
       });
 #endif
   return registry;

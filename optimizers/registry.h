@@ -28,6 +28,8 @@ struct OptimizerInfo {
   std::string name;  // for a family, the prefix with a placeholder, e.g. "nlopt:<ALGORITHM>"
   std::string description;
   std::vector<OptionDoc> options;  // with their defaults
+  // A family's members, where it can list them (e.g. pagmo:de), each with its own options.
+  std::vector<OptimizerInfo> members = {};
 };
 
 class OptimizerRegistry {
@@ -60,11 +62,12 @@ class OptimizerRegistry {
   // By value on a temporary, so `for (auto& i : builtin_optimizers().list())` is safe.
   std::vector<OptimizerInfo> list() && { return std::move(infos_); }
 
-  // Default options, then each assignment, then validate(); errors name the optimizer.
+  // Default options (or `options`), then each assignment, then validate(); errors name the
+  // optimizer.
   template <class Options>
   static Options resolve_options(std::string_view optimizer,
-                                 std::span<const OptionAssignment> assignments) {
-    Options options;
+                                 std::span<const OptionAssignment> assignments,
+                                 Options options = {}) {
     for (const auto& [key, value] : assignments) {
       try {
         set_option(options, key, value);

@@ -5,7 +5,7 @@ packages=(
   cmake g++ make git
   libeigen3-dev nlohmann-json3-dev libfmt-dev libcli11-dev libxsimd-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libnlopt-cxx-dev libceres-dev
+  libnlopt-cxx-dev libceres-dev libpagmo-dev
   libopenmpi-dev openmpi-bin
   gnuplot-nox chromium fonts-dejavu-core
 )

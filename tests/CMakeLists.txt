@@ -28,6 +28,9 @@ endif()
 if(QUADTUNE_WITH_NLOPT)
   target_sources(quadtune-tests PRIVATE test_nlopt.cpp)
 endif()
+if(QUADTUNE_WITH_PAGMO)
+  target_sources(quadtune-tests PRIVATE test_pagmo.cpp)
+endif()
 target_link_libraries(quadtune-tests PRIVATE quadtune quadtune_reports quadtune_flags
   GTest::gtest_main)
 # The CLI tests run the built `quadtune`.
@@ -48,6 +51,12 @@ add_test(NAME OutOfTree.CompassSearchOnSphere
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/out_of_tree
           -P ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree/run_test.cmake)
 set_tests_properties(OutOfTree.CompassSearchOnSphere PROPERTIES TIMEOUT 300)
+
+# Only optimizers/pagmo_adapter.cpp, compiled without AVX, may include pagmo (the Eigen alignment
+# trap, optimizers/pagmo_optimizer.h).
+add_test(NAME Pagmo.OnlyTheAdapterIncludesPagmo
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/pagmo/check_includes.cmake)
 
 # `quadtune campaign` under mpirun on two ranks against a single process, resume, and failures.
 if(QUADTUNE_WITH_MPI)

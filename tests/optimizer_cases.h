@@ -43,6 +43,21 @@ inline std::vector<std::vector<OptionAssignment>> nlopt_invalid_options() {
 }
 #endif
 
+#ifdef QUADTUNE_HAVE_PAGMO
+// Options every pagmo:<algorithm> member refuses, with its own (a parameter of another member
+// is an unknown option).
+inline std::vector<std::vector<OptionAssignment>> pagmo_invalid_options(
+    std::vector<std::vector<OptionAssignment>> own) {
+  for (auto&& common : std::vector<std::vector<OptionAssignment>>{{{"population", "1000001"}},
+                                                                  {{"population", "-2"}},
+                                                                  {{"restarts", "maybe"}},
+                                                                  {{"batch", "2"}},
+                                                                  {{"limit_of_nothing", "1"}}})
+    own.push_back(common);
+  return own;
+}
+#endif
+
 inline const std::vector<OptimizerCase>& optimizer_cases() {
   static const std::vector<OptimizerCase> cases = {
       // The floor: a uniform sample's expected sphere:10 value is 87, its best of 5,000 about 14.
@@ -193,6 +208,57 @@ inline const std::vector<OptimizerCase>& optimizer_cases() {
       {"nlopt:LN_BOBYQA", 1000, 1e-30, 5000, 1e-15, nlopt_invalid_options()},
       {"nlopt:LN_SBPLX", 1000, 4e-14, 5000, 2.0, nlopt_invalid_options()},
       {"nlopt:GN_CRS2_LM", 5000, 8e-6, 5000, 1.5e-6, nlopt_invalid_options()},
+#endif
+#ifdef QUADTUNE_HAVE_PAGMO
+      // pagmo2's algorithms with pagmo's defaults (their ftol/xtol of 1e-6 stop runs, which then
+      // restart). Medians over seeds 1-5 at 5,000 evaluations, sphere:10 and rosenbrock:5:
+      // cmaes 1.8e-7 and 1.9e-7 (restarted after ftol), xnes 1.3e-5 and 2.3e-4 (spread 7e-8 to
+      // 10), de 9.4e-5 and 1.7e-3, sade 8.1e-8 and 0.13, pso_gen 2.1e-7 and 0.66, sga 0.038 and
+      // 4.9 (random's: 14 and 181). Thresholds about 3x.
+      {"pagmo:cmaes", 5000, 6e-7, 5000, 6e-7,
+       pagmo_invalid_options({{{"population", "4"}},
+                              {{"cc", "1.5"}},
+                              {{"cmu", "-0.5"}},
+                              {{"sigma0", "0"}},
+                              {{"ftol", "-1"}},
+                              {{"F", "0.5"}}})},
+      {"pagmo:xnes", 5000, 4e-5, 5000, 1e-3,
+       pagmo_invalid_options({{{"population", "3"}},
+                              {{"eta_mu", "0"}},
+                              {{"eta_b", "2"}},
+                              {{"sigma0", "1.5"}},
+                              {{"xtol", "-1e-3"}}})},
+      {"pagmo:de", 5000, 3e-4, 5000, 5e-3,
+       pagmo_invalid_options({{{"population", "4"}},
+                              {{"F", "1.5"}},
+                              {{"CR", "-0.1"}},
+                              {{"variant", "0"}},
+                              {{"variant", "11"}},
+                              {{"omega", "0.5"}}})},
+      {"pagmo:sade", 5000, 3e-7, 5000, 0.4,
+       pagmo_invalid_options(
+           {{{"population", "6"}}, {{"variant", "19"}}, {{"variant_adptv", "3"}}, {{"F", "0.5"}}})},
+      {"pagmo:pso_gen", 5000, 7e-7, 5000, 2.0,
+       pagmo_invalid_options({{{"population", "1"}},
+                              {{"omega", "1.5"}},
+                              {{"eta1", "5"}},
+                              {{"max_vel", "0"}},
+                              {{"variant", "7"}},
+                              {{"neighb_type", "5"}},
+                              {{"neighb_param", "1"}},
+                              {{"population", "3"}, {"neighb_param", "8"}}})},
+      {"pagmo:sga", 5000, 0.12, 5000, 15.0,
+       pagmo_invalid_options({{{"population", "1"}},
+                              {{"cr", "2"}},
+                              {{"eta_c", "0.5"}},
+                              {{"m", "-1"}},
+                              {{"param_s", "0"}},
+                              {{"param_s", "21"}},
+                              {{"crossover", "uniform"}},
+                              {{"mutation", "cauchy"}},
+                              {{"selection", "roulette"}},
+                              {{"param_m", "0.5"}},
+                              {{"crossover", "sbx"}, {"population", "21"}}})},
 #endif
   };
   return cases;

@@ -77,9 +77,15 @@ TEST(CampaignConfig, DefaultCampaign) {
   ASSERT_GE(c.optimizers.size(), 6u);
   EXPECT_EQ(c.optimizers[0].name, "fpa");
   EXPECT_EQ(campaign_cells(c).size(), c.optimizers.size() * 10);
+#ifdef QUADTUNE_HAVE_PAGMO
+  for (const char* name : {"pagmo:de", "pagmo:sade"})
+    EXPECT_TRUE(std::any_of(c.optimizers.begin(), c.optimizers.end(),
+                            [&](const CampaignOptimizer& o) { return o.name == name; }))
+        << name;
+#endif
 }
 
-#if defined(QUADTUNE_HAVE_NLOPT) && defined(QUADTUNE_HAVE_CERES)
+#if defined(QUADTUNE_HAVE_NLOPT) && defined(QUADTUNE_HAVE_CERES) && defined(QUADTUNE_HAVE_PAGMO)
 TEST(CampaignConfig, PaperConfigIsValid) {
   std::ifstream in(std::string(QUADTUNE_SOURCE_DIR) + "/configs/paper.json");
   std::stringstream text;

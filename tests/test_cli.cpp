@@ -265,6 +265,18 @@ const BadInput kBadInputs[] = {
      "needs the objective's gradient"},
 #endif
 #endif
+#ifdef QUADTUNE_HAVE_PAGMO
+    {"unknown_pagmo_algorithm", "tune --optimizer pagmo:nsga2 --problem sphere:2",
+     "unknown pagmo algorithm (valid: cmaes, xnes, de"},
+    {"invalid_pagmo_option", "tune --optimizer pagmo:de --problem sphere:2 --option pagmo:de.F=1.5",
+     "pagmo:de: F must lie in [0, 1]"},
+    {"pagmo_option_of_another_member",
+     "tune --optimizer pagmo:de --problem sphere:2 --option pagmo:de.omega=0.5",
+     "unknown option 'omega'"},
+    {"pagmo_population_too_small",
+     "tune --optimizer pagmo:gaco --problem sphere:2 --option pagmo:gaco.population=10",
+     "at least ker = 63"},
+#endif
 };
 
 INSTANTIATE_TEST_SUITE_P(All, CliBadInput, ::testing::ValuesIn(kBadInputs),

@@ -16,12 +16,16 @@ int run_list(const OptimizerRegistry& registry) {
   const ModelSettings defaults;
   const nlohmann::json values = to_json(defaults);
   fmt::print("optimizers (--option name.key=value):\n");
-  for (const OptimizerInfo& info : registry.list()) {
+  auto print_info = [](const OptimizerInfo& info, const char* indent) {
     std::string options;
     for (const OptionDoc& o : info.options)
       options += (options.empty() ? "" : " ") + o.key + "=" + o.default_value;
-    fmt::print("  {:<15} {}{}\n", info.name, info.description,
+    fmt::print("{}{:<15} {}{}\n", indent, info.name, info.description,
                options.empty() ? "" : "; " + options);
+  };
+  for (const OptimizerInfo& info : registry.list()) {
+    print_info(info, "  ");
+    for (const OptimizerInfo& member : info.members) print_info(member, "    ");
   }
   fmt::print("problems:\n");
   for (const TuningProblemDefinition& d : quadrotor_problem_definitions()) {
