@@ -57,6 +57,13 @@ set_tests_properties(OutOfTree.CompassSearchOnSphere PROPERTIES TIMEOUT 300)
 add_test(NAME Pagmo.OnlyTheAdapterIncludesPagmo
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/pagmo/check_includes.cmake)
+if(QUADTUNE_WITH_PAGMO)
+  # ... and no other object linked with it defines the adapter's inline pagmo or Eigen code.
+  add_test(NAME Pagmo.AdapterInlineCodeIsItsOwn
+    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
+            "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:quadtune>,|>|$<JOIN:$<TARGET_OBJECTS:quadtune_cli_library>,|>|$<JOIN:$<TARGET_OBJECTS:quadtune-tests>,|>"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/pagmo/check_symbols.cmake)
+endif()
 
 # `quadtune campaign` under mpirun on two ranks against a single process, resume, and failures.
 if(QUADTUNE_WITH_MPI)

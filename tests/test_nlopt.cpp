@@ -17,6 +17,7 @@
 #include "optimizers/observers.h"
 #include "optimizers/registry.h"
 #include "optimizers/test_functions.h"
+#include "tests/error_of.h"
 
 namespace quadtune {
 namespace {
@@ -33,14 +34,7 @@ Optimizer make(const std::string& algorithm, std::vector<OptionAssignment> optio
   return builtin_optimizers().make("nlopt:" + algorithm, options);
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
+using quadtune::testing::error_of;
 
 // Counts every objective and gradient call, and whether any point left the box.
 struct Watched {

@@ -19,6 +19,7 @@
 #include "optimizers/pagmo_optimizer.h"
 #include "optimizers/registry.h"
 #include "optimizers/test_functions.h"
+#include "tests/error_of.h"
 
 namespace quadtune {
 namespace {
@@ -27,14 +28,7 @@ Optimizer make(const std::string& member, std::vector<OptionAssignment> options 
   return builtin_optimizers().make("pagmo:" + member, options);
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
+using quadtune::testing::error_of;
 
 // Counts every point evaluated (one by one or in batches), keeps their values, records the
 // batch sizes, and notes any point outside the box.
