@@ -82,9 +82,15 @@ TEST(CampaignConfig, DefaultCampaign) {
     EXPECT_TRUE(std::any_of(c.optimizers.begin(), c.optimizers.end(),
                             [&](const CampaignOptimizer& o) { return o.name == name; }))
         << name;
+#ifdef QUADTUNE_HAVE_PAGMO
+  for (const char* name : {"pagmo:de", "pagmo:sade"})
+    EXPECT_TRUE(std::any_of(c.optimizers.begin(), c.optimizers.end(),
+                            [&](const CampaignOptimizer& o) { return o.name == name; }))
+        << name;
+#endif
 }
 
-#if defined(QUADTUNE_HAVE_NLOPT) && defined(QUADTUNE_HAVE_CERES)
+#if defined(QUADTUNE_HAVE_NLOPT) && defined(QUADTUNE_HAVE_CERES) && defined(QUADTUNE_HAVE_PAGMO)
 TEST(CampaignConfig, PaperConfigIsValid) {
   std::ifstream in(std::string(QUADTUNE_SOURCE_DIR) + "/configs/paper.json");
   std::stringstream text;
