@@ -107,6 +107,8 @@ add_library(quadtune
   benchmarks/tuning_run.cpp
   benchmarks/campaign_config.cpp
   benchmarks/campaign.cpp
+  benchmarks/campaign_lock.cpp
+  benchmarks/results_file.cpp
   benchmarks/flight_recording.cpp
   ${QUADTUNE_GIT_REVISION_SOURCE})
 add_library(quadtune::quadtune ALIAS quadtune)
@@ -184,6 +186,7 @@ add_library(quadtune_cli_library
   benchmarks/cli/tune_command.cpp
   benchmarks/cli/campaign_command.cpp
   benchmarks/cli/report_command.cpp
+  benchmarks/cli/stop_signals.cpp
   benchmarks/report_flights.cpp)
 add_library(quadtune::cli ALIAS quadtune_cli_library)
 set_target_properties(quadtune_cli_library PROPERTIES OUTPUT_NAME quadtune_cli EXPORT_NAME cli)

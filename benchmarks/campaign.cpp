@@ -18,13 +18,18 @@
 #include <optional>
 #include <ostream>
 #include <set>
+#include <span>
 #include <stdexcept>
 #include <thread>
 #include <vector>
 
+#include "benchmarks/campaign_lock.h"
+#include "benchmarks/problem_registry.h"
 #include "benchmarks/result_record.h"
+#include "benchmarks/results_file.h"
 #include "benchmarks/tuning_run.h"
 #include "benchmarks/version.h"
+#include "optimizers/observer.h"
 #include "util/file_text.h"
 
 namespace quadtune {
@@ -38,7 +43,12 @@ void write_atomically(const fs::path& path, const std::string& text) {
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     out << text;
-    if (!out) throw std::invalid_argument("cannot write " + temporary.string());
+    out.close();  // the data reaches the file here: a full disk shows now
+    if (!out) {
+      std::error_code ignored;
+      fs::remove(temporary, ignored);
+      throw std::runtime_error("cannot write " + temporary.string());
+    }
   }
   fs::rename(temporary, path);
 }
@@ -76,67 +86,47 @@ void prepare_manifest(const fs::path& dir, const nlohmann::ordered_json& config)
 }
 
 // Reads the finished cells of DIR/results.jsonl. A last line without its newline, or one that is
-// not a complete record, was cut by a kill: it is removed from the file, with a warning.
+// not a complete record, was cut by a kill: it is removed from the file, with a warning. Several
+// records of one cell (only a writer that ignored the lock can leave them) are counted once.
 std::set<std::string> finished_cells(const fs::path& results, std::ostream& log) {
   std::set<std::string> done;
   if (!fs::exists(results)) return done;
-  const std::string text = read_file_text(results).value_or("");
-  std::size_t start = 0, line_number = 0, kept = 0;
-  while (start < text.size()) {
-    ++line_number;
-    const std::size_t end = text.find('\n', start);
-    const bool complete = end != std::string::npos;
-    const std::string line = text.substr(start, complete ? end - start : std::string::npos);
-    try {
-      done.insert(cell_key(nlohmann::json::parse(line)));
-      kept = complete ? end + 1 : text.size();
-    } catch (const std::exception&) {
-      if (complete && end + 1 < text.size())
-        throw std::invalid_argument(results.string() + ": line " + std::to_string(line_number) +
-                                    " is not a result record; remove it to resume");
-      log << "quadtune campaign: discarding a partial last line (" << line.size() << " bytes) of "
-          << results.string() << ", left by an interrupted run\n";
-      fs::resize_file(results, kept);
-      break;
-    }
-    if (!complete) {
-      // A whole record without its newline: keep it and finish the line.
-      std::ofstream(results, std::ios::binary | std::ios::app) << '\n';
-      break;
-    }
-    start = end + 1;
+  const std::optional<std::string> text = read_file_text(results);
+  if (!text) throw std::invalid_argument("cannot read " + results.string());
+  const ResultsScan scan = scan_results(*text);
+  if (scan.bad_line > 0)
+    throw std::invalid_argument(results.string() + ": line " + std::to_string(scan.bad_line) +
+                                " is not a result record; remove it to resume");
+  std::string repeated;
+  for (const auto& [key, line] : scan.records)
+    if (!done.insert(key).second) repeated += (repeated.empty() ? "" : ", ") + std::to_string(line);
+  if (!repeated.empty())
+    log << "quadtune campaign: warning: " << results.string() << " lines " << repeated
+        << " repeat cells of earlier lines (a writer that ignored the campaign lock); each cell "
+           "counts once\n";
+  if (scan.partial_last_line) {
+    log << "quadtune campaign: discarding a partial last line (" << text->size() - scan.kept_bytes
+        << " bytes) of " << results.string() << ", left by an interrupted run\n";
+    fs::resize_file(results, scan.kept_bytes);
+  } else if (scan.missing_newline) {
+    // A whole record without its newline: keep it and finish the line.
+    std::ofstream out(results, std::ios::binary | std::ios::app);
+    out << '\n';
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + results.string());
   }
   return done;
 }
 
-// Appends whole lines, each flushed and fsynced before the call returns. One thread at a time.
-class ResultWriter {
+// Stops a cell's optimizer at its next evaluation once `stop` is set: the cell is abandoned.
+class StopObserver : public Observer {
  public:
-  explicit ResultWriter(const fs::path& path) : path_(path) {
-    fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-    if (fd_ < 0)
-      throw std::invalid_argument("cannot write " + path.string() + ": " + std::strerror(errno));
-  }
-  ResultWriter(const ResultWriter&) = delete;
-  ResultWriter& operator=(const ResultWriter&) = delete;
-  ~ResultWriter() { ::close(fd_); }
-
-  void append(const std::string& line) {
-    const std::string text = line + "\n";
-    std::size_t written = 0;
-    while (written < text.size()) {
-      const ssize_t n = ::write(fd_, text.data() + written, text.size() - written);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0)
-        throw std::runtime_error("cannot write " + path_.string() + ": " + std::strerror(errno));
-      written += static_cast<std::size_t>(n);
-    }
-    if (::fsync(fd_) != 0) throw std::runtime_error("cannot sync " + path_.string());
-  }
+  explicit StopObserver(const std::atomic<bool>& stop) : stop_(stop) {}
+  bool on_evaluation(std::span<const double>, double, const Progress&) override { return stop_; }
+  bool on_generation(const Progress&) override { return stop_; }
 
  private:
-  fs::path path_;
-  int fd_ = -1;
+  const std::atomic<bool>& stop_;
 };
 
 // Progress on stderr: cells done of the total, evaluations per second and an ETA; a bar on a
@@ -200,6 +190,11 @@ class CampaignProgress {
 
 }  // namespace
 
+// Here rather than in campaign_config.cpp, so that the parser links without the plant.
+CampaignConfig parse_campaign_config(const std::string& text, const OptimizerRegistry& registry) {
+  return parse_campaign_config(text, registry, [](const std::string& name) { make_problem(name); });
+}
+
 std::string compiler_description() {
 #if defined(__clang__)
   return std::string("clang ") + __clang_version__;
@@ -216,7 +211,10 @@ struct CampaignWriter::State {
   std::vector<std::size_t> remaining;
   std::size_t already_done = 0;
   std::size_t appended = 0;
-  std::optional<ResultWriter> writer;
+  std::set<std::string> recorded;  // the cells in results.jsonl
+  std::optional<CampaignLock> lock;
+  std::optional<ResultAppender> writer;
+  std::ostream* log = nullptr;
   std::optional<CampaignProgress> progress;
 };
 
@@ -228,14 +226,16 @@ CampaignWriter::CampaignWriter(const CampaignConfig& config, const CampaignRunOp
   fs::create_directories(dir, error);
   if (error || !fs::is_directory(dir))
     throw std::invalid_argument("cannot create --out directory " + dir.string());
+  State& s = *state_;
+  s.lock.emplace(dir);  // before anything in DIR is read or written
+  s.log = &log;
   prepare_manifest(dir, to_json(config));
   const fs::path results = dir / "results.jsonl";
-  const std::set<std::string> done = finished_cells(results, log);
+  s.recorded = finished_cells(results, log);
 
-  State& s = *state_;
   s.cells = campaign_cells(config);
   for (std::size_t i = 0; i < s.cells.size(); ++i) {
-    if (done.count(cell_key(config, s.cells[i])))
+    if (s.recorded.count(cell_key(config, s.cells[i])))
       ++s.already_done;
     else
       s.remaining.push_back(i);
@@ -255,10 +255,25 @@ const std::vector<std::size_t>& CampaignWriter::remaining() const {
   return state_->remaining;
 }
 
-void CampaignWriter::append(const std::string& record, std::size_t evaluations) {
-  state_->writer->append(record);
-  ++state_->appended;
-  state_->progress->cell_finished(evaluations);
+bool CampaignWriter::append(const std::string& record, std::size_t evaluations) {
+  State& s = *state_;
+  const std::string others = s.writer->appended_by_others();
+  for (const auto& [key, line] : scan_results(others).records) s.recorded.insert(key);
+  const std::string key = record_cell_key(nlohmann::json::parse(record));
+  if (!s.recorded.insert(key).second) {
+    *s.log << "quadtune campaign: warning: not appending a second record of cell " << key
+           << ", which another writer put in results.jsonl\n";
+    return false;
+  }
+  try {
+    s.writer->append(record);
+  } catch (...) {
+    s.recorded.erase(key);
+    throw;
+  }
+  ++s.appended;
+  s.progress->cell_finished(evaluations);
+  return true;
 }
 
 CampaignOutcome CampaignWriter::finish() {
@@ -305,8 +320,11 @@ std::exception_ptr run_cells(const CampaignConfig& config, const OptimizerRegist
       const CampaignCell& cell = cells[i];
       try {
         const CampaignOptimizer& o = config.optimizers[cell.optimizer];
+        StopObserver stopper(stop);
         const TuningRun run = run_tuning(registry.make(o.name, o.options), cell.problem, settings,
-                                         config.budget, cell.seed);
+                                         config.budget, cell.seed, {&stopper});
+        // Stopped in the middle: abandoned, to run again on resume.
+        if (run.summary.termination == Termination::kStoppedByObserver) continue;
         nlohmann::ordered_json record = result_record(run.summary, run.extras);
         record["repetition"] = cell.repetition;
         record["campaign_seed"] = config.seed;
@@ -366,16 +384,24 @@ std::exception_ptr run_cells(const CampaignConfig& config, const OptimizerRegist
   return first_error;
 }
 
+int interrupt_signal(const CampaignRunOptions& options) {
+  return options.interrupt ? options.interrupt->load() : 0;
+}
+
 CampaignOutcome run_campaign(const CampaignConfig& config, const OptimizerRegistry& registry,
                              const CampaignRunOptions& options, std::ostream& log) {
   CampaignWriter writer(config, options, log);
-  const std::exception_ptr error =
-      run_cells(config, registry, share_of(writer.cells(), writer.remaining(), 0, 1), options.jobs,
-                [&](const std::string& record, std::size_t evaluations) {
-                  writer.append(record, evaluations);
-                });
+  const std::exception_ptr error = run_cells(
+      config, registry, share_of(writer.cells(), writer.remaining(), 0, 1), options.jobs,
+      [&](const std::string& record, std::size_t evaluations) {
+        writer.append(record, evaluations);
+      },
+      [&] { return interrupt_signal(options) != 0; });
   if (error) std::rethrow_exception(error);
-  return writer.finish();
+  CampaignOutcome outcome = writer.finish();
+  if (outcome.already_done + outcome.ran < outcome.total_cells)
+    outcome.interrupted_by = interrupt_signal(options);
+  return outcome;
 }
 
 }  // namespace quadtune

@@ -13,6 +13,7 @@
 // Built with QUADTUNE_WITH_MPI, `mpirun -n K quadtune campaign ...` also spreads the cells over K
 // ranks (benchmarks/campaign_mpi.h), with --jobs threads in each; rank 0 alone touches DIR.
 
+#include <atomic>
 #include <cstddef>
 #include <exception>
 #include <functional>
@@ -33,6 +34,10 @@ struct CampaignRunOptions {
   bool progress = true;
   // Only for tests: run at most this many cells, then stop as if interrupted (0 = all).
   std::size_t max_cells = 0;
+  // Set to a signal's number (by a handler) to stop: no new cell starts, and the cells in flight
+  // are abandoned at their next evaluation (their records are not written; they run again on
+  // resume). Null: never.
+  const std::atomic<int>* interrupt = nullptr;
 };
 
 struct CampaignOutcome {
@@ -40,18 +45,22 @@ struct CampaignOutcome {
   std::size_t already_done = 0;  // found in results.jsonl
   std::size_t ran = 0;
   double wall_seconds = 0.0;
+  int interrupted_by = 0;  // the signal that stopped the campaign before its last cell, or 0
 };
 
 // Throws std::invalid_argument for an unusable DIR (a different campaign, a corrupt record
-// before the last line, an unwritable path).
+// before the last line, an unwritable path, another campaign holding DIR's lock), and
+// std::runtime_error when appending a record fails (the file then ends at its last complete
+// record).
 CampaignOutcome run_campaign(const CampaignConfig& config, const OptimizerRegistry& registry,
                              const CampaignRunOptions& options, std::ostream& log);
 
 // The pieces run_campaign is made of, shared with the MPI runner (benchmarks/campaign_mpi.h).
 
-// The writer's side of a campaign, the only code that touches DIR: it creates DIR, checks or
-// writes campaign.json, reads the finished cells of results.jsonl (dropping a partial last line),
-// then appends each finished cell's record (flushed and fsynced) and draws the progress.
+// The writer's side of a campaign, the only code that touches DIR: it creates DIR, takes its lock
+// (benchmarks/campaign_lock.h) for its lifetime, checks or writes campaign.json, reads the
+// finished cells of results.jsonl (dropping a partial last line), then appends each finished
+// cell's record (flushed and fsynced; benchmarks/results_file.h) and draws the progress.
 // Throws std::invalid_argument from the constructor as run_campaign does.
 class CampaignWriter {
  public:
@@ -66,9 +75,10 @@ class CampaignWriter {
   const std::vector<CampaignCell>& cells() const;
   const std::vector<std::size_t>& remaining() const;
 
-  // Appends one record (a JSON object on one line); `evaluations` feeds the progress rate. From
-  // one thread at a time.
-  void append(const std::string& record, std::size_t evaluations);
+  // Appends one record (a JSON object on one line); `evaluations` feeds the progress rate. A
+  // record of a cell already in results.jsonl is not appended (false, with a warning). From one
+  // thread at a time. Throws std::runtime_error when the write fails.
+  bool append(const std::string& record, std::size_t evaluations);
   // Draws the last progress line; the outcome counts the records appended as run.
   CampaignOutcome finish();
 
@@ -89,13 +99,17 @@ using RecordHandler = std::function<void(const std::string& record, std::size_t 
 
 // Runs `cells` on `jobs` threads. The calling thread hands every finished cell's record to
 // `on_record`, and while it waits calls `poll` (if given) every few milliseconds; `poll`
-// returning true stops the threads after the cells they are running. The first error, from a
-// cell or from on_record, also stops them, and is returned (nullptr if none); records of cells
-// that finish after it are still handed over.
+// returning true stops the threads: no new cell starts, and the cells in flight are abandoned at
+// their next evaluation (no record). The first error, from a cell or from on_record, also stops
+// them, and is returned (nullptr if none); records of cells that finished before they saw the
+// stop are still handed over.
 std::exception_ptr run_cells(const CampaignConfig& config, const OptimizerRegistry& registry,
                              const std::vector<CampaignCell>& cells, std::size_t jobs,
                              const RecordHandler& on_record,
                              const std::function<bool()>& poll = {});
+
+// The signal number in options.interrupt, or 0.
+int interrupt_signal(const CampaignRunOptions& options);
 
 // A short description of the compiler that built quadtune, for provenance.
 std::string compiler_description();

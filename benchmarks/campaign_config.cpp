@@ -3,7 +3,6 @@
 #include <set>
 #include <stdexcept>
 
-#include "benchmarks/problem_registry.h"
 #include "util/join.h"
 
 namespace quadtune {
@@ -53,14 +52,6 @@ CampaignOptimizer resolve(const std::string& name, std::vector<OptionAssignment>
   }
 }
 
-void check_problem(const std::string& name, const std::string& key) {
-  try {
-    make_problem(name);
-  } catch (const std::invalid_argument& e) {
-    fail(key, std::string("is invalid: ") + e.what());
-  }
-}
-
 // splitmix64 (Steele, Lea & Flood 2014), to derive independent run seeds.
 std::uint64_t mix(std::uint64_t x) {
   x += 0x9e3779b97f4a7c15ULL;
@@ -76,7 +67,8 @@ std::uint64_t hash_text(std::uint64_t h, const std::string& text) {
 
 }  // namespace
 
-CampaignConfig parse_campaign_config(const std::string& text, const OptimizerRegistry& registry) {
+CampaignConfig parse_campaign_config(const std::string& text, const OptimizerRegistry& registry,
+                                     const ProblemCheck& check_problem) {
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(text);
@@ -122,7 +114,11 @@ CampaignConfig parse_campaign_config(const std::string& text, const OptimizerReg
     const std::string key = "problems[" + std::to_string(i) + "]";
     if (!problems[i].is_string()) fail(key, "must be a string, got " + shown(problems[i]));
     const std::string name = problems[i];
-    check_problem(name, key);
+    try {
+      check_problem(name);
+    } catch (const std::invalid_argument& e) {
+      fail(key, std::string("is invalid: ") + e.what());
+    }
     if (std::find(config.problems.begin(), config.problems.end(), name) != config.problems.end())
       fail(key, "duplicates problem '" + name + "'");
     config.problems.push_back(name);
@@ -144,8 +140,23 @@ CampaignConfig parse_campaign_config(const std::string& text, const OptimizerReg
       if (config.seed_count > 100000) fail("seeds", "must be at most 100000, got " + shown(seeds));
     }
   }
-  if (doc.contains("budget")) config.budget = unsigned_integer(doc["budget"], "budget", 1);
+  if (doc.contains("budget")) {
+    config.budget = unsigned_integer(doc["budget"], "budget", 1);
+    if (config.budget > kMaxBudget)
+      fail("budget",
+           "must be at most " + std::to_string(kMaxBudget) + ", got " + shown(doc["budget"]));
+  }
   if (doc.contains("seed")) config.seed = unsigned_integer(doc["seed"], "seed", 0);
+  // Checked before campaign_cells allocates them.
+  const std::size_t repetitions =
+      config.seed_list.empty() ? config.seed_count : config.seed_list.size();
+  const double cells = static_cast<double>(config.optimizers.size()) *
+                       static_cast<double>(config.problems.size()) *
+                       static_cast<double>(repetitions);
+  if (cells > static_cast<double>(kMaxCells))
+    throw std::invalid_argument("campaign config: optimizers x problems x seeds is " +
+                                std::to_string(static_cast<unsigned long long>(cells)) +
+                                " cells, more than the " + std::to_string(kMaxCells) + " allowed");
   return config;
 }
 
@@ -194,12 +205,6 @@ std::vector<CampaignCell> campaign_cells(const CampaignConfig& config) {
     }
   }
   return cells;
-}
-
-std::string cell_key(const nlohmann::json& record) {
-  return record.at("optimizer").get<std::string>() + "|" + record.at("options").dump() + "|" +
-         record.at("problem").get<std::string>() + "|" +
-         std::to_string(record.at("seed").get<std::uint64_t>());
 }
 
 std::string cell_key(const CampaignConfig& config, const CampaignCell& cell) {

@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -45,9 +46,21 @@ struct CampaignCell {
 };
 
 // Parses and fully validates a config. Throws std::invalid_argument naming the offending key and
-// value (malformed JSON, unknown keys, wrong types, a budget below 1, an empty list, unknown
-// optimizers, options or problems, duplicate cells).
+// value (malformed JSON, unknown keys, wrong types, a budget below 1 or above 10^12, an empty list,
+// unknown optimizers, options or problems, duplicate cells, more than 10^6 cells). Each problem
+// is checked by making it once (benchmarks/problem_registry.h).
 CampaignConfig parse_campaign_config(const std::string& text, const OptimizerRegistry& registry);
+
+// The same with the problem check given: it throws std::invalid_argument for a name that is not
+// usable. Without the plant behind make_problem, the parser links alone (the fuzz target,
+// tests/fuzz/fuzz_campaign_config.cpp).
+using ProblemCheck = std::function<void(const std::string& name)>;
+CampaignConfig parse_campaign_config(const std::string& text, const OptimizerRegistry& registry,
+                                     const ProblemCheck& check_problem);
+
+// The largest budget and number of cells a config may ask for.
+inline constexpr std::uint64_t kMaxBudget = 1'000'000'000'000;
+inline constexpr std::size_t kMaxCells = 1'000'000;
 
 // The built-in default campaign (fpa, fpa-yang, ga, pso, bat, random, nlopt:LN_BOBYQA,
 // nlopt:LN_SBPLX, nlopt:GN_CRS2_LM and ceres on `step`, 10 seeds, budget 1000), less the
@@ -60,8 +73,8 @@ nlohmann::ordered_json to_json(const CampaignConfig& config);
 // Every cell, optimizers outermost, then problems, then repetitions.
 std::vector<CampaignCell> campaign_cells(const CampaignConfig& config);
 
-// The identity of a result record's cell: optimizer, options, problem and seed.
-std::string cell_key(const nlohmann::json& record);
+// The identity of a cell: optimizer, options, problem and seed, as record_cell_key
+// (benchmarks/results_file.h) reads it from the cell's record.
 std::string cell_key(const CampaignConfig& config, const CampaignCell& cell);
 
 }  // namespace quadtune

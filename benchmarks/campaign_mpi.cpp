@@ -176,7 +176,8 @@ nlohmann::json outcome_json(const CampaignOutcome& o) {
   return {{"total_cells", o.total_cells},
           {"already_done", o.already_done},
           {"ran", o.ran},
-          {"wall_seconds", o.wall_seconds}};
+          {"wall_seconds", o.wall_seconds},
+          {"interrupted_by", o.interrupted_by}};
 }
 
 CampaignOutcome outcome_from(const nlohmann::json& doc) {
@@ -185,17 +186,19 @@ CampaignOutcome outcome_from(const nlohmann::json& doc) {
   o.already_done = doc.at("already_done");
   o.ran = doc.at("ran");
   o.wall_seconds = doc.at("wall_seconds");
+  o.interrupted_by = doc.at("interrupted_by");
   return o;
 }
 
 // Rank 0: runs its share while appending the records the other ranks send, stops them all at the
-// first failure, waits until every rank has reported, and sends each the end of the campaign
-// (kFinish), which it returns too.
+// first failure or signal (its own, or one a rank reports), waits until every rank has reported,
+// and sends each the end of the campaign (kFinish), which it returns too.
 nlohmann::json lead(CampaignWriter& writer, const CampaignConfig& config,
                     const OptimizerRegistry& registry, const std::vector<CampaignCell>& share,
-                    std::size_t jobs) {
+                    const CampaignRunOptions& options) {
   const int size = world_size();
   std::optional<Failure> failure;
+  int interrupted = 0;
   const auto note = [&](const Failure& f) {
     if (!failure) failure = f;
   };
@@ -217,19 +220,27 @@ nlohmann::json lead(CampaignWriter& writer, const CampaignConfig& config,
         }
       } else if (status->MPI_TAG == kDone) {
         reported[static_cast<std::size_t>(status->MPI_SOURCE)] = true;
-        if (!text.empty()) note(failure_from(nlohmann::json::parse(text)));
+        if (!text.empty()) {
+          const nlohmann::json done = nlohmann::json::parse(text);
+          if (done.contains("interrupted")) {
+            if (!interrupted) interrupted = done["interrupted"].get<int>();
+          } else {
+            note(failure_from(done));
+          }
+        }
       }
     }
-    if (failure && !stop_sent) {
+    if (!interrupted) interrupted = interrupt_signal(options);
+    if ((failure || interrupted) && !stop_sent) {
       for (int r = 1; r < size; ++r)
         if (!reported[static_cast<std::size_t>(r)]) send_text("", r, kStop);
       stop_sent = true;
     }
-    return failure.has_value();
+    return failure.has_value() || interrupted != 0;
   };
 
   const std::exception_ptr error = run_cells(
-      config, registry, share, jobs,
+      config, registry, share, options.jobs,
       [&](const std::string& record, std::size_t evaluations) {
         writer.append(record, evaluations);
       },
@@ -237,29 +248,39 @@ nlohmann::json lead(CampaignWriter& writer, const CampaignConfig& config,
   if (error) note(failure_of(error));
   for (serve(); !all_reported(); serve()) std::this_thread::sleep_for(kPollInterval);
 
+  CampaignOutcome outcome;
+  if (!failure) {
+    outcome = writer.finish();
+    if (outcome.already_done + outcome.ran < outcome.total_cells)
+      outcome.interrupted_by = interrupted;
+  }
   const nlohmann::json end = failure ? nlohmann::json{{"failure", failure_json(*failure)}}
-                                     : nlohmann::json{{"outcome", outcome_json(writer.finish())}};
+                                     : nlohmann::json{{"outcome", outcome_json(outcome)}};
   const std::string text = end.dump();
   for (int r = 1; r < size; ++r) send_text(text, r, kFinish);
   return end;
 }
 
-// Ranks 1..K-1: run the share, sending each record to rank 0; stop early if rank 0 says so;
-// report, then wait for the end of the campaign.
+// Ranks 1..K-1: run the share, sending each record to rank 0; stop early if rank 0 says so or a
+// signal comes; report (the failure or the signal, if any), then wait for the end of the campaign.
 nlohmann::json follow(const CampaignConfig& config, const OptimizerRegistry& registry,
-                      const std::vector<CampaignCell>& share, std::size_t jobs) {
+                      const std::vector<CampaignCell>& share, const CampaignRunOptions& options) {
   bool stop = false;
   const std::exception_ptr error = run_cells(
-      config, registry, share, jobs,
+      config, registry, share, options.jobs,
       [](const std::string& record, std::size_t) { send_text(record, 0, kRecord); },
       [&] {
         if (const std::optional<MPI_Status> status = arrived(0, kStop)) {
           receive_text(*status);
           stop = true;
         }
-        return stop;
+        return stop || interrupt_signal(options) != 0;
       });
-  send_text(error ? failure_json(failure_of(error)).dump() : std::string(), 0, kDone);
+  const int signal = interrupt_signal(options);
+  const std::string done = error    ? failure_json(failure_of(error)).dump()
+                           : signal ? nlohmann::json{{"interrupted", signal}}.dump()
+                                    : std::string();
+  send_text(done, 0, kDone);
   for (;;) {
     // A kStop sent while our kDone was on its way arrives first: drop it.
     const MPI_Status status = wait_for(0, MPI_ANY_TAG);
@@ -303,8 +324,8 @@ CampaignOutcome run_campaign_mpi(const CampaignConfig& config, const OptimizerRe
   const std::vector<CampaignCell> share =
       share_of(campaign_cells(config), plan.at("remaining").get<std::vector<std::size_t>>(),
                static_cast<std::size_t>(rank), static_cast<std::size_t>(size));
-  const nlohmann::json end = rank == 0 ? lead(*writer, config, registry, share, options.jobs)
-                                       : follow(config, registry, share, options.jobs);
+  const nlohmann::json end = rank == 0 ? lead(*writer, config, registry, share, options)
+                                       : follow(config, registry, share, options);
   if (end.contains("failure")) raise(failure_from(end["failure"]));
   return outcome_from(end.at("outcome"));
 }

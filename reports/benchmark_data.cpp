@@ -83,17 +83,21 @@ std::optional<double> BenchmarkFile::step_evaluation_seconds() const {
 BenchmarkFile load_benchmark_file(const std::filesystem::path& path) {
   const std::optional<std::string> text = read_file_text(path);
   if (!text) throw std::invalid_argument("cannot read --bench file " + path.string());
+  return parse_benchmark_json(*text, path.string());
+}
+
+BenchmarkFile parse_benchmark_json(const std::string& text, const std::string& path) {
   nlohmann::json doc;
   try {
-    doc = nlohmann::json::parse(*text);
+    doc = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception&) {
-    throw std::invalid_argument("--bench file " + path.string() + " is not valid JSON");
+    throw std::invalid_argument("--bench file " + path + " is not valid JSON");
   }
   if (!doc.is_object() || !doc.contains("benchmarks") || !doc["benchmarks"].is_array())
-    throw std::invalid_argument("--bench file " + path.string() +
+    throw std::invalid_argument("--bench file " + path +
                                 " has no \"benchmarks\" list (is it Google Benchmark JSON?)");
   BenchmarkFile file;
-  file.path = path.string();
+  file.path = path;
   if (const auto c = doc.find("context"); c != doc.end() && c->is_object())
     file.git_revision = c->value("git_revision", "");
   try {
@@ -116,8 +120,8 @@ BenchmarkFile load_benchmark_file(const std::filesystem::path& path) {
       file.entries[family_and_arguments(b.at("name").get<std::string>())] = std::move(entry);
     }
   } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument("--bench file " + path.string() + " has a malformed benchmark (" +
-                                e.what() + ")");
+    throw std::invalid_argument("--bench file " + path + " has a malformed benchmark (" + e.what() +
+                                ")");
   }
   return file;
 }

@@ -35,5 +35,7 @@ struct BenchmarkFile {
 // Throws std::invalid_argument with one line for a missing file, malformed JSON or a file without
 // a "benchmarks" list.
 BenchmarkFile load_benchmark_file(const std::filesystem::path& path);
+// The same on the file's text (`path` names it in messages); the fuzz target's entry point.
+BenchmarkFile parse_benchmark_json(const std::string& text, const std::string& path);
 
 }  // namespace quadtune::reports

@@ -112,33 +112,28 @@ std::vector<const RunRecord*> CampaignData::runs(const std::string& optimizer,
   return out;
 }
 
-CampaignData load_campaign(const fs::path& directory) {
-  CampaignData data;
-  data.directory = directory;
-  if (!fs::is_directory(directory))
-    throw std::invalid_argument("campaign directory " + directory.string() + " does not exist");
-  const fs::path manifest_path = directory / "campaign.json";
-  if (!fs::exists(manifest_path))
-    throw std::invalid_argument(manifest_path.string() +
-                                " is missing (is this a `quadtune campaign` directory?)");
+void read_manifest(CampaignData& data, const std::string& text, const std::string& where) {
   nlohmann::ordered_json manifest;
   try {
-    manifest = nlohmann::ordered_json::parse(read_text(manifest_path, "campaign file"));
+    manifest = nlohmann::ordered_json::parse(text);
   } catch (const nlohmann::json::exception&) {
-    throw std::invalid_argument(manifest_path.string() + " is not valid JSON");
+    throw std::invalid_argument(where + " is not valid JSON");
   }
   if (!manifest.is_object() || !manifest.contains("config") || !manifest["config"].is_object())
-    throw std::invalid_argument(manifest_path.string() + " has no \"config\" object");
+    throw std::invalid_argument(where + " has no \"config\" object");
   data.config = manifest["config"];
   data.provenance = parse_provenance(manifest);
+  data.optimizers.clear();
+  for (const ConfiguredOptimizer& o : configured_optimizers(data.config))
+    data.optimizers.push_back(o.label);
+}
 
+void read_results(CampaignData& data, const std::string& text, const std::string& where) {
   const std::vector<ConfiguredOptimizer> configured = configured_optimizers(data.config);
-  for (const ConfiguredOptimizer& o : configured) data.optimizers.push_back(o.label);
-
-  const fs::path results_path = directory / "results.jsonl";
-  if (!fs::exists(results_path))
-    throw std::invalid_argument(results_path.string() + " is missing: the campaign has no results");
-  std::istringstream lines(read_text(results_path, "results file"));
+  // The line of each cell's first record, by cell: optimizer, options, problem and seed.
+  std::map<std::string, std::size_t> first_line;
+  std::vector<std::pair<std::size_t, std::size_t>> repeats;  // (line, the earlier line)
+  std::istringstream lines(text);
   std::string line;
   for (std::size_t line_number = 1; std::getline(lines, line); ++line_number) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
@@ -147,6 +142,12 @@ CampaignData load_campaign(const fs::path& directory) {
       RunRecord record = parse_record(j);
       // The label of the configured optimizer with this name and these options.
       const nlohmann::json options = j.value("options", nlohmann::json::object());
+      const std::string cell = record.optimizer + "|" + options.dump() + "|" + record.problem +
+                               "|" + std::to_string(record.seed);
+      if (const auto [it, inserted] = first_line.emplace(cell, line_number); !inserted) {
+        repeats.emplace_back(line_number, it->second);
+        continue;
+      }
       bool matched = false;
       for (const ConfiguredOptimizer& o : configured)
         if (o.name == record.optimizer && o.options == options) {
@@ -161,12 +162,27 @@ CampaignData load_campaign(const fs::path& directory) {
       }
       data.records.push_back(std::move(record));
     } catch (const std::exception& e) {
-      data.warnings.push_back(results_path.string() + ": line " + std::to_string(line_number) +
+      data.warnings.push_back(where + ": line " + std::to_string(line_number) +
                               " is not a result record (" + e.what() + "); skipped");
     }
   }
-  if (data.records.empty())
-    throw std::invalid_argument(results_path.string() + " holds no result records");
+  if (!repeats.empty()) {
+    // One line however many: a campaign run twice into one folder repeats every cell.
+    constexpr std::size_t kNamed = 10;
+    std::string named;
+    for (std::size_t i = 0; i < repeats.size() && i < kNamed; ++i)
+      named += (i ? ", " : "") + std::to_string(repeats[i].first) + " (as " +
+               std::to_string(repeats[i].second) + ")";
+    if (repeats.size() > kNamed)
+      named += " and " + std::to_string(repeats.size() - kNamed) + " more";
+    data.warnings.push_back(
+        where + ": " + std::to_string(repeats.size()) +
+        (repeats.size() == 1 ? " record repeats the cell" : " records repeat the cells") +
+        " (optimizer, options, problem, seed) of an earlier line, written by "
+        "another or an older writer; each cell is counted once, lines " +
+        named + " are not counted");
+  }
+  if (data.records.empty()) throw std::invalid_argument(where + " holds no result records");
 
   // Problems in the config's order, then any only the records name.
   std::vector<std::string> order;
@@ -189,6 +205,22 @@ CampaignData load_campaign(const fs::path& directory) {
     if (has_records) present.push_back(o);
   }
   data.optimizers = std::move(present);
+}
+
+CampaignData load_campaign(const fs::path& directory) {
+  CampaignData data;
+  data.directory = directory;
+  if (!fs::is_directory(directory))
+    throw std::invalid_argument("campaign directory " + directory.string() + " does not exist");
+  const fs::path manifest_path = directory / "campaign.json";
+  if (!fs::exists(manifest_path))
+    throw std::invalid_argument(manifest_path.string() +
+                                " is missing (is this a `quadtune campaign` directory?)");
+  read_manifest(data, read_text(manifest_path, "campaign file"), manifest_path.string());
+  const fs::path results_path = directory / "results.jsonl";
+  if (!fs::exists(results_path))
+    throw std::invalid_argument(results_path.string() + " is missing: the campaign has no results");
+  read_results(data, read_text(results_path, "results file"), results_path.string());
   return data;
 }
 

@@ -57,7 +57,15 @@ struct CampaignData {
 
 // Reads DIR. Throws std::invalid_argument with one line for a missing or malformed campaign.json,
 // a missing results.jsonl or one without a single usable record. A line that is not a record is
-// skipped with a warning naming its line number.
+// skipped with a warning naming its line number. A record of a cell (optimizer, options, problem,
+// seed) that an earlier line holds already, which only a writer that ignored the campaign lock
+// can leave, is not counted, with one warning naming the lines.
 CampaignData load_campaign(const std::filesystem::path& directory);
+
+// The two halves of load_campaign, on the files' text (`where` names the file in messages); also
+// the entry points of the fuzz targets (tests/fuzz/). read_manifest fills config, provenance and
+// optimizers; read_results then the records, problems and warnings.
+void read_manifest(CampaignData& data, const std::string& text, const std::string& where);
+void read_results(CampaignData& data, const std::string& text, const std::string& where);
 
 }  // namespace quadtune::reports

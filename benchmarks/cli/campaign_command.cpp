@@ -1,9 +1,12 @@
 // `quadtune campaign [CONFIG.json] --out DIR [--jobs N]` (DESIGN.md section 5): the optimizer x
 // problem x seed grid, resumable; under mpirun, spread over the ranks (benchmarks/campaign_mpi.h).
+// SIGINT or SIGTERM stops it: no new cell starts, the cells in flight are abandoned at their next
+// evaluation, and it exits with 128 + the signal's number after saying how to resume.
 
 #include <fmt/core.h>
 
 #include <charconv>
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <iostream>
@@ -13,6 +16,7 @@
 
 #include "benchmarks/campaign.h"
 #include "benchmarks/cli/command.h"
+#include "benchmarks/cli/stop_signals.h"
 #include "util/file_text.h"
 #ifdef QUADTUNE_HAVE_MPI
 #include "benchmarks/campaign_mpi.h"
@@ -44,19 +48,33 @@ CampaignConfig load_config(const std::string& path, const OptimizerRegistry& reg
   return parse_campaign_config(*text, registry);
 }
 
-void print_summary(const CampaignOutcome& outcome, const std::string& out_dir) {
+// The summary on stdout; for a campaign stopped by a signal, also how to resume it on stderr.
+// Returns the exit status: 0, or 128 + the signal's number.
+int report_outcome(const CampaignOutcome& outcome, const CampaignOptions& options) {
+  const std::string results = (std::filesystem::path(options.out_dir) / "results.jsonl").string();
   fmt::print("campaign: {} cells ({} already done, {} run) in {:.1f} s; results in {}\n",
-             outcome.total_cells, outcome.already_done, outcome.ran, outcome.wall_seconds,
-             (std::filesystem::path(out_dir) / "results.jsonl").string());
+             outcome.total_cells, outcome.already_done, outcome.ran, outcome.wall_seconds, results);
+  if (!outcome.interrupted_by) return 0;
+  std::fflush(stdout);
+  fmt::print(stderr,
+             "quadtune campaign: stopped by {}: {} of {} cells are in {}, which ends at its last "
+             "complete record (the cells in flight were abandoned); to resume, run: quadtune "
+             "campaign {}--out {} --jobs {}\n",
+             signal_name(outcome.interrupted_by), outcome.already_done + outcome.ran,
+             outcome.total_cells, results,
+             options.config_path.empty() ? "" : options.config_path + " ", options.out_dir,
+             options.jobs);
+  return 128 + outcome.interrupted_by;
 }
 
 int run_campaign_command(const CampaignOptions& options, const OptimizerRegistry& registry) {
   const std::size_t jobs = parse_jobs(options.jobs);
   const CampaignConfig config = load_config(options.config_path, registry);
-  print_summary(
-      run_campaign(config, registry, {options.out_dir, jobs, !options.quiet, 0}, std::cerr),
-      options.out_dir);
-  return 0;
+  const StopSignals signals;
+  return report_outcome(
+      run_campaign(config, registry, {options.out_dir, jobs, !options.quiet, 0, &signals.caught()},
+                   std::cerr),
+      options);
 }
 
 #ifdef QUADTUNE_HAVE_MPI
@@ -76,6 +94,7 @@ int run_campaign_command_mpi(const CampaignOptions& options, const OptimizerRegi
     }
   };
 
+  const StopSignals signals;
   std::size_t jobs = 0;
   CampaignConfig config;
   attempt([&] {
@@ -86,8 +105,9 @@ int run_campaign_command_mpi(const CampaignOptions& options, const OptimizerRegi
   CampaignOutcome outcome;
   if (!failure)
     attempt([&] {
-      outcome = run_campaign_mpi(config, registry,
-                                 {options.out_dir, jobs, !options.quiet && writer, 0}, std::cerr);
+      outcome = run_campaign_mpi(
+          config, registry, {options.out_dir, jobs, !options.quiet && writer, 0, &signals.caught()},
+          std::cerr);
     });
   if (failure) {
     if (writer)
@@ -96,8 +116,8 @@ int run_campaign_command_mpi(const CampaignOptions& options, const OptimizerRegi
                 << '\n';
     return failure->status;
   }
-  if (writer) print_summary(outcome, options.out_dir);
-  return 0;
+  if (!writer) return outcome.interrupted_by ? 128 + outcome.interrupted_by : 0;
+  return report_outcome(outcome, options);
 }
 #endif
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "benchmarks/campaign_config.h"
 #include "benchmarks/cli/command.h"
 #include "benchmarks/tuning_run.h"
 #include "optimizers/observers.h"
@@ -39,6 +40,9 @@ Integer parse_integer(const std::string& what, const std::string& text, Integer 
 
 int run_tune(const TuneOptions& options, const OptimizerRegistry& registry) {
   const auto budget = parse_integer<std::size_t>("--budget", options.budget, 1);
+  if (budget > kMaxBudget)
+    throw UsageError("--budget must be at most " + std::to_string(kMaxBudget) + ", got '" +
+                     options.budget + "'");
   const auto seed = parse_integer<std::uint64_t>("--seed", options.seed, 0);
 
   std::vector<OptionAssignment> assignments;
