@@ -40,15 +40,12 @@ namespace fs = std::filesystem;
 // Writes `text` to `path` through a temporary file and a rename, so a reader never sees half.
 void write_atomically(const fs::path& path, const std::string& text) {
   const fs::path temporary = path.string() + ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.close();  // the data reaches the file here: a full disk shows now
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(temporary, ignored);
-      throw std::runtime_error("cannot write " + temporary.string());
-    }
+  try {
+    write_file_text(temporary, text);
+  } catch (const std::runtime_error&) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw;
   }
   fs::rename(temporary, path);
 }
@@ -346,16 +343,19 @@ std::exception_ptr run_cells(const CampaignConfig& config, const OptimizerRegist
   // The calling thread hands the records over, so that on_record and poll never run
   // concurrently (MPI needs only MPI_THREAD_FUNNELED).
   std::unique_lock<std::mutex> lock(mutex);
+  bool handing_over = true;  // until on_record fails (a full disk): then no record more
   for (;;) {
     while (!finished.empty()) {
       const auto [record, evaluations] = std::move(finished.front());
       finished.pop_front();
+      if (!handing_over) continue;
       lock.unlock();
       try {
         on_record(record, evaluations);
       } catch (...) {
         lock.lock();
         fail(std::current_exception());
+        handing_over = false;
         lock.unlock();
       }
       lock.lock();

@@ -101,8 +101,8 @@ using RecordHandler = std::function<void(const std::string& record, std::size_t 
 // `on_record`, and while it waits calls `poll` (if given) every few milliseconds; `poll`
 // returning true stops the threads: no new cell starts, and the cells in flight are abandoned at
 // their next evaluation (no record). The first error, from a cell or from on_record, also stops
-// them, and is returned (nullptr if none); records of cells that finished before they saw the
-// stop are still handed over.
+// them, and is returned (nullptr if none); after a cell's error, records of cells that finished
+// before they saw the stop are still handed over, after an error of on_record none is.
 std::exception_ptr run_cells(const CampaignConfig& config, const OptimizerRegistry& registry,
                              const std::vector<CampaignCell>& cells, std::size_t jobs,
                              const RecordHandler& on_record,

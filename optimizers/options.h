@@ -32,6 +32,9 @@ struct OptionDoc {
   std::string description;
 };
 
+// The largest magnitude an integer option may have (a population, a batch, an iteration count).
+inline constexpr long long kMaxIntegerOption = 1'000'000;
+
 namespace detail {
 
 template <class Field>
@@ -54,6 +57,11 @@ void parse_option_value(std::string_view key, std::string_view text, Field& fiel
     const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (text.empty() || error != std::errc() || end != text.data() + text.size())
       fail(std::is_signed_v<Field> ? "an integer" : "a non-negative integer");
+    // Integer options size populations, batches and iteration counts: checked here, before any
+    // algorithm allocates by them.
+    if (value > static_cast<Field>(kMaxIntegerOption) ||
+        (std::is_signed_v<Field> && value < -static_cast<Field>(kMaxIntegerOption)))
+      fail("an integer of at most 1000000");
     field = value;
   } else {
     static_assert(std::is_floating_point_v<Field>, "unsupported option type");

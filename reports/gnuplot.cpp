@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "util/file_text.h"
+
 namespace quadtune::reports {
 namespace {
 
@@ -16,12 +18,6 @@ std::string shell_quote(const std::string& text) {
   std::string out = "'";
   for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return out + "'";
-}
-
-void write_file(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
 std::string first_error_line(const fs::path& log) {
@@ -70,8 +66,8 @@ void GnuplotRunner::render(const GnuplotFigure& figure, const fs::path& svg_path
   // Each figure in its own folder, so one figure's files never meet another's.
   const fs::path dir = work_dir_ / ("figure-" + std::to_string(++count_));
   fs::create_directories(dir);
-  for (const auto& [name, contents] : figure.data_files) write_file(dir / name, contents);
-  write_file(dir / "figure.gp", figure.script);
+  for (const auto& [name, contents] : figure.data_files) write_file_text(dir / name, contents);
+  write_file_text(dir / "figure.gp", figure.script);
   const fs::path log = dir / "gnuplot.log";
   const std::string command = "cd " + shell_quote(dir.string()) + " && " + executable_ +
                               " figure.gp >" + shell_quote(log.string()) + " 2>&1";

@@ -18,6 +18,7 @@
 #include "reports/html_writer.h"
 #include "reports/markdown_writer.h"
 #include "reports/tables.h"
+#include "util/file_text.h"
 
 namespace quadtune::reports {
 namespace {
@@ -29,13 +30,6 @@ std::string slug(const std::string& text) {
   std::string out;
   for (char c : text) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '-';
   return out;
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
 // A folder beside the report that is removed unless it is committed.
@@ -291,8 +285,8 @@ ReportOutcome write_report(const ReportOptions& options, const FlightSimulator& 
     ReportBuilder builder(data, bench ? &*bench : nullptr, simulator, staging.path(),
                           options.gnuplot);
     const Document doc = builder.build();
-    write_text(staging.path() / "index.html", render_html(doc));
-    write_text(staging.path() / "report.md", render_markdown(doc));
+    write_file_text(staging.path() / "index.html", render_html(doc));
+    write_file_text(staging.path() / "report.md", render_markdown(doc));
     outcome.figures = builder.figures();
   }  // the gnuplot work folder goes here
   staging.commit(target);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <iostream>
+#include <new>
+#include <stdexcept>
 #include <string>
 #include <thread>
 
@@ -22,6 +24,11 @@ ErrorReport describe_error(const std::exception_ptr& error) {
     return {kExitUsage, std::string("quadtune: ") + e.what()};
   } catch (const std::invalid_argument& e) {
     return {kExitUsage, std::string("quadtune: ") + e.what()};
+  } catch (const std::bad_alloc&) {
+    // The checks before allocation should leave none (README, "What quadtune guarantees").
+    return {kExitUsage, "quadtune: the numbers given need more memory than there is"};
+  } catch (const std::length_error&) {
+    return {kExitUsage, "quadtune: the numbers given need more memory than there is"};
   } catch (const std::exception& e) {
     return {1, std::string("quadtune: error: ") + e.what()};
   } catch (...) {

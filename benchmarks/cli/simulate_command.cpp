@@ -12,6 +12,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "benchmarks/cli/command.h"
@@ -57,12 +58,16 @@ class CsvTimeSeries {
   }
 
   void write_row(const FlightSample& s) {
-    fmt::print(file_, "{}", s.t);
-    for (double v : s.state) fmt::print(file_, ",{}", v);
-    fmt::print(file_, ",{},{},{},{}", s.raw.x, s.raw.y, s.raw.z, s.raw.psi);
-    for (double v : s.filtered) fmt::print(file_, ",{}", v);
-    fmt::print(file_, ",{},{},{},{},{},{}\n", s.phi_command, s.theta_command, s.body.u1, s.body.u2,
-               s.body.u3, s.body.u4);
+    try {
+      fmt::print(file_, "{}", s.t);
+      for (double v : s.state) fmt::print(file_, ",{}", v);
+      fmt::print(file_, ",{},{},{},{}", s.raw.x, s.raw.y, s.raw.z, s.raw.psi);
+      for (double v : s.filtered) fmt::print(file_, ",{}", v);
+      fmt::print(file_, ",{},{},{},{},{},{}\n", s.phi_command, s.theta_command, s.body.u1,
+                 s.body.u2, s.body.u3, s.body.u4);
+    } catch (const std::system_error& e) {  // a full disk, or EFBIG
+      throw UsageError("cannot write CSV file '" + path_ + "': " + e.code().message());
+    }
   }
 
   void commit() {

@@ -1,0 +1,420 @@
+// What quadtune guarantees (README), each with its fault injected into the real `quadtune`:
+// two campaigns on one folder, records of a recorded cell, a file size limit (RLIMIT_FSIZE with
+// SIGXFSZ ignored: writes fail with EFBIG, as on a full disk) on the campaign, the report and
+// `simulate --csv`, SIGINT and SIGTERM sent to a running campaign, and numbers at the edge of
+// their ranges.
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "benchmarks/campaign.h"
+#include "benchmarks/campaign_lock.h"
+#include "benchmarks/result_record.h"
+#include "tests/child_process.h"
+
+namespace quadtune {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::ChildResult;
+using testing::file_text;
+using testing::run_quadtune_child;
+using testing::start_quadtune;
+using testing::wait_for_exit;
+
+const OptimizerRegistry& registry() {
+  static const OptimizerRegistry r = builtin_optimizers();
+  return r;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir =
+      fs::path(QUADTUNE_TEST_WORK_DIR) / "guarantees" / (name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::vector<std::string> lines_of(const fs::path& path) {
+  std::ifstream in(path);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+std::string without_wall_time(const std::string& line) {
+  nlohmann::json record = nlohmann::json::parse(line);
+  record.erase("wall_s");
+  return record.dump();
+}
+
+// Records without their wall times, sorted: what must not depend on how the campaign ran.
+std::vector<std::string> canonical(const std::vector<std::string>& lines) {
+  std::vector<std::string> records;
+  for (const std::string& line : lines) records.push_back(without_wall_time(line));
+  std::sort(records.begin(), records.end());
+  return records;
+}
+
+int line_count(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+// Test functions only: 12 cells of milliseconds.
+const char* kQuickConfig = R"({
+  "optimizers": [{"name": "pso", "options": {"population": 6}}, {"name": "random"}],
+  "problems": ["sphere:3", "rastrigin:2"], "seeds": 3, "budget": 300, "seed": 21})";
+
+fs::path write_config(const fs::path& dir, const std::string& text) {
+  const fs::path path = dir / "config.json";
+  std::ofstream(path) << text;
+  return path;
+}
+
+// A finished campaign of kQuickConfig, run in this process.
+fs::path quick_campaign(const fs::path& root) {
+  const fs::path dir = root / "whole";
+  std::ostringstream log;
+  run_campaign(parse_campaign_config(kQuickConfig, registry()), registry(),
+               {dir.string(), 1, false, 0}, log);
+  return dir;
+}
+
+// Waits until `predicate` holds, for at most a minute.
+template <class Predicate>
+bool eventually(Predicate predicate) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (std::chrono::steady_clock::now() < deadline) {
+    if (predicate()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
+// --- One writer per folder ---------------------------------------------------------------
+
+TEST(Guarantees, ASecondCampaignOnALockedFolderExitsTwoNamingTheHolder) {
+  const fs::path root = scratch("lock"), dir = root / "campaign";
+  // Cells of minutes each: the first campaign is still running when the second starts.
+  const fs::path config =
+      write_config(root, R"({"optimizers": [{"name": "random"}], "problems": ["step"], "seeds": 2,
+                "budget": 1000000})");
+  const pid_t first =
+      start_quadtune({"campaign", config.string(), "--out", dir.string(), "--quiet"},
+                     root / "first.out", root / "first.err");
+  const std::string pid = std::to_string(first);
+  ASSERT_TRUE(eventually([&] { return file_text(dir / ".lock").find(pid + " ") == 0; }))
+      << file_text(root / "first.err");
+
+  const ChildResult second = run_quadtune_child(
+      {"campaign", config.string(), "--out", dir.string(), "--quiet"}, root / "second");
+  EXPECT_EQ(second.status, 2);
+  EXPECT_EQ(line_count(second.err), 1) << second.err;
+  EXPECT_NE(
+      second.err.find("in use by another campaign (pid " + pid + " on host " + host_name() + ")"),
+      std::string::npos)
+      << second.err;
+  // The same in this process: a second lock is refused while the first is held.
+  EXPECT_THROW(CampaignLock{dir}, std::invalid_argument);
+
+  // The lock goes with the process, however it ends.
+  ::kill(first, SIGKILL);
+  EXPECT_EQ(wait_for_exit(first), 128 + SIGKILL);
+  EXPECT_NO_THROW(CampaignLock{dir});
+}
+
+// --- No duplicates -----------------------------------------------------------------------
+
+TEST(Guarantees, ARecordOfARecordedCellIsNeverAppended) {
+  const fs::path root = scratch("duplicates");
+  const std::vector<std::string> whole = lines_of(quick_campaign(root) / "results.jsonl");
+  const CampaignConfig config = parse_campaign_config(kQuickConfig, registry());
+
+  // A writer that ignores the lock (an older quadtune) appends a cell while this one runs it.
+  const fs::path dir = root / "foreign";
+  std::ostringstream log;
+  {
+    CampaignWriter writer(config, {dir.string(), 1, false, 0}, log);
+    ASSERT_EQ(writer.remaining().size(), whole.size());
+    std::ofstream(dir / "results.jsonl", std::ios::app) << whole[4] << "\n";
+    std::size_t appended = 0;
+    const std::exception_ptr error =
+        run_cells(config, registry(), share_of(writer.cells(), writer.remaining(), 0, 1), 2,
+                  [&](const std::string& record, std::size_t evaluations) {
+                    appended += writer.append(record, evaluations);
+                  });
+    ASSERT_FALSE(error);
+    EXPECT_EQ(appended, whole.size() - 1);
+  }
+  EXPECT_NE(log.str().find("not appending a second record of cell"), std::string::npos)
+      << log.str();
+  EXPECT_EQ(canonical(lines_of(dir / "results.jsonl")), canonical(whole));
+
+  // A file that already holds a cell twice: the resume warns, counts it once, and adds no third.
+  const fs::path twice = root / "twice";
+  fs::create_directories(twice);
+  fs::copy_file(root / "whole" / "campaign.json", twice / "campaign.json");
+  std::ofstream(twice / "results.jsonl") << whole[0] << "\n"
+                                         << whole[1] << "\n"
+                                         << whole[0] << "\n";
+  std::ostringstream resume_log;
+  const CampaignOutcome outcome =
+      run_campaign(config, registry(), {twice.string(), 2, false, 0}, resume_log);
+  EXPECT_EQ(outcome.already_done, 2u);
+  EXPECT_EQ(outcome.ran, whole.size() - 2);
+  EXPECT_NE(resume_log.str().find("lines 3 repeat cells of earlier lines"), std::string::npos)
+      << resume_log.str();
+  const std::vector<std::string> lines = lines_of(twice / "results.jsonl");
+  EXPECT_EQ(lines.size(), whole.size() + 1);
+  EXPECT_EQ(std::set<std::string>(lines.begin(), lines.end()).size(), whole.size());
+}
+
+TEST(Guarantees, TheReportCountsARepeatedCellOnceAndSaysSo) {
+  const fs::path root = scratch("report-duplicates");
+  const fs::path whole = quick_campaign(root), dir = root / "campaign";
+  fs::create_directories(dir);
+  fs::copy_file(whole / "campaign.json", dir / "campaign.json");
+  const std::vector<std::string> lines = lines_of(whole / "results.jsonl");
+  // The whole campaign twice, as two concurrent writers without the lock left it.
+  std::ofstream out(dir / "results.jsonl");
+  for (int round = 0; round < 2; ++round)
+    for (const std::string& line : lines) out << line << "\n";
+  out.close();
+  const ChildResult r = run_quadtune_child({"report", dir.string()}, root / "report");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(line_count(r.err), 1) << r.err;
+  const std::string named =
+      std::to_string(lines.size() + 1) + " (as 1), " + std::to_string(lines.size() + 2) + " (as 2)";
+  EXPECT_NE(r.err.find(std::to_string(lines.size()) + " records repeat the cells"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find(named), std::string::npos) << r.err;
+  const std::string md = file_text(dir / "report" / "report.md");
+  EXPECT_NE(md.find(std::to_string(lines.size()) + " runs of 2 optimizers"), std::string::npos);
+  EXPECT_NE(md.find(named), std::string::npos);
+}
+
+// --- A record is complete or absent: full disks ------------------------------------------
+
+TEST(Guarantees, AFullDiskStopsTheCampaignAtItsLastCompleteRecordAndItResumes) {
+  const fs::path root = scratch("full-disk");
+  const fs::path whole = quick_campaign(root);
+  const std::vector<std::string> lines = lines_of(whole / "results.jsonl");
+  // Room for three records and half of the fourth.
+  const rlim_t limit =
+      lines[0].size() + lines[1].size() + lines[2].size() + 3 + lines[3].size() / 2;
+  ASSERT_LT(fs::file_size(whole / "campaign.json"), limit);
+
+  const fs::path config = write_config(root, kQuickConfig), dir = root / "campaign";
+  const std::vector<std::string> args = {"campaign", config.string(), "--out", dir.string(),
+                                         "--quiet"};
+  const ChildResult full = run_quadtune_child(args, root / "full", limit);
+  EXPECT_EQ(full.status, 1);
+  EXPECT_EQ(line_count(full.err), 1) << full.err;
+  EXPECT_NE(full.err.find("cannot append a record to " + (dir / "results.jsonl").string() +
+                          ": File too large"),
+            std::string::npos)
+      << full.err;
+  EXPECT_EQ(file_text(dir / "results.jsonl").back(), '\n');
+  EXPECT_EQ(canonical(lines_of(dir / "results.jsonl")), canonical({lines[0], lines[1], lines[2]}));
+
+  const ChildResult resumed = run_quadtune_child(args, root / "resumed");
+  EXPECT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_TRUE(resumed.err.empty()) << resumed.err;  // nothing partial to discard
+  EXPECT_EQ(canonical(lines_of(dir / "results.jsonl")), canonical(lines));
+}
+
+TEST(Guarantees, AFullDiskLeavesTheReportFolderAsItWas) {
+  const fs::path root = scratch("full-disk-report");
+  const fs::path campaign = quick_campaign(root), report = root / "report";
+  const ChildResult first =
+      run_quadtune_child({"report", campaign.string(), "--out", report.string()}, root / "first");
+  ASSERT_EQ(first.status, 0) << first.err;
+  const std::string index = file_text(report / "index.html");
+  for (const rlim_t limit : {rlim_t{1000}, rlim_t{index.size() / 2}}) {
+    const ChildResult full = run_quadtune_child(
+        {"report", campaign.string(), "--out", report.string()}, root / "full", limit);
+    EXPECT_EQ(full.status, 1) << limit;
+    EXPECT_EQ(line_count(full.err), 1) << full.err;
+    EXPECT_NE(full.err.find("File too large"), std::string::npos) << full.err;
+    EXPECT_TRUE(full.out.empty()) << full.out;
+    EXPECT_EQ(file_text(report / "index.html"), index);
+    std::vector<std::string> entries;
+    for (const fs::directory_entry& e : fs::directory_iterator(root))
+      entries.push_back(e.path().filename().string());
+    std::sort(entries.begin(), entries.end());
+    EXPECT_EQ(entries, (std::vector<std::string>{"first", "full", "report", "whole"}));
+  }
+}
+
+TEST(Guarantees, AFullDiskLeavesNoCsv) {
+  const fs::path root = scratch("full-disk-csv"), csv = root / "flight.csv";
+  const ChildResult full = run_quadtune_child(
+      {"simulate", "--scenario", "step", "--csv", csv.string()}, root / "run", 100000);
+  EXPECT_EQ(full.status, 2);
+  EXPECT_EQ(line_count(full.err), 1) << full.err;
+  EXPECT_NE(full.err.find("cannot write CSV file '" + csv.string() + "': File too large"),
+            std::string::npos)
+      << full.err;
+  EXPECT_TRUE(full.out.empty()) << full.out;
+  for (const fs::directory_entry& e : fs::directory_iterator(root))
+    EXPECT_EQ(e.path().filename(), "run") << "left behind: " << e.path();
+}
+
+// --- Signals -----------------------------------------------------------------------------
+
+class GuaranteesSignal : public ::testing::TestWithParam<int> {};
+
+// Three cells of milliseconds, then three of minutes: the signal comes while the long ones run,
+// and they are abandoned within a second or two.
+TEST_P(GuaranteesSignal, StopsTheCampaignAbandoningTheCellsInFlight) {
+  const int signal = GetParam();
+  const fs::path root = scratch("signal-" + std::to_string(signal)), dir = root / "campaign";
+  const char* text = R"({"optimizers": [{"name": "random", "options": {"batch_size": 5}}],
+    "problems": ["sphere:2", "step"], "seeds": 3, "budget": 100000, "seed": 4})";
+  const fs::path config = write_config(root, text);
+  const pid_t child =
+      start_quadtune({"campaign", config.string(), "--out", dir.string(), "--jobs", "2", "--quiet"},
+                     root / "out", root / "err");
+  ASSERT_TRUE(eventually([&] { return lines_of(dir / "results.jsonl").size() >= 3; }))
+      << file_text(root / "err");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // two step cells in flight
+  const auto sent = std::chrono::steady_clock::now();
+  ::kill(child, signal);
+  const int status = wait_for_exit(child);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+  EXPECT_EQ(status, 128 + signal);
+  EXPECT_LT(seconds, 2.0);
+  const std::string err = file_text(root / "err");
+  EXPECT_EQ(line_count(err), 1) << err;
+  EXPECT_NE(err.find(std::string("stopped by ") + (signal == SIGINT ? "SIGINT" : "SIGTERM") +
+                     ": 3 of 6 cells"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("to resume, run: quadtune campaign " + config.string() + " --out " +
+                     dir.string() + " --jobs 2"),
+            std::string::npos)
+      << err;
+  const std::string results = file_text(dir / "results.jsonl");
+  ASSERT_FALSE(results.empty());
+  EXPECT_EQ(results.back(), '\n');
+  for (const std::string& line : lines_of(dir / "results.jsonl"))
+    EXPECT_EQ(nlohmann::json::parse(line).at("problem"), "sphere:2");  // step cells abandoned
+
+  // Nothing partial to discard: a resume would go on with the three step cells.
+  std::ostringstream log;
+  const CampaignWriter resume(parse_campaign_config(text, registry()), {dir.string(), 1, false, 0},
+                              log);
+  EXPECT_EQ(resume.remaining().size(), 3u);
+  EXPECT_TRUE(log.str().empty()) << log.str();
+}
+
+INSTANTIATE_TEST_SUITE_P(IntAndTerm, GuaranteesSignal, ::testing::Values(SIGINT, SIGTERM),
+                         [](const auto& info) {
+                           return std::string(info.param == SIGINT ? "SIGINT" : "SIGTERM");
+                         });
+
+// SIGTERM in the middle, then the same command again: the records of an uninterrupted run.
+TEST(Guarantees, ACampaignStoppedBySigtermResumesToTheSameRecords) {
+  const fs::path root = scratch("sigterm-resume"), dir = root / "campaign";
+  const char* text = R"({"optimizers": [{"name": "random", "options": {"batch_size": 5}},
+    {"name": "pso", "options": {"population": 5}}], "problems": ["loop:yaw"], "seeds": 3,
+    "budget": 25, "seed": 3})";
+  const fs::path config = write_config(root, text);
+  std::ostringstream log;
+  run_campaign(parse_campaign_config(text, registry()), registry(),
+               {(root / "whole").string(), 1, false, 0}, log);
+  const std::vector<std::string> args = {"campaign", config.string(), "--out", dir.string(),
+                                         "--quiet"};
+  const pid_t child = start_quadtune(args, root / "out", root / "err");
+  ASSERT_TRUE(eventually([&] { return lines_of(dir / "results.jsonl").size() >= 2; }));
+  ::kill(child, SIGTERM);
+  const int status = wait_for_exit(child);
+  ASSERT_EQ(status, 128 + SIGTERM) << "the campaign ended before the signal came";
+  EXPECT_LT(lines_of(dir / "results.jsonl").size(), 6u);
+  const ChildResult resumed = run_quadtune_child(args, root / "resumed");
+  EXPECT_EQ(resumed.status, 0) << resumed.err;
+  EXPECT_EQ(canonical(lines_of(dir / "results.jsonl")),
+            canonical(lines_of(root / "whole" / "results.jsonl")));
+}
+
+// --- Numbers at the edge -----------------------------------------------------------------
+
+struct EdgeNumber {
+  const char* what;
+  std::vector<std::string> args;
+  const char* config;   // written to config.json and given first, if not empty
+  const char* message;  // a fragment of the one line
+};
+
+class GuaranteesEdgeNumber : public ::testing::TestWithParam<EdgeNumber> {};
+
+TEST_P(GuaranteesEdgeNumber, IsRefusedWithOneLineAndStatusTwo) {
+  const EdgeNumber& edge = GetParam();
+  const fs::path root = scratch(std::string("edge-") + edge.what);
+  std::vector<std::string> args = edge.args;
+  if (*edge.config) args.insert(args.begin() + 1, write_config(root, edge.config).string());
+  const ChildResult r = run_quadtune_child(args, root / "run");
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_EQ(line_count(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find(edge.message), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("std::"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("vector::"), std::string::npos) << r.err;
+}
+
+const EdgeNumber kEdgeNumbers[] = {
+    {"population",
+     {"tune", "--optimizer", "pso", "--option", "pso.population=1000000000000"},
+     "",
+     "pso: option population expects an integer of at most 1000000"},
+    {"batch_size",
+     {"tune", "--optimizer", "random", "--problem", "sphere:2", "--option",
+      "random.batch_size=99999999999"},
+     "",
+     "batch_size"},
+    {"budget",
+     {"tune", "--optimizer", "random", "--budget", "18446744073709551615"},
+     "",
+     "--budget must be at most 1000000000000"},
+    {"tiny_dt", {"tune", "--optimizer", "random", "--set", "dt=1e-9", "--budget", "1"}, "", "dt"},
+    {"tiny_simulate_dt", {"simulate", "--scenario", "step", "--dt", "1e-12"}, "", "dt"},
+    {"campaign_budget",
+     {"campaign", "--out", "never"},
+     R"({"optimizers": [{"name": "random"}], "problems": ["sphere:2"], "budget": 1e13})",
+     "budget"},
+    {"campaign_big_budget",
+     {"campaign", "--out", "never"},
+     R"({"optimizers": [{"name": "random"}], "problems": ["sphere:2"], "budget": 10000000000000})",
+     "budget must be at most 1000000000000"},
+    {"campaign_cells",
+     {"campaign", "--out", "never"},
+     R"({"optimizers": [{"name": "random"}, {"name": "pso"}, {"name": "ga"}],
+         "problems": ["sphere:2", "sphere:3", "sphere:4", "sphere:5"], "seeds": 100000})",
+     "1200000 cells, more than the 1000000 allowed"},
+    {"campaign_population",
+     {"campaign", "--out", "never"},
+     R"({"optimizers": [{"name": "ga", "options": {"population": 4000000000}}],
+         "problems": ["sphere:2"]})",
+     "population"},
+    {"jobs", {"campaign", "--out", "never", "--jobs", "100000"}, "", "--jobs"},
+};
+
+INSTANTIATE_TEST_SUITE_P(All, GuaranteesEdgeNumber, ::testing::ValuesIn(kEdgeNumbers),
+                         [](const auto& info) { return std::string(info.param.what); });
+
+}  // namespace
+}  // namespace quadtune
