@@ -17,6 +17,7 @@ option(QUADTUNE_WERROR "Treat compiler warnings as errors" OFF)
 option(QUADTUNE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(QUADTUNE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(QUADTUNE_BUILD_BENCHMARKS "Build the Google Benchmark binary quadtune-bench" ON)
+option(QUADTUNE_FUZZ "The libFuzzer targets of tests/fuzz/ (clang; scripts/fuzz.sh)" OFF)
 # The fitness is the suite's hot loop, and the Jet and SIMD paths need the machine's full vector
 # width (AVX-512 here): on by default for this benchmark tool, off for a portable binary. Results
 # do not change with it, since FMA contraction is off and no fast-math is used.
@@ -206,6 +207,9 @@ endif()
 if(QUADTUNE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(QUADTUNE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Installation: the libraries, their headers under include/quadtune, the tool, and a CMake

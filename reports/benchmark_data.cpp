@@ -1,6 +1,7 @@
 #include "reports/benchmark_data.h"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <regex>
 #include <stdexcept>
@@ -63,7 +64,7 @@ std::optional<double> BenchmarkFile::tune_seconds_per_evaluation(
     const std::string& optimizer) const {
   const std::optional<double> run = tune_seconds_per_run(optimizer);
   const std::optional<double> evaluations = tune_evaluations(optimizer);
-  if (!run || !evaluations || *evaluations <= 0) return std::nullopt;
+  if (!run || !evaluations || *evaluations < 1) return std::nullopt;
   return *run / *evaluations;
 }
 
@@ -107,6 +108,9 @@ BenchmarkFile parse_benchmark_json(const std::string& text, const std::string& p
       BenchmarkEntry entry;
       entry.real_time_s =
           b.at("real_time").get<double>() * seconds_per_unit(b.value("time_unit", "ns"));
+      if (!std::isfinite(entry.real_time_s) || entry.real_time_s < 0)
+        throw std::invalid_argument("--bench file " + path + ": " + b.at("name").dump() +
+                                    " has a real_time that is not a time");
       // Counters are the numeric fields Google Benchmark does not define itself.
       static const char* kOwnFields[] = {
           "real_time",        "cpu_time", "iterations",   "repetitions",

@@ -8,6 +8,7 @@ packages=(
   libnlopt-cxx-dev libceres-dev
   libopenmpi-dev openmpi-bin
   gnuplot-nox chromium fonts-dejavu-core
+  clang-14 libclang-rt-14-dev libfuzzer-14-dev
 )
 sudo_if_needed() { if [[ $(id -u) -eq 0 ]]; then "$@"; else sudo "$@"; fi; }
 export DEBIAN_FRONTEND=noninteractive

@@ -22,7 +22,11 @@ add_executable(quadtune-tests
   test_statistics.cpp
   test_runtime_profiles.cpp
   test_report.cpp
-  test_guarantees.cpp)
+  test_guarantees.cpp
+  test_fuzz_corpora.cpp
+  fuzz/fuzz_registry.cpp fuzz/fuzz_campaign_config.cpp fuzz/fuzz_results_jsonl.cpp
+  fuzz/fuzz_campaign_json.cpp fuzz/fuzz_benchmark_json.cpp fuzz/fuzz_gains.cpp fuzz/fuzz_settings.cpp
+  fuzz/fuzz_option.cpp)
 if(QUADTUNE_WITH_CERES)
   target_sources(quadtune-tests PRIVATE test_ceres.cpp test_quadrotor_derivatives.cpp)
 endif()

@@ -1,6 +1,6 @@
 # CTest script: `quadtune campaign` under mpirun on two ranks (benchmarks/campaign_mpi.h) gives
-# the records of a single process, resumes after a partial last line, and fails cleanly on bad
-# input, with status 2 and one line from rank 0.
+# the records of a single process, resumes after a partial last line, fails cleanly on bad
+# input, with status 2 and one line from rank 0, and stops every rank on SIGTERM to one.
 #   cmake -DMPIEXEC=... -DQUADTUNE=... -DWORK_DIR=... [-DSANITIZE=ON] -P run_test.cmake
 # The records are compared as tests/test_campaign.cpp's canonical_records does: sorted, without
 # wall_s, through CMake's own JSON parser (no Python on a fresh machine).
@@ -119,4 +119,38 @@ endif()
 run_expecting(2 out err ${launcher} -n 1 ${QUADTUNE} campaign ${config} --out ${WORK_DIR}/mixed
               : -n 1 ${QUADTUNE} campaign ${WORK_DIR}/bad.json --out ${WORK_DIR}/mixed)
 expect_one_line("${err}" "unknown optimizer 'simplex'.*\\(on MPI rank 1\\)")
-message(STATUS "two MPI ranks: the records of a single process, resumed, and clean failures")
+# SIGTERM to rank 1 alone while both ranks run a long cell: rank 1 tells rank 0, every rank
+# abandons its cell in flight and exits with 128 + 15, rank 0 says how to resume, and the file
+# holds only complete records (the short cells').
+file(WRITE ${WORK_DIR}/long.json [=[
+{"optimizers": [{"name": "random", "options": {"batch_size": 5}}],
+ "problems": ["sphere:2", "step"], "seeds": 2, "budget": 100000, "seed": 4}
+]=])
+# On rank 1, a background shell sends SIGTERM to the shell's pid, which exec makes quadtune's.
+file(WRITE ${WORK_DIR}/term-rank-1.sh [=[
+if [ "$OMPI_COMM_WORLD_RANK$PMI_RANK" = 1 ]
+then
+  (sleep 4
+   kill -TERM $$) &
+fi
+exec "$@"
+]=])
+string(TIMESTAMP started "%s")
+run_expecting(143 out err ${launcher} -n 2 sh ${WORK_DIR}/term-rank-1.sh
+  ${QUADTUNE} campaign ${WORK_DIR}/long.json --out ${WORK_DIR}/signal --quiet)
+string(TIMESTAMP ended "%s")
+math(EXPR seconds "${ended} - ${started}")
+if(seconds GREATER 30)
+  message(FATAL_ERROR "the ranks took ${seconds} s to stop after SIGTERM")
+endif()
+if(NOT err MATCHES "stopped by SIGTERM: [0-2] of 4 cells.*to resume, run: quadtune campaign")
+  message(FATAL_ERROR "no resume line after SIGTERM:\n${err}")
+endif()
+file(STRINGS ${WORK_DIR}/signal/results.jsonl lines)
+foreach(line IN LISTS lines)
+  string(JSON problem GET "${line}" problem)
+  if(NOT problem STREQUAL "sphere:2")
+    message(FATAL_ERROR "a cell in flight was recorded: ${line}")
+  endif()
+endforeach()
+message(STATUS "two MPI ranks: the records of a single process, resumed, clean failures, SIGTERM")
