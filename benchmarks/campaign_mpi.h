@@ -16,7 +16,9 @@
 //
 // No rank is ever left waiting on an error: every point at which a rank can fail is followed by
 // an exchange all ranks take part in, and then every rank throws the same exception. A failing
-// cell stops the other ranks after the cells they are running.
+// cell, or SIGINT/SIGTERM on any rank (CampaignRunOptions::interrupt; a rank reports it to rank
+// 0 in its kDone), stops every rank, abandoning the cells in flight; after a signal every rank
+// returns an outcome whose interrupted_by names it.
 //
 // Only the main thread of each rank calls MPI (MPI_THREAD_FUNNELED). Waits poll with MPI_Iprobe
 // and short sleeps instead of blocking in MPI_Recv, which in Open MPI spins and would take a core
