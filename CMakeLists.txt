@@ -17,6 +17,7 @@ option(QUADTUNE_WERROR "Treat compiler warnings as errors" OFF)
 option(QUADTUNE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(QUADTUNE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(QUADTUNE_BUILD_BENCHMARKS "Build the Google Benchmark binary quadtune-bench" ON)
+option(QUADTUNE_FUZZ "The libFuzzer targets of tests/fuzz/ (clang; scripts/fuzz.sh)" OFF)
 # The fitness is the suite's hot loop, and the Jet and SIMD paths need the machine's full vector
 # width (AVX-512 here): on by default for this benchmark tool, off for a portable binary. Results
 # do not change with it, since FMA contraction is off and no fast-math is used.
@@ -119,6 +120,8 @@ add_library(quadtune
   benchmarks/tuning_run.cpp
   benchmarks/campaign_config.cpp
   benchmarks/campaign.cpp
+  benchmarks/campaign_lock.cpp
+  benchmarks/results_file.cpp
   benchmarks/flight_recording.cpp
   ${QUADTUNE_GIT_REVISION_SOURCE})
 add_library(quadtune::quadtune ALIAS quadtune)
@@ -212,6 +215,7 @@ add_library(quadtune_cli_library
   benchmarks/cli/tune_command.cpp
   benchmarks/cli/campaign_command.cpp
   benchmarks/cli/report_command.cpp
+  benchmarks/cli/stop_signals.cpp
   benchmarks/report_flights.cpp)
 add_library(quadtune::cli ALIAS quadtune_cli_library)
 set_target_properties(quadtune_cli_library PROPERTIES OUTPUT_NAME quadtune_cli EXPORT_NAME cli)
@@ -231,6 +235,9 @@ endif()
 if(QUADTUNE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(QUADTUNE_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 
 # Installation: the libraries, their headers under include/quadtune, the tool, and a CMake

@@ -1,6 +1,7 @@
 #include "reports/benchmark_data.h"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <regex>
 #include <stdexcept>
@@ -63,7 +64,7 @@ std::optional<double> BenchmarkFile::tune_seconds_per_evaluation(
     const std::string& optimizer) const {
   const std::optional<double> run = tune_seconds_per_run(optimizer);
   const std::optional<double> evaluations = tune_evaluations(optimizer);
-  if (!run || !evaluations || *evaluations <= 0) return std::nullopt;
+  if (!run || !evaluations || *evaluations < 1) return std::nullopt;
   return *run / *evaluations;
 }
 
@@ -83,17 +84,21 @@ std::optional<double> BenchmarkFile::step_evaluation_seconds() const {
 BenchmarkFile load_benchmark_file(const std::filesystem::path& path) {
   const std::optional<std::string> text = read_file_text(path);
   if (!text) throw std::invalid_argument("cannot read --bench file " + path.string());
+  return parse_benchmark_json(*text, path.string());
+}
+
+BenchmarkFile parse_benchmark_json(const std::string& text, const std::string& path) {
   nlohmann::json doc;
   try {
-    doc = nlohmann::json::parse(*text);
+    doc = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception&) {
-    throw std::invalid_argument("--bench file " + path.string() + " is not valid JSON");
+    throw std::invalid_argument("--bench file " + path + " is not valid JSON");
   }
   if (!doc.is_object() || !doc.contains("benchmarks") || !doc["benchmarks"].is_array())
-    throw std::invalid_argument("--bench file " + path.string() +
+    throw std::invalid_argument("--bench file " + path +
                                 " has no \"benchmarks\" list (is it Google Benchmark JSON?)");
   BenchmarkFile file;
-  file.path = path.string();
+  file.path = path;
   if (const auto c = doc.find("context"); c != doc.end() && c->is_object())
     file.git_revision = c->value("git_revision", "");
   try {
@@ -103,6 +108,9 @@ BenchmarkFile load_benchmark_file(const std::filesystem::path& path) {
       BenchmarkEntry entry;
       entry.real_time_s =
           b.at("real_time").get<double>() * seconds_per_unit(b.value("time_unit", "ns"));
+      if (!std::isfinite(entry.real_time_s) || entry.real_time_s < 0)
+        throw std::invalid_argument("--bench file " + path + ": " + b.at("name").dump() +
+                                    " has a real_time that is not a time");
       // Counters are the numeric fields Google Benchmark does not define itself.
       static const char* kOwnFields[] = {
           "real_time",        "cpu_time", "iterations",   "repetitions",
@@ -116,8 +124,8 @@ BenchmarkFile load_benchmark_file(const std::filesystem::path& path) {
       file.entries[family_and_arguments(b.at("name").get<std::string>())] = std::move(entry);
     }
   } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument("--bench file " + path.string() + " has a malformed benchmark (" +
-                                e.what() + ")");
+    throw std::invalid_argument("--bench file " + path + " has a malformed benchmark (" + e.what() +
+                                ")");
   }
   return file;
 }
