@@ -108,6 +108,8 @@ add_library(quadtune
   benchmarks/campaign_config.cpp
   benchmarks/campaign.cpp
   benchmarks/flight_recording.cpp
+  benchmarks/flight_conditions.cpp
+  benchmarks/flight_metrics.cpp
   ${QUADTUNE_GIT_REVISION_SOURCE})
 add_library(quadtune::quadtune ALIAS quadtune)
 add_dependencies(quadtune quadtune_git_revision)

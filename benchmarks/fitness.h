@@ -3,6 +3,7 @@
 // The fitness of MODEL.md section 7 (paper eq. 28).
 
 #include <span>
+#include <stdexcept>
 
 #include "controllers/loops.h"
 #include "plant/simulator.h"
@@ -18,6 +19,17 @@ inline double fitness(const SimulationResult<double>& r, std::span<const int> lo
   double j = 0.0;
   for (int loop : loops) j += r.rmse[static_cast<std::size_t>(loop)];
   return j;
+}
+
+// MODEL.md 9.6: with an effort weight lambda > 0 the fitness is J + lambda effort, diverged runs
+// included (their effort over the samples before the failure).
+inline double fitness(const SimulationResult<double>& r, std::span<const int> loops,
+                      double divergence_penalty, double effort_weight) {
+  const double j = fitness(r, loops, divergence_penalty);
+  if (!(effort_weight > 0.0)) return j;
+  if (!r.has_flight_metrics)
+    throw std::logic_error("an effort weight needs a run of the flight loop, which has the effort");
+  return j + effort_weight * r.effort;
 }
 
 // The benchmark fitness for joint tuning: J = J_x + J_y + J_z + J_psi.

@@ -1,9 +1,13 @@
 #include "benchmarks/model_settings.h"
+#include "benchmarks/flight_conditions.h"
 #include "util/join.h"
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 
 namespace quadtune {
@@ -14,6 +18,12 @@ struct Setting {
   std::function<void(ModelSettings&, std::string_view)> set;
   std::function<nlohmann::json(const ModelSettings&)> get;
 };
+
+std::string format_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
 
 double parse_number(std::string_view name, std::string_view text) {
   double value = 0.0;
@@ -51,8 +61,57 @@ Setting flag(const char* name, const char* description, Access access) {
           [access](const ModelSettings& s) { return nlohmann::json(access(s)); }};
 }
 
-const char* rotor_model_name(RotorModel m) {
-  return m == RotorModel::kIdeal ? "ideal" : "saturated";
+// A setting that takes one of a few names: `names[i]` is `values[i]`.
+template <class Value, std::size_t N, class Access>
+Setting choice(const char* name, const char* description, const char* const (&names)[N],
+               const Value (&values)[N], Access access) {
+  return {{name, description},
+          [name, &names, &values, access](ModelSettings& s, std::string_view text) {
+            for (std::size_t i = 0; i < N; ++i)
+              if (text == names[i]) {
+                access(s) = values[i];
+                return;
+              }
+            std::string valid;
+            for (std::size_t i = 0; i < N; ++i)
+              valid += std::string(i == 0 ? "" : i + 1 == N ? " or " : ", ") + names[i];
+            throw std::invalid_argument("setting " + std::string(name) + " must be " + valid +
+                                        ", got '" + std::string(text) + "'");
+          },
+          [&names, &values, access](const ModelSettings& s) {
+            for (std::size_t i = 0; i < N; ++i)
+              if (access(s) == values[i]) return nlohmann::json(names[i]);
+            return nlohmann::json(nullptr);
+          }};
+}
+
+constexpr const char* kRotorModelNames[] = {"ideal", "saturated", "lagged"};
+constexpr RotorModel kRotorModels[] = {RotorModel::kIdeal, RotorModel::kSaturated,
+                                       RotorModel::kLagged};
+constexpr const char* kTurbulenceNames[] = {"none", "light", "moderate"};
+constexpr Turbulence kTurbulences[] = {Turbulence::kNone, Turbulence::kLight,
+                                       Turbulence::kModerate};
+
+// A whole number >= 0, such as a seed.
+Setting seed(const char* name, const char* description, std::uint64_t RealismSettings::*member) {
+  return {{name, description},
+          [name, member](ModelSettings& s, std::string_view text) {
+            std::uint64_t value = 0;
+            const auto [end, error] =
+                std::from_chars(text.data(), text.data() + text.size(), value);
+            if (text.empty() || error != std::errc() || end != text.data() + text.size())
+              throw std::invalid_argument("setting " + std::string(name) +
+                                          " must be a whole number >= 0, got '" +
+                                          std::string(text) + "'");
+            s.plant.realism.*member = value;
+          },
+          [member](const ModelSettings& s) { return nlohmann::json(s.plant.realism.*member); }};
+}
+
+// A number of MODEL.md section 9.
+Setting realism(const char* name, const char* description, double RealismSettings::*member) {
+  return number(
+      name, description, [member](auto& s) -> auto& { return s.plant.realism.*member; });
 }
 
 const std::vector<Setting>& settings_table() {
@@ -81,19 +140,11 @@ const std::vector<Setting>& settings_table() {
       number(
           "max_rotor_speed", "W_max, rad/s, saturated rotor model only [resolved]",
           [](auto& s) -> auto& { return s.plant.parameters.max_rotor_speed; }),
-      {{"rotor_model", "ideal or saturated [resolved: ideal]"},
-       [](ModelSettings& s, std::string_view text) {
-         if (text == "ideal")
-           s.plant.rotor_model = RotorModel::kIdeal;
-         else if (text == "saturated")
-           s.plant.rotor_model = RotorModel::kSaturated;
-         else
-           throw std::invalid_argument("setting rotor_model must be ideal or saturated, got '" +
-                                       std::string(text) + "'");
-       },
-       [](const ModelSettings& s) {
-         return nlohmann::json(rotor_model_name(s.plant.rotor_model));
-       }},
+      choice(
+          "rotor_model",
+          "ideal, saturated or lagged (9.1: needs motor_tau > 0, which implies it) "
+          "[resolved: ideal]",
+          kRotorModelNames, kRotorModels, [](auto& s) -> auto& { return s.plant.rotor_model; }),
       number(
           "prefilter_pole", "pole of the reference prefilter, rad/s",
           [](auto& s) -> auto& { return s.plant.prefilter.pole; }),
@@ -123,6 +174,50 @@ const std::vector<Setting>& settings_table() {
       number(
           "divergence_penalty", "J of a diverged run is this + (T - t_f) / T",
           [](auto& s) -> auto& { return s.divergence_penalty; }),
+      // MODEL.md section 9: flight realism; every default keeps sections 1-8 exact.
+      realism("motor_tau", "9.1 rotor speed lag, s; > 0 makes the rotors lagged (0 = none)",
+              &RealismSettings::motor_tau),
+      realism("control_rate",
+              "9.2 sampled-data controller rate, Hz, a whole number of dt steps per period "
+              "(0 = continuous)",
+              &RealismSettings::control_rate),
+      realism("control_delay",
+              "9.2 delay of each command, s, a whole number of dt steps (needs control_rate)",
+              &RealismSettings::control_delay),
+      realism("noise_position", "9.3 measurement noise std of x, y, z, m",
+              &RealismSettings::noise_position),
+      realism("noise_velocity", "9.3 measurement noise std of x', y', z', m/s",
+              &RealismSettings::noise_velocity),
+      realism("noise_angle", "9.3 measurement noise std of phi, theta, psi, rad",
+              &RealismSettings::noise_angle),
+      realism("noise_rate", "9.3 measurement noise std of phi', theta', psi', rad/s",
+              &RealismSettings::noise_rate),
+      seed("disturbance_seed", "9.3-9.4 seed of the noise and turbulence sequences",
+           &RealismSettings::disturbance_seed),
+      realism("drag", "9.4 linear drag against the air, N s/m (suggested 0.15)",
+              &RealismSettings::drag),
+      realism("wind_speed", "9.4 mean horizontal wind, m/s", &RealismSettings::wind_speed),
+      realism("wind_direction", "9.4 the mean wind blows along (cos, sin, 0) of this, rad",
+              &RealismSettings::wind_direction),
+      choice(
+          "turbulence", "9.4 Dryden turbulence (MIL-F-8785C): none, light or moderate",
+          kTurbulenceNames, kTurbulences,
+          [](auto& s) -> auto& { return s.plant.realism.turbulence; }),
+      realism("mass_scale", "9.5 the plant's m is the nominal one times this",
+              &RealismSettings::mass_scale),
+      realism("Ixx_scale", "9.5 the plant's Ixx is the nominal one times this",
+              &RealismSettings::Ixx_scale),
+      realism("Iyy_scale", "9.5 the plant's Iyy is the nominal one times this",
+              &RealismSettings::Iyy_scale),
+      realism("Izz_scale", "9.5 the plant's Izz is the nominal one times this",
+              &RealismSettings::Izz_scale),
+      realism("thrust_scale", "9.5 the plant's b is the nominal one times this",
+              &RealismSettings::thrust_scale),
+      realism("torque_scale", "9.5 the plant's d is the nominal one times this",
+              &RealismSettings::torque_scale),
+      number(
+          "effort_weight", "9.6 the fitness is J + this * effort (0 = J alone)",
+          [](auto& s) -> auto& { return s.effort_weight; }),
   };
   return table;
 }
@@ -143,7 +238,7 @@ void set_setting(ModelSettings& settings, std::string_view name, std::string_vie
     if (s.info.name != name) continue;
     ModelSettings candidate = settings;
     s.set(candidate, value);
-    if (const std::string error = validate(candidate); !error.empty())
+    if (const std::string error = validate_values(candidate); !error.empty())
       throw std::invalid_argument(error);
     settings = candidate;
     return;
@@ -166,7 +261,7 @@ nlohmann::json to_json(const ModelSettings& settings) {
   return out;
 }
 
-std::string validate(const ModelSettings& s) {
+std::string validate_values(const ModelSettings& s) {
   const QuadrotorParameters& p = s.plant.parameters;
   const std::pair<const char*, double> positives[] = {
       {"Ixx", p.Ixx},
@@ -191,6 +286,44 @@ std::string validate(const ModelSettings& s) {
   if (!(p.Jr >= 0.0)) return "setting Jr must not be negative";
   if (!(s.pid.tilt_limit > 0.0 && s.pid.tilt_limit < 1.5707963267948966))
     return "setting tilt_limit must lie in (0, pi/2)";
+  const RealismSettings& r = s.plant.realism;
+  const std::pair<const char*, double> non_negatives[] = {
+      {"motor_tau", r.motor_tau},           {"control_rate", r.control_rate},
+      {"control_delay", r.control_delay},   {"noise_position", r.noise_position},
+      {"noise_velocity", r.noise_velocity}, {"noise_angle", r.noise_angle},
+      {"noise_rate", r.noise_rate},         {"drag", r.drag},
+      {"wind_speed", r.wind_speed},         {"effort_weight", s.effort_weight}};
+  for (const auto& [name, value] : non_negatives)
+    if (!(value >= 0.0)) return std::string("setting ") + name + " must not be negative";
+  const std::pair<const char*, double> scales[] = {
+      {"mass_scale", r.mass_scale},     {"Ixx_scale", r.Ixx_scale},
+      {"Iyy_scale", r.Iyy_scale},       {"Izz_scale", r.Izz_scale},
+      {"thrust_scale", r.thrust_scale}, {"torque_scale", r.torque_scale}};
+  for (const auto& [name, value] : scales)
+    if (!(value > 0.0)) return std::string("setting ") + name + " must be positive";
+  return "";
+}
+
+std::string validate(const ModelSettings& s) {
+  if (std::string error = validate_values(s); !error.empty()) return error;
+  const RealismSettings& r = s.plant.realism;
+  const double dt = s.plant.dt;
+  if (s.plant.rotor_model == RotorModel::kLagged && !(r.motor_tau > 0.0))
+    return "setting rotor_model=lagged needs motor_tau > 0 (MODEL.md 9.1)";
+  if (r.motor_tau > 0.0 && r.motor_tau < dt)
+    return "setting motor_tau = " + format_number(r.motor_tau) +
+           " s is below dt = " + format_number(dt) + " s, where RK4 is unstable";
+  if (r.control_delay > 0.0 && !(r.control_rate > 0.0))
+    return "setting control_delay needs a control_rate (MODEL.md 9.2)";
+  if (r.control_rate > 0.0) {
+    const std::optional<long> period = whole_steps(1.0 / r.control_rate, dt);
+    if (!period || *period < 1)
+      return "setting control_rate = " + format_number(r.control_rate) +
+             " Hz: its period is not a whole number of dt = " + format_number(dt) + " s steps";
+    if (!whole_steps(r.control_delay, dt))
+      return "setting control_delay = " + format_number(r.control_delay) +
+             " s is not a whole number of dt = " + format_number(dt) + " s steps";
+  }
   return "";
 }
 

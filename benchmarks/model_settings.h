@@ -22,6 +22,8 @@ struct ModelSettings {
   GainBox box;
   // MODEL.md section 7: a diverged run scores penalty + (T - t_f) / T.
   double divergence_penalty = 1e3;
+  // MODEL.md 9.6: the fitness is J + effort_weight * effort.
+  double effort_weight = 0.0;
 };
 
 struct SettingInfo {
@@ -42,7 +44,14 @@ void apply_setting_assignment(ModelSettings& settings, std::string_view assignme
 // Every setting by name, for provenance (bench context, result records).
 nlohmann::json to_json(const ModelSettings& settings);
 
-// An empty string when the settings are usable, or a one-line reason why not.
+// An empty string when each setting's value is in its range, or a one-line reason why not.
+// set_setting checks this after every assignment.
+std::string validate_values(const ModelSettings& settings);
+
+// An empty string when the settings are usable together, or a one-line reason why not: the
+// value ranges, and what depends on several settings (MODEL.md 9.1-9.2: the lagged rotor model
+// and motor_tau, control periods and delays in whole dt steps), which is checked once all are
+// set, so that their order on the command line does not matter.
 std::string validate(const ModelSettings& settings);
 
 }  // namespace quadtune

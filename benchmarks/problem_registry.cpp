@@ -114,7 +114,8 @@ std::vector<std::pair<std::string, double>> generalisation(
     const auto table =
         shared_reference_table(scenario, settings.plant.prefilter, settings.plant.dt);
     out.emplace_back(scenario, fitness(simulate_quadrotor(settings, *table, gains),
-                                       kJointFitnessLoops, settings.divergence_penalty));
+                                       kJointFitnessLoops, settings.divergence_penalty,
+                                       settings.effort_weight));
   }
   return out;
 }

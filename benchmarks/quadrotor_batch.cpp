@@ -5,6 +5,7 @@
 
 #include "benchmarks/quadrotor_simulation.h"
 #include "plant/batch_simulator.h"
+#include "plant/flight_batch_simulator.h"
 
 namespace quadtune {
 namespace {
@@ -35,9 +36,16 @@ void simulate_group(const ModelSettings& settings, const ReferenceTable& table,
                     std::vector<SimulationResult<double>>& out) {
   const QuadrotorParameters& p = settings.plant.parameters;
   const DecentralizedPid<Batch> pid(lane_gains(gains), settings.pid, p.mass, p.gravity);
-  const QuadrotorLoop<Batch> loop(settings.plant, pid);
-  auto results = run_batch_simulation(TableIntegrator<DecentralizedPid<Batch>>(loop, table),
-                                      settings.plant.divergence_angle);
+  std::array<SimulationResult<double>, kLanes> results;
+  if (needs_flight_loop(settings)) {
+    results = with_flight_stepper(settings, pid, table, [&](auto& stepper) {
+      return run_flight_batch(stepper, settings.plant.divergence_angle, hover_rotor_speed(p));
+    });
+  } else {
+    const QuadrotorLoop<Batch> loop(settings.plant, pid);
+    results = run_batch_simulation(TableIntegrator<DecentralizedPid<Batch>>(loop, table),
+                                   settings.plant.divergence_angle);
+  }
   for (std::size_t lane = 0; lane < gains.size(); ++lane) out.push_back(std::move(results[lane]));
 }
 

@@ -42,6 +42,9 @@ SimulationResult<double> values_of(const SimulationResult<ceres::Jet<double, N>>
   SimulationResult<double> values{{},        run.diverged,      run.failure_time,
                                   run.steps, run.planned_steps, run.duration};
   for (const auto& v : run.rmse) values.rmse.push_back(v.a);
+  values.has_flight_metrics = run.has_flight_metrics;
+  values.effort = run.effort.a;
+  values.saturation = run.saturation;
   return values;
 }
 
@@ -71,6 +74,11 @@ double gradient_n(const QuadrotorTuningProblem& problem, std::span<const double>
   if (!run.diverged)
     for (int loop : problem.definition().fitness_loops)
       for (int j = 0; j < N; ++j) gradient[static_cast<std::size_t>(j)] += run.rmse[loop].v[j];
+  // MODEL.md 9.6: the effort term, diverged runs included.
+  const double effort_weight = problem.settings().effort_weight;
+  if (effort_weight > 0.0)
+    for (int j = 0; j < N; ++j)
+      gradient[static_cast<std::size_t>(j)] += effort_weight * run.effort.v[j];
   return problem.fitness_of(values_of<N>(run));
 }
 

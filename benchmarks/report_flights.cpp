@@ -54,7 +54,7 @@ reports::FlightTrace QuadrotorFlights::fly_layout(GainLayout layout, std::span<c
         trace.y_ref.push_back(s.filtered[1]);
         trace.z_ref.push_back(s.filtered[2]);
       });
-  trace.j = fitness(run, kJointFitnessLoops, settings_.divergence_penalty);
+  trace.j = fitness(run, kJointFitnessLoops, settings_.divergence_penalty, settings_.effort_weight);
   trace.diverged = run.diverged;
   trace.failure_time = run.failure_time;
   return trace;

@@ -62,12 +62,15 @@ SimulationResult<double> QuadrotorTuningProblem::simulate(std::span<const double
 }
 
 std::size_t QuadrotorTuningProblem::residual_count() const {
-  return definition_.fitness_loops.size() * static_cast<std::size_t>(table_->steps());
+  return residual_count_of(settings_, definition_.fitness_loops.size(),
+                           static_cast<std::size_t>(table_->steps()));
 }
 
 std::vector<std::size_t> QuadrotorTuningProblem::residual_groups() const {
-  return std::vector<std::size_t>(definition_.fitness_loops.size(),
-                                  static_cast<std::size_t>(table_->steps()));
+  const std::size_t samples = static_cast<std::size_t>(table_->steps());
+  std::vector<std::size_t> groups(definition_.fitness_loops.size(), samples);
+  if (settings_.effort_weight > 0.0) groups.push_back(4 * samples);  // the effort's
+  return groups;
 }
 
 bool QuadrotorTuningProblem::residuals(std::span<const double> x, std::span<double> r,
@@ -79,7 +82,8 @@ bool QuadrotorTuningProblem::residuals(std::span<const double> x, std::span<doub
 }
 
 double QuadrotorTuningProblem::fitness_of(const SimulationResult<double>& run) const {
-  return fitness(run, definition_.fitness_loops, settings_.divergence_penalty);
+  return fitness(run, definition_.fitness_loops, settings_.divergence_penalty,
+                 settings_.effort_weight);
 }
 
 double QuadrotorTuningProblem::operator()(std::span<const double> x) const {

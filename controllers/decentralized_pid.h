@@ -92,6 +92,19 @@ class DecentralizedPid {
     return out;
   }
 
+  // The fitness samples' errors (MODEL.md sections 7 and 9.2-9.3) at the true state `x`, against
+  // the filtered references and the attitude commands in effect: the same expressions as
+  // evaluate()'s, which they equal when the controller reads the true state.
+  void tracking_errors(const FilteredReference& ref, const T* x, const T& phi_command,
+                       const T& theta_command, T* error) const {
+    error[kLoopX] = T(ref.value[0]) - x[kX];
+    error[kLoopY] = T(ref.value[1]) - x[kY];
+    error[kLoopZ] = T(ref.value[2]) - x[kZ];
+    error[kLoopPhi] = phi_command - x[kPhi];
+    error[kLoopTheta] = theta_command - x[kTheta];
+    error[kLoopPsi] = T(ref.value[3]) - x[kPsi];
+  }
+
  private:
   // Eq. (14): Kp e1 + Ki int(e1) + Kd e2.
   T pid(int loop, const T& e1, const T& integral, const T& e2) const {

@@ -17,6 +17,7 @@
 #include "plant/dynamics.h"
 #include "plant/parameters.h"
 #include "plant/prefilter.h"
+#include "plant/realism.h"
 #include "plant/reference_table.h"
 #include "plant/rk4.h"
 #include "plant/rotor.h"
@@ -32,6 +33,8 @@ struct PlantSettings {
   double dt = 1e-3;  // RK4 step, s
   // MODEL.md section 5: a run diverges when a state is not finite or |phi| or |theta| exceeds this.
   double divergence_angle = 1.5;  // rad
+  // MODEL.md section 9; at its defaults the loop is this file's (plant/flight_loop.h otherwise).
+  RealismSettings realism;
 };
 
 template <class Controller>

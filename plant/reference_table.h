@@ -57,4 +57,8 @@ class ReferenceTable {
 // dt > 0 and finite and T/dt is a whole number of steps (to 1e-9).
 long step_count(double duration, double dt);
 
+// Throws std::invalid_argument, naming `what`, when `bytes` exceed this machine's physical
+// memory: a dt so small that a run's tables cannot fit is bad input, refused before allocating.
+void require_memory(double bytes, const char* what);
+
 }  // namespace quadtune

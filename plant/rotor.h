@@ -16,6 +16,7 @@ namespace quadtune {
 enum class RotorModel {
   kIdeal,      // u acts exactly as commanded; rotor speeds only feed Wr (the default)
   kSaturated,  // squared speeds clamped to [0, W_max^2], u recomputed from the clamped speeds
+  kLagged,     // MODEL.md 9.1: saturated commands reach four first-order rotor speed states
 };
 
 template <class T>
@@ -70,6 +71,7 @@ BodyInputs<T> apply_rotor_model(const QuadrotorParameters& p, RotorModel model, 
                                 const T& u2, const T& u3, const T& u4) {
   RotorSpeedsSquared<T> w2 = unmix(p, u1, u2, u3, u4);
   if (model == RotorModel::kIdeal) return {u1, u2, u3, u4, rotor_speed_sum(w2)};
+  // kSaturated (kLagged runs on the flight loop, plant/flight_loop.h).
   const double w2_max = p.max_rotor_speed * p.max_rotor_speed;
   for (T& w : w2) w = clamp_to_range(w, w2_max);
   const std::array<T, 4> u = mix(p, w2);

@@ -25,6 +25,11 @@ struct SimulationResult {
   long steps = 0;             // RK4 steps completed (the failing one included)
   long planned_steps = 0;     // K = T / dt
   double duration = 0.0;      // T, s
+  // MODEL.md 9.6, over the same samples as rmse; only the flight loop (plant/flight_simulator.h)
+  // measures them, and says so in has_flight_metrics.
+  bool has_flight_metrics = false;
+  T effort = T(0.0);        // RMS over samples and rotors of (W_i - W_h) / W_h
+  double saturation = 0.0;  // share of samples with a commanded W_i^2 outside [0, W_max^2]
 };
 
 // Called at every node: n, t_n, the closed-loop state, its evaluation and the filtered reference.

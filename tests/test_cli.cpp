@@ -201,6 +201,96 @@ TEST(Cli, TuneOnTheQuadrotorReportsGeneralisation) {
   EXPECT_EQ(j["best_gains"][9], j["best_x"][0]);
 }
 
+// MODEL.md section 9: the paper's gains with lagged, saturated rotors at 500 Hz (the README's
+// example), noise and turbulence.
+constexpr const char* kRealism =
+    "--set motor_tau=0.025 --set control_rate=500 --set control_delay=0.002 "
+    "--set noise_angle=1e-3 --set drag=0.15 --set wind_speed=3 --set turbulence=light";
+
+TEST(Cli, SimulateJsonHasTheFlightMetrics) {
+  const CliResult r = run_cli("simulate --scenario step --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json m = nlohmann::json::parse(r.out).at("metrics");
+  EXPECT_GT(m.at("effort").get<double>(), 0.0);
+  EXPECT_EQ(m.at("saturation").get<double>(), 0.0);  // the paper's gains stay within W_max
+  for (const char* channel : {"x", "y", "z", "psi"}) {
+    // The prefiltered step is reached: a rise time between that of the prefilter alone
+    // (0.65 s from 10 % to 90 %) and the run, and a settling time before the end.
+    const double rise = m.at("rise_time").at(channel).get<double>();
+    EXPECT_GT(rise, 0.3) << channel;
+    EXPECT_LT(rise, 10.0) << channel;
+    EXPECT_GE(m.at("overshoot_percent").at(channel).get<double>(), 0.0) << channel;
+    EXPECT_GT(m.at("settling_time").at(channel).get<double>(), rise) << channel;
+  }
+  // Away from `step` there is no step response.
+  const CliResult helix = run_cli("simulate --scenario helix --json");
+  ASSERT_EQ(helix.status, 0) << helix.err;
+  const nlohmann::json hm = nlohmann::json::parse(helix.out).at("metrics");
+  EXPECT_TRUE(hm.contains("effort"));
+  EXPECT_FALSE(hm.contains("rise_time"));
+}
+
+TEST(Cli, RealismIsReproducibleAcrossProcessesAndSeedsDiffer) {
+  const std::string base = std::string("simulate --scenario step --json ") + kRealism;
+  const CliResult a = run_cli(base), b = run_cli(base);
+  const CliResult other = run_cli(base + " --set disturbance_seed=2");
+  ASSERT_EQ(a.status, 0) << a.err;
+  ASSERT_EQ(other.status, 0) << other.err;
+  const nlohmann::json ja = nlohmann::json::parse(a.out), jb = nlohmann::json::parse(b.out);
+  EXPECT_FALSE(ja.at("diverged").get<bool>());
+  EXPECT_EQ(ja.at("J"), jb.at("J"));
+  EXPECT_NE(ja.at("J"), nlohmann::json::parse(other.out).at("J"));
+  EXPECT_NE(ja.at("J").get<double>(), 0.436295);
+  // The tuning path (batches of random search) gives the same record in two processes.
+  const std::string tune =
+      std::string("tune --optimizer random --problem step --budget 12 --json ") + kRealism;
+  const CliResult t1 = run_cli(tune), t2 = run_cli(tune);
+  ASSERT_EQ(t1.status, 0) << t1.err;
+  EXPECT_EQ(nlohmann::json::parse(t1.out).at("best_f"), nlohmann::json::parse(t2.out).at("best_f"));
+}
+
+TEST(Cli, CsvHasRotorSpeedsWindAndMeasuredStates) {
+  const fs::path csv = scratch_dir() / "realism.csv";
+  const CliResult r = run_cli("simulate --scenario step --csv " + csv.string() + " " + kRealism);
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::ifstream in(csv);
+  std::string header, first;
+  std::getline(in, header);
+  std::getline(in, first);
+  const char* added[] = {"W1",     "W2",         "W3",           "W4",        "wind_x",
+                         "wind_y", "wind_z",     "x_m",          "y_m",       "z_m",
+                         "vx_m",   "vy_m",       "vz_m",         "phi_m",     "theta_m",
+                         "psi_m",  "phi_rate_m", "theta_rate_m", "psi_rate_m"};
+  for (const char* column : added)
+    EXPECT_NE(("," + header + ",").find(std::string(",") + column + ","), std::string::npos)
+        << column;
+  // The lagged rotors start at the hover speed, 213.4 rad/s.
+  std::vector<std::string> names, values;
+  for (std::stringstream h(header), v(first);;) {
+    std::string name, value;
+    if (!std::getline(h, name, ',') || !std::getline(v, value, ',')) break;
+    names.push_back(name);
+    values.push_back(value);
+  }
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] != "W1") continue;
+    EXPECT_NEAR(std::stod(values[i]), 213.4, 0.05);
+  }
+}
+
+TEST(Cli, ListShowsTheRealismSettingsWithDefaults) {
+  const CliResult r = run_cli("list");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* name :
+       {"motor_tau", "control_rate", "control_delay", "noise_position", "noise_velocity",
+        "noise_angle", "noise_rate", "disturbance_seed", "drag", "wind_speed", "wind_direction",
+        "turbulence", "mass_scale", "Ixx_scale", "Iyy_scale", "Izz_scale", "thrust_scale",
+        "torque_scale", "effort_weight"})
+    EXPECT_NE(r.out.find(std::string("  ") + name + " "), std::string::npos) << name;
+  EXPECT_NE(r.out.find("\"none\""), std::string::npos);
+  EXPECT_NE(r.out.find("ideal, saturated or lagged"), std::string::npos);
+}
+
 struct BadInput {
   const char* what;
   const char* args;
@@ -252,6 +342,34 @@ const BadInput kBadInputs[] = {
     {"unknown_problem", "tune --optimizer random --problem hover", "unknown problem 'hover'"},
     {"bad_dimension", "tune --optimizer random --problem sphere:0", "dimension"},
     {"missing_optimizer", "tune --problem sphere:2", "--optimizer"},
+    // MODEL.md section 9
+    {"control_rate_not_whole_steps", "simulate --scenario step --set control_rate=300",
+     "control_rate"},
+    {"control_delay_not_whole_steps",
+     "simulate --scenario step --set control_rate=500 --set control_delay=0.0025", "control_delay"},
+    {"control_rate_not_whole_steps_of_dt",
+     "simulate --scenario step --set control_rate=500 --dt 0.0008", "control_rate"},
+    {"control_delay_without_rate", "simulate --scenario step --set control_delay=0.004",
+     "needs a control_rate"},
+    {"negative_motor_tau", "simulate --scenario step --set motor_tau=-0.01",
+     "motor_tau must not be negative"},
+    {"motor_tau_below_dt", "simulate --scenario step --set motor_tau=0.0005", "below dt"},
+    {"lagged_without_motor_tau", "simulate --scenario step --set rotor_model=lagged",
+     "needs motor_tau > 0"},
+    {"negative_drag", "simulate --scenario step --set drag=-0.1", "drag must not be negative"},
+    {"negative_noise", "simulate --scenario step --set noise_angle=-1e-3",
+     "noise_angle must not be negative"},
+    {"zero_scale", "simulate --scenario step --set mass_scale=0", "mass_scale must be positive"},
+    {"negative_scale", "simulate --scenario step --set thrust_scale=-1",
+     "thrust_scale must be positive"},
+    {"unknown_turbulence", "simulate --scenario step --set turbulence=severe",
+     "turbulence must be none, light or moderate"},
+    {"bad_disturbance_seed", "simulate --scenario step --set disturbance_seed=-3",
+     "disturbance_seed"},
+    {"dt_too_small_for_memory", "simulate --scenario step --dt 1e-300", "fits in memory"},
+    {"dt_subnormal", "simulate --scenario step --dt 1e-320", "fits in memory"},
+    {"tune_control_rate_not_whole_steps",
+     "tune --optimizer random --problem step --budget 1 --set control_rate=300", "control_rate"},
 #ifdef QUADTUNE_HAVE_NLOPT
     {"unknown_nlopt_algorithm", "tune --optimizer nlopt:LN_BOBYQ --problem sphere:2",
      "unknown NLopt algorithm 'LN_BOBYQ' (valid: "},

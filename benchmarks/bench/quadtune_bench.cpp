@@ -40,14 +40,40 @@ void set_step_counters(benchmark::State& state, long steps) {
   state.counters["s_per_rk4_step"] = seconds_per(static_cast<double>(steps));
 }
 
+// Every setting of MODEL.md section 9 on, for BM_StepEvaluationRealism and BM_StepBatchRealism:
+// lagged rotors (25 ms), a 500 Hz controller with a 4 ms delay, all four noise channels (the
+// levels of MODEL.md section 10), drag 0.15 N s/m against a 3 m/s wind with light turbulence,
+// and every scale away from 1.
+ModelSettings realism_settings() {
+  ModelSettings s;
+  for (const char* assignment :
+       {"motor_tau=0.025", "control_rate=500", "control_delay=0.004", "noise_position=5e-3",
+        "noise_velocity=1e-2", "noise_angle=1e-3", "noise_rate=1e-2", "drag=0.15", "wind_speed=3",
+        "wind_direction=0.5", "turbulence=light", "mass_scale=1.1", "Ixx_scale=0.9",
+        "Iyy_scale=1.1", "Izz_scale=1.05", "thrust_scale=0.95", "torque_scale=1.05"})
+    apply_setting_assignment(s, assignment);
+  return s;
+}
+
 // One evaluation of the `step` problem at the paper's gains: the shared reference table, 18 states.
-void BM_StepEvaluation(benchmark::State& state) {
-  const QuadrotorTuningProblem problem = make_quadrotor_problem("step");
+void step_evaluation(benchmark::State& state, const ModelSettings& settings) {
+  const QuadrotorTuningProblem problem = make_quadrotor_problem("step", settings);
   const std::vector<double> gains = problem.paper_point();
-  for (auto _ : state) benchmark::DoNotOptimize(problem(gains));
+  double j = 0.0;
+  for (auto _ : state) benchmark::DoNotOptimize(j = problem(gains));
+  if (j >= settings.divergence_penalty) state.SkipWithError("the paper's gains diverged");
   set_step_counters(state, 10000);
 }
+void BM_StepEvaluation(benchmark::State& state) {
+  step_evaluation(state, ModelSettings{});
+}
 BENCHMARK(BM_StepEvaluation)->Unit(benchmark::kMillisecond);
+// The same under every section-9 setting (realism_settings): target at most 1.5x
+// BM_StepEvaluation.
+void BM_StepEvaluationRealism(benchmark::State& state) {
+  step_evaluation(state, realism_settings());
+}
+BENCHMARK(BM_StepEvaluationRealism)->Unit(benchmark::kMillisecond);
 
 #ifdef QUADTUNE_HAVE_CERES
 // The derivatives of `step` at the paper's gains, to set against BM_StepEvaluation: the exact
@@ -101,9 +127,9 @@ BENCHMARK(BM_StepGradientAutodiff)->Unit(benchmark::kMillisecond);
 // side in SIMD lanes (benchmarks/quadrotor_batch.h): items per second are `step` evaluations per
 // second, s_per_eval the time per candidate. The candidates are the paper's gains scaled by up to
 // +-10%, all stable, so that no lane stops early.
-void BM_StepBatch(benchmark::State& state) {
+void step_batch(benchmark::State& state, const ModelSettings& settings) {
   const auto problem =
-      std::make_shared<const QuadrotorTuningProblem>(make_quadrotor_problem("step"));
+      std::make_shared<const QuadrotorTuningProblem>(make_quadrotor_problem("step", settings));
   const Problem generic = as_generic_problem(problem);
   const std::size_t width = static_cast<std::size_t>(state.range(0));
   const std::vector<double> paper = problem->paper_point();
@@ -117,12 +143,20 @@ void BM_StepBatch(benchmark::State& state) {
     benchmark::DoNotOptimize(values.data());
   }
   for (double j : values)
-    if (j >= ModelSettings{}.divergence_penalty) state.SkipWithError("a candidate diverged");
+    if (j >= settings.divergence_penalty) state.SkipWithError("a candidate diverged");
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(width));
   state.counters["s_per_eval"] = seconds_per(static_cast<double>(width));
   state.counters["s_per_rk4_step"] = seconds_per(static_cast<double>(width) * 10000.0);
 }
+void BM_StepBatch(benchmark::State& state) {
+  step_batch(state, ModelSettings{});
+}
 BENCHMARK(BM_StepBatch)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
+// The same under every section-9 setting: target at most 1.5x BM_StepBatch at the same width.
+void BM_StepBatchRealism(benchmark::State& state) {
+  step_batch(state, realism_settings());
+}
+BENCHMARK(BM_StepBatchRealism)->Arg(8)->Unit(benchmark::kMillisecond);
 
 // The same evaluation through the literal 38-state ODE (prefilter integrated with the plant):
 // what a plain scalar loop of the model costs.
@@ -257,6 +291,8 @@ int main(int argc, char** argv) {
   benchmark::AddCustomContext("git_revision", quadtune::git_revision());
   benchmark::AddCustomContext("model_settings",
                               quadtune::to_json(quadtune::ModelSettings{}).dump());
+  benchmark::AddCustomContext("realism_settings",
+                              quadtune::to_json(quadtune::realism_settings()).dump());
   benchmark::AddCustomContext("fitness_scenario", "step");
   benchmark::AddCustomContext("tune_budget", std::to_string(quadtune::kTuneBudget));
   benchmark::AddCustomContext("seeds",

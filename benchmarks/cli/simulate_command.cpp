@@ -4,21 +4,23 @@
 #include <fmt/os.h>
 
 #include <unistd.h>
+#include <array>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "benchmarks/cli/command.h"
 #include "benchmarks/fitness.h"
+#include "benchmarks/flight_metrics.h"
 #include "benchmarks/flight_recording.h"
 #include "benchmarks/model_settings.h"
-#include "benchmarks/quadrotor_simulation.h"
 #include "benchmarks/version.h"
 
 namespace quadtune::cli {
@@ -35,7 +37,8 @@ struct SimulateOptions {
 
 constexpr const char* kCsvHeader =
     "t,x,y,z,vx,vy,vz,phi,theta,psi,phi_rate,theta_rate,psi_rate,"
-    "x_d,y_d,z_d,psi_d,x_f,y_f,z_f,psi_f,phi_c,theta_c,u1,u2,u3,u4";
+    "x_d,y_d,z_d,psi_d,x_f,y_f,z_f,psi_f,phi_c,theta_c,u1,u2,u3,u4,W1,W2,W3,W4,wind_x,wind_y,"
+    "wind_z,x_m,y_m,z_m,vx_m,vy_m,vz_m,phi_m,theta_m,psi_m,phi_rate_m,theta_rate_m,psi_rate_m";
 
 // Writes the CSV beside its final path and renames it into place only once complete, so that a
 // failed run never leaves a half-written file.
@@ -61,8 +64,12 @@ class CsvTimeSeries {
     for (double v : s.state) fmt::print(file_, ",{}", v);
     fmt::print(file_, ",{},{},{},{}", s.raw.x, s.raw.y, s.raw.z, s.raw.psi);
     for (double v : s.filtered) fmt::print(file_, ",{}", v);
-    fmt::print(file_, ",{},{},{},{},{},{}\n", s.phi_command, s.theta_command, s.body.u1, s.body.u2,
+    fmt::print(file_, ",{},{},{},{},{},{}", s.phi_command, s.theta_command, s.body.u1, s.body.u2,
                s.body.u3, s.body.u4);
+    for (double v : s.rotor_speeds) fmt::print(file_, ",{}", v);
+    for (double v : s.wind) fmt::print(file_, ",{}", v);
+    for (double v : s.measured) fmt::print(file_, ",{}", v);
+    fmt::print(file_, "\n");
   }
 
   void commit() {
@@ -86,11 +93,55 @@ nlohmann::json number_or_null(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nullptr;
 }
 
+// The time series of the x, y, z and psi channels, for the step metrics (MODEL.md 9.6).
+struct ChannelSeries {
+  std::vector<double> t;
+  std::array<std::vector<double>, kReferenceChannels> y;
+  RawReference target;
+
+  void add(const FlightSample& s) {
+    if (s.t == 0.0) return;  // the samples are j = 1..K
+    t.push_back(s.t);
+    const double values[kReferenceChannels] = {s.state[kX], s.state[kY], s.state[kZ],
+                                               s.state[kPsi]};
+    for (int c = 0; c < kReferenceChannels; ++c) y[c].push_back(values[c]);
+    target = s.raw;
+  }
+};
+
+nlohmann::json optional_number(const std::optional<double>& v) {
+  return v ? number_or_null(*v) : nlohmann::json(nullptr);
+}
+
+// MODEL.md 9.6: effort and saturation, and for `step` each channel's step response.
+nlohmann::ordered_json metrics_json(const SimulationResult<double>& run,
+                                    const ChannelSeries* step) {
+  nlohmann::ordered_json metrics = {{"effort", number_or_null(run.effort)},
+                                    {"saturation", run.saturation}};
+  if (!step) return metrics;
+  const char* const names[kReferenceChannels] = {"x", "y", "z", "psi"};
+  const double targets[kReferenceChannels] = {step->target.x, step->target.y, step->target.z,
+                                              step->target.psi};
+  nlohmann::ordered_json overshoot, rise, settling;
+  for (int c = 0; c < kReferenceChannels; ++c) {
+    const StepResponse r = step_response(step->t, step->y[c], 0.0, targets[c]);
+    overshoot[names[c]] = optional_number(r.overshoot_percent);
+    rise[names[c]] = optional_number(r.rise_time);
+    settling[names[c]] = optional_number(r.settling_time);
+  }
+  metrics["overshoot_percent"] = overshoot;
+  metrics["rise_time"] = rise;
+  metrics["settling_time"] = settling;
+  return metrics;
+}
+
 int run_simulate(const SimulateOptions& options) {
   ModelSettings settings;
   for (const std::string& assignment : options.settings)
     apply_setting_assignment(settings, assignment);
   if (!options.dt.empty()) set_setting(settings, "dt", options.dt);
+  if (const std::string error = validate(settings); !error.empty())
+    throw std::invalid_argument(error);
 
   const Trajectory trajectory = make_scenario(options.scenario);
   const std::vector<double> gains = parse_gains(options.gains, GainLayout::kShared12);
@@ -100,15 +151,17 @@ int run_simulate(const SimulateOptions& options) {
 
   std::unique_ptr<CsvTimeSeries> csv;
   if (!options.csv_path.empty()) csv = std::make_unique<CsvTimeSeries>(options.csv_path);
-  SimulationResult<double> run;
-  if (csv) {
-    run = simulate_recorded(settings, table, loop_gains,
-                            [&](const FlightSample& sample) { csv->write_row(sample); });
-    csv->commit();
-  } else {
-    run = simulate_quadrotor(settings, table, loop_gains);
-  }
-  const double j = fitness(run, kJointFitnessLoops, settings.divergence_penalty);
+  // The step metrics are for `step` (MODEL.md 9.6), whose raw references are the targets.
+  std::unique_ptr<ChannelSeries> step;
+  if (options.json && options.scenario == "step") step = std::make_unique<ChannelSeries>();
+  const SimulationResult<double> run =
+      simulate_recorded(settings, table, loop_gains, [&](const FlightSample& sample) {
+        if (csv) csv->write_row(sample);
+        if (step) step->add(sample);
+      });
+  if (csv) csv->commit();
+  const double j =
+      fitness(run, kJointFitnessLoops, settings.divergence_penalty, settings.effort_weight);
 
   if (options.json) {
     nlohmann::ordered_json rmse = nlohmann::ordered_json::object();
@@ -125,6 +178,7 @@ int run_simulate(const SimulateOptions& options) {
         {"T", run.duration},
         {"dt", settings.plant.dt},
         {"gains", gains},
+        {"metrics", metrics_json(run, step.get())},
         {"version", git_revision()},
     };
     fmt::print("{}\n", out.dump());
@@ -159,10 +213,13 @@ void add_simulate_command(CLI::App& app, CommandAction& action) {
                   "Model setting name=value, repeatable (see `quadtune list`)");
   sim->add_flag("--json", options->json,
                 "Print one JSON object: scenario, J, rmse{x,y,z,phi,theta,psi}, diverged, "
-                "t_fail, steps");
-  sim->add_option("--csv", options->csv_path,
-                  std::string("Write the time series to FILE, columns: ") + kCsvHeader +
-                      " (_d raw reference, _f prefiltered, _c attitude command, u acting inputs)");
+                "t_fail, steps, metrics{effort, saturation; for step overshoot_percent, "
+                "rise_time, settling_time per channel x, y, z, psi}");
+  sim->add_option(
+      "--csv", options->csv_path,
+      std::string("Write the time series to FILE, columns: ") + kCsvHeader +
+          " (_d raw reference, _f prefiltered, _c attitude command, u acting inputs, W rotor "
+          "speeds, wind the air's velocity, _m the state the controller measured)");
   sim->callback([&action, options] { action = [options] { return run_simulate(*options); }; });
 }
 

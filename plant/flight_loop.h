@@ -1,0 +1,425 @@
+#pragma once
+
+// The closed loop under the flight-realism settings of MODEL.md section 9, generic over the
+// controller and templated on the scalar (double, ceres::Jet, xsimd::batch), like ClosedLoop:
+//   9.1  rotor lag: four rotor speed states behind the saturated commands (kLagged);
+//   9.2  a sampled-data controller with a zero-order hold and a delay (kSampled), stepped here,
+//        between RK4 steps: control instants and delays are whole dt steps, so no RK4 stage
+//        branches on time;
+//   9.3  measurement noise, 9.4 drag against wind and turbulence: tabulated sequences indexed
+//        by the step (FlightDisturbances), the same for every candidate and every lane;
+//   9.5  model error: the plant's parameters scaled, the controller's nominal.
+// Nothing here branches on a state value; the settings choose the code (if constexpr, or a
+// branch on a setting). With every setting at its default, the continuous loop computes exactly
+// what ClosedLoop computes, bit for bit (tests/test_realism.cpp).
+//
+// A FlightStepper is one flight: node(n) processes node n (the controller, continuous or at a
+// control instant, and any command taking effect) and returns the fitness sample there;
+// advance(n) integrates step n. A Controller provides, besides ClosedLoop's interface,
+//   void tracking_errors(const FilteredReference&, const Scalar* x, const Scalar& phi_command,
+//                        const Scalar& theta_command, Scalar* error) const;
+// and its Output has phi_command and theta_command.
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+#include "plant/closed_loop.h"
+
+namespace quadtune {
+
+// The tabulated disturbances a flight reads (common random numbers).
+struct FlightDisturbances {
+  // 12 draws, one per plant state, per noise instant: per node n (continuous controller) or per
+  // control instant k (sampled); null without noise.
+  const double* noise = nullptr;
+  // The air's velocity v_w (3 components) during step n, for n = 0..K; null without drag.
+  const double* wind = nullptr;
+};
+
+// When the controller runs, in whole dt steps (MODEL.md 9.2).
+struct ControlSchedule {
+  long period = 0;  // steps between control instants; 0 = continuous
+  long delay = 0;   // steps from a control instant to its command taking effect
+};
+
+// The plant's parameters under the model error of 9.5.
+inline QuadrotorParameters scaled_parameters(const QuadrotorParameters& p,
+                                             const RealismSettings& r) {
+  QuadrotorParameters a = p;
+  a.mass *= r.mass_scale;
+  a.Ixx *= r.Ixx_scale;
+  a.Iyy *= r.Iyy_scale;
+  a.Izz *= r.Izz_scale;
+  a.thrust_factor *= r.thrust_scale;
+  a.drag_factor *= r.torque_scale;
+  return a;
+}
+
+// W_h = sqrt(m g / (4 b)), nominal: 213.4 rad/s (MODEL.md section 9).
+inline double hover_rotor_speed(const QuadrotorParameters& p) {
+  return std::sqrt(p.mass * p.gravity / (4.0 * p.thrust_factor));
+}
+
+// The plant of eq. (1) with rotors (9.1, 2), drag (9.4) and model error (9.5). Its state is the
+// 12 plant states, then the rotor speeds W1..W4 when lagged.
+template <class T, bool kLagged>
+class FlightPlant {
+ public:
+  static constexpr int kRotorStates = kLagged ? 4 : 0;
+  static constexpr int kStateSize = kPlantStateSize + kRotorStates;
+
+  // One command from the controller as it drives the plant while it is in effect.
+  struct Drive {
+    BodyInputs<T> body;               // ideal, saturated: the inputs acting on the body
+    std::array<T, 4> speed_command;   // lagged: W_c,i
+    RotorSpeedsSquared<T> commanded;  // the commanded squared speeds, before clamping (9.6)
+  };
+
+  explicit FlightPlant(const PlantSettings& s)
+      : nominal_(s.parameters),
+        actual_(scaled_parameters(s.parameters, s.realism)),
+        constants_(actual_),
+        model_(s.rotor_model),
+        thrust_scale_(s.realism.thrust_scale),
+        torque_scale_(s.realism.torque_scale),
+        inv_tau_(kLagged ? 1.0 / s.realism.motor_tau : 0.0),
+        drag_over_mass_(s.realism.drag / actual_.mass),
+        w2_max_(s.parameters.max_rotor_speed * s.parameters.max_rotor_speed) {}
+
+  // The controller's u1..u4 turned into what drives the plant: the mixer inverted with the
+  // nominal b and d (the controller's), then the rotor model.
+  Drive drive(const T& u1, const T& u2, const T& u3, const T& u4) const {
+    const T zero(0.0);
+    Drive d{
+        {zero, zero, zero, zero, zero}, {zero, zero, zero, zero}, unmix(nominal_, u1, u2, u3, u4)};
+    if constexpr (kLagged) {
+      for (int i = 0; i < 4; ++i)
+        d.speed_command[i] = rotor_speed(clamp_to_range(d.commanded[i], w2_max_));
+    } else if (model_ == RotorModel::kIdeal) {
+      // 9.5: the body receives (b_s u1, b_s u2, b_s u3, d_s u4); a scale of 1 changes no bit.
+      d.body = {u1 * thrust_scale_, u2 * thrust_scale_, u3 * thrust_scale_, u4 * torque_scale_,
+                rotor_speed_sum(d.commanded)};
+    } else {
+      RotorSpeedsSquared<T> w2 = d.commanded;
+      for (T& w : w2) w = clamp_to_range(w, w2_max_);
+      const std::array<T, 4> u = mix(actual_, w2);
+      d.body = {u[0], u[1], u[2], u[3], rotor_speed_sum(w2)};
+    }
+    return d;
+  }
+
+  // The inputs acting on the body at plant state x: from the rotor speed states when lagged
+  // (the mixer with the plant's b and d), from the command otherwise.
+  BodyInputs<T> body(const T* x, const Drive& d) const {
+    if constexpr (kLagged) {
+      const T* w = x + kPlantStateSize;
+      const RotorSpeedsSquared<T> w2 = {w[0] * w[0], w[1] * w[1], w[2] * w[2], w[3] * w[3]};
+      const std::array<T, 4> u = mix(actual_, w2);
+      return {u[0], u[1], u[2], u[3], w[0] - w[1] + w[2] - w[3]};
+    } else {
+      return d.body;
+    }
+  }
+
+  // The rotor speeds of 9.6's effort: the actual ones (lagged), else sqrt(max(W_i^2, 0)) of the
+  // commanded squared speeds.
+  std::array<T, 4> speeds(const T* x, const Drive& d) const {
+    std::array<T, 4> w;
+    for (int i = 0; i < 4; ++i) {
+      if constexpr (kLagged)
+        w[i] = x[kPlantStateSize + i];
+      else
+        w[i] = rotor_speed(d.commanded[i]);
+    }
+    return w;
+  }
+
+  // d/dt of the plant state; `wind` is the air's velocity (3 values) or null without drag.
+  void derivative(const T* x, const AttitudeTrig<T>& trig, const Drive& d, const double* wind,
+                  T* dx) const {
+    plant_derivative(constants_, x, trig, body(x, d), dx);
+    if (wind) {  // F = -drag (v - v_w), x'' += F / m (9.4)
+      dx[kVx] = dx[kVx] - (x[kVx] - T(wind[0])) * drag_over_mass_;
+      dx[kVy] = dx[kVy] - (x[kVy] - T(wind[1])) * drag_over_mass_;
+      dx[kVz] = dx[kVz] - (x[kVz] - T(wind[2])) * drag_over_mass_;
+    }
+    if constexpr (kLagged)
+      for (int i = 0; i < 4; ++i)
+        dx[kPlantStateSize + i] = (d.speed_command[i] - x[kPlantStateSize + i]) * inv_tau_;
+  }
+
+  double max_squared_speed() const { return w2_max_; }
+  const QuadrotorParameters& nominal() const { return nominal_; }
+
+ private:
+  QuadrotorParameters nominal_, actual_;
+  PlantConstants constants_;
+  RotorModel model_;
+  double thrust_scale_, torque_scale_;
+  double inv_tau_;
+  double drag_over_mass_;
+  double w2_max_;
+};
+
+// One fitness sample of a flight, and what `quadtune simulate --csv` records of it. Its control
+// and body are those of ClosedLoop::Evaluation, so that a recorder reads either alike.
+template <class T, int kTracked>
+struct FlightNode {
+  struct Control {
+    T u1, u2, u3, u4;               // the commanded inputs in effect
+    std::array<T, kTracked> error;  // the tracked errors against the true state
+    T phi_command, theta_command;   // the attitude commands in effect
+  };
+  Control control;
+  BodyInputs<T> body;                       // the inputs acting on the body
+  RotorSpeedsSquared<T> commanded;          // commanded squared speeds in effect, before clamping
+  std::array<T, 4> speeds;                  // the rotor speeds of the effort (FlightPlant::speeds)
+  std::array<T, kPlantStateSize> measured;  // the state the controller last read
+  std::array<double, 3> wind;               // the air's velocity over the next step
+};
+
+template <class Controller, bool kLagged, bool kSampled>
+class FlightStepper {
+ public:
+  using Scalar = typename Controller::Scalar;
+  using T = Scalar;
+  using Plant = FlightPlant<T, kLagged>;
+  using Drive = typename Plant::Drive;
+  static constexpr int kTrackedCount = Controller::kStateSize;
+  static constexpr int kPlantPart = Plant::kStateSize;
+  // The plant, then (continuous controller only) the controller's integrators.
+  static constexpr int kStateSize = kPlantPart + (kSampled ? 0 : kTrackedCount);
+  using State = std::array<T, kStateSize>;
+  using Sample = FlightNode<T, kTrackedCount>;
+
+  FlightStepper(const PlantSettings& settings, const Controller& controller,
+                const ReferenceTable& table, FlightDisturbances disturbances,
+                ControlSchedule schedule)
+      : plant_(settings),
+        controller_(controller),
+        table_(table),
+        noise_(disturbances.noise),
+        wind_(disturbances.wind),
+        schedule_(schedule),
+        control_period_s_(static_cast<double>(schedule.period) * table.dt()),
+        hover_{0,
+               plant_.drive(T(settings.parameters.mass * settings.parameters.gravity), T(0.0),
+                            T(0.0), T(0.0)),
+               T(settings.parameters.mass * settings.parameters.gravity),
+               T(0.0),
+               T(0.0),
+               T(0.0),
+               T(0.0),
+               T(0.0)},
+        active_(hover_) {
+    y_.fill(T(0.0));  // MODEL.md section 5; the rotors start at the hover speed (9.1)
+    if constexpr (kLagged)
+      for (int i = 0; i < 4; ++i)
+        y_[kPlantStateSize + i] = T(hover_rotor_speed(settings.parameters));
+    if constexpr (kSampled) {
+      integral_.fill(T(0.0));
+      pending_.assign(static_cast<std::size_t>(schedule.delay / schedule.period + 2), hover_);
+    }
+  }
+
+  const State& state() const { return y_; }
+  long steps() const { return table_.steps(); }
+  double dt() const { return table_.dt(); }
+  const FilteredReference& reference(long n) const { return table_.node(n); }
+  double max_squared_speed() const { return plant_.max_squared_speed(); }
+
+  // Node n (t_n): runs the controller where it runs, applies a command taking effect, and returns
+  // the fitness sample at t_n (MODEL.md 5, 9.2).
+  Sample node(long n) {
+    Sample s;
+    s.wind = wind_at(n);
+    if constexpr (kSampled) {
+      if (n % schedule_.period == 0) control_instant(n);
+      s.measured = last_measured_;
+      if (pending_count_ > 0 && pending_[pending_head_].effective_step == n) {
+        active_ = pending_[pending_head_];
+        pending_head_ = (pending_head_ + 1) % pending_.size();
+        --pending_count_;
+      }
+      fill_sample(n, active_, s);
+    } else {
+      const auto out = evaluate(n, table_.node(n), y_, k1_, &s);
+      const auto& u = out.control;
+      fill_sample(n, {n, out.drive, u.u1, u.u2, u.u3, u.u4, u.phi_command, u.theta_command}, s);
+    }
+    return s;
+  }
+
+  // Integrates step n, from t_n to t_{n+1}.
+  void advance(long n) {
+    if constexpr (kSampled) {
+      State k1;
+      plant_rates(n, y_, k1);
+      rk4_advance(y_, k1, table_.dt(),
+                  [&](int, const State& ys, State& k) { plant_rates(n, ys, k); });
+    } else {
+      rk4_advance(y_, k1_, table_.dt(), [&](int stage, const State& ys, State& k) {
+        rates(n, table_.at(n, stage), ys, k);
+      });
+    }
+  }
+
+  // Batched runs: the lanes not `running` restart from rest, with the hover command, so that a
+  // diverged lane carries no infinity or NaN from step to step.
+  template <class Mask>
+  void freeze(const Mask& running) {
+    for (T& v : y_) v = select(running, v, T(0.0));
+    if constexpr (kSampled) {
+      for (T& v : integral_) v = select(running, v, T(0.0));
+      select_command(running, active_);
+      for (Command& c : pending_) select_command(running, c);
+    }
+  }
+
+ private:
+  struct Command {
+    long effective_step;
+    Drive drive;
+    T u1, u2, u3, u4;
+    T phi_command, theta_command;
+  };
+  struct Evaluation {
+    decltype(std::declval<const Controller&>().evaluate(
+        std::declval<const FilteredReference&>(), nullptr, nullptr,
+        std::declval<const AttitudeTrig<T>&>())) control;
+    Drive drive;
+  };
+
+  std::array<double, 3> wind_at(long n) const {
+    if (!wind_) return {0.0, 0.0, 0.0};
+    const double* w = wind_ + 3 * n;
+    return {w[0], w[1], w[2]};
+  }
+
+  // The measured plant state (9.3): x + n with the draws of noise instant `instant`.
+  void measured_into(Sample& s, const T* x, long instant) const {
+    for (int i = 0; i < kPlantStateSize; ++i)
+      s.measured[i] = noise_ ? x[i] + T(noise_[kPlantStateSize * instant + i]) : x[i];
+  }
+
+  // The controller at the state x under reference ref, reading the measured state of noise
+  // instant `instant`; `s`, when given, receives the measured state.
+  auto control(const FilteredReference& ref, const T* x, const T* integral,
+               const AttitudeTrig<T>& trig, long instant, Sample* s) const {
+    if (!noise_) {
+      if (s) measured_into(*s, x, instant);
+      return controller_.evaluate(ref, x, integral, trig);
+    }
+    std::array<T, kPlantStateSize> measured;
+    for (int i = 0; i < kPlantStateSize; ++i)
+      measured[i] = x[i] + T(noise_[kPlantStateSize * instant + i]);
+    if (s) s->measured = measured;
+    // Gravity compensation and eq. (16) use the measured angles too.
+    const AttitudeTrig<T> measured_trig =
+        AttitudeTrig<T>::from_angles(measured[kPhi], measured[kTheta], measured[kPsi]);
+    return controller_.evaluate(ref, measured.data(), integral, measured_trig);
+  }
+
+  // The continuous closed loop's right-hand side at step n's stage with reference ref.
+  Evaluation evaluate(long n, const FilteredReference& ref, const State& s, State& ds,
+                      Sample* sample) const {
+    const T* x = s.data();
+    const AttitudeTrig<T> trig = AttitudeTrig<T>::from_angles(x[kPhi], x[kTheta], x[kPsi]);
+    const auto out = control(ref, x, x + kPlantPart, trig, n, sample);
+    const Drive drive = plant_.drive(out.u1, out.u2, out.u3, out.u4);
+    plant_.derivative(x, trig, drive, wind_ ? wind_ + 3 * n : nullptr, ds.data());
+    for (int i = 0; i < kTrackedCount; ++i) ds[kPlantPart + i] = out.error[i];
+    return {out, drive};
+  }
+  [[gnu::flatten]] void rates(long n, const FilteredReference& ref, const State& s,
+                              State& ds) const {
+    evaluate(n, ref, s, ds, nullptr);
+  }
+
+  // The sampled-data loop's plant under the command in effect, during step n.
+  [[gnu::flatten]] void plant_rates(long n, const State& s, State& ds) const {
+    const T* x = s.data();
+    const AttitudeTrig<T> trig = AttitudeTrig<T>::from_angles(x[kPhi], x[kTheta], x[kPsi]);
+    plant_.derivative(x, trig, active_.drive, wind_ ? wind_ + 3 * n : nullptr, ds.data());
+  }
+
+  // 9.2: control instant k = n / period reads the measured state and the filtered reference at
+  // t_n, outputs with I_k, steps I_{k+1} = I_k + T_c e1, and queues its command to take effect
+  // `delay` steps later.
+  void control_instant(long n) {
+    const T* x = y_.data();
+    const AttitudeTrig<T> trig = AttitudeTrig<T>::from_angles(x[kPhi], x[kTheta], x[kPsi]);
+    Sample read;
+    const auto out =
+        control(table_.node(n), x, integral_.data(), trig, n / schedule_.period, &read);
+    last_measured_ = read.measured;
+    for (int i = 0; i < kTrackedCount; ++i)
+      integral_[i] = integral_[i] + out.error[i] * control_period_s_;
+    const std::size_t slot = (pending_head_ + pending_count_) % pending_.size();
+    pending_[slot] = {n + schedule_.delay,
+                      plant_.drive(out.u1, out.u2, out.u3, out.u4),
+                      out.u1,
+                      out.u2,
+                      out.u3,
+                      out.u4,
+                      out.phi_command,
+                      out.theta_command};
+    ++pending_count_;
+  }
+
+  // The sample at node n under command c.
+  void fill_sample(long n, const Command& c, Sample& s) const {
+    controller_.tracking_errors(table_.node(n), y_.data(), c.phi_command, c.theta_command,
+                                s.control.error.data());
+    s.control.u1 = c.u1;
+    s.control.u2 = c.u2;
+    s.control.u3 = c.u3;
+    s.control.u4 = c.u4;
+    s.control.phi_command = c.phi_command;
+    s.control.theta_command = c.theta_command;
+    s.commanded = c.drive.commanded;
+    s.speeds = plant_.speeds(y_.data(), c.drive);
+    s.body = plant_.body(y_.data(), c.drive);
+  }
+
+  template <class Mask>
+  void select_command(const Mask& running, Command& c) const {
+    auto keep = [&](T& v, const T& rest) { v = select(running, v, rest); };
+    const Drive& h = hover_.drive;
+    keep(c.drive.body.u1, h.body.u1);
+    keep(c.drive.body.u2, h.body.u2);
+    keep(c.drive.body.u3, h.body.u3);
+    keep(c.drive.body.u4, h.body.u4);
+    keep(c.drive.body.rotor_speed_sum, h.body.rotor_speed_sum);
+    for (int i = 0; i < 4; ++i) {
+      keep(c.drive.speed_command[i], h.speed_command[i]);
+      keep(c.drive.commanded[i], h.commanded[i]);
+    }
+    keep(c.u1, hover_.u1);
+    keep(c.u2, hover_.u2);
+    keep(c.u3, hover_.u3);
+    keep(c.u4, hover_.u4);
+    keep(c.phi_command, hover_.phi_command);
+    keep(c.theta_command, hover_.theta_command);
+  }
+
+  Plant plant_;
+  const Controller& controller_;
+  const ReferenceTable& table_;
+  const double* noise_;
+  const double* wind_;
+  ControlSchedule schedule_;
+  double control_period_s_;
+  Command hover_;   // u = (m g, 0, 0, 0), phi_d = theta_d = 0, before any command (9.2)
+  Command active_;  // the command in effect (sampled)
+  State y_;
+  State k1_;  // continuous: the derivative at the current node, which starts the next step
+  std::array<T, kTrackedCount> integral_;         // sampled: I_k
+  std::array<T, kPlantStateSize> last_measured_;  // sampled: the state the controller last read
+  std::vector<Command> pending_;                  // sampled: queued commands, a ring
+  std::size_t pending_head_ = 0, pending_count_ = 0;
+};
+
+}  // namespace quadtune
