@@ -113,9 +113,9 @@ std::vector<std::pair<std::string, double>> generalisation(
   for (const std::string& scenario : scenarios) {
     const auto table =
         shared_reference_table(scenario, settings.plant.prefilter, settings.plant.dt);
-    out.emplace_back(scenario, fitness(simulate_quadrotor(settings, *table, gains),
-                                       kJointFitnessLoops, settings.divergence_penalty,
-                                       settings.effort_weight));
+    out.emplace_back(scenario,
+                     fitness(simulate_quadrotor(settings, *table, gains), kJointFitnessLoops,
+                             settings.divergence_penalty, settings.effort_weight));
   }
   return out;
 }
