@@ -138,7 +138,8 @@ const std::vector<Setting>& settings_table() {
       number(
           "gravity", "g, m/s^2", [](auto& s) -> auto& { return s.plant.parameters.gravity; }),
       number(
-          "max_rotor_speed", "W_max, rad/s, saturated rotor model only [resolved]",
+          "max_rotor_speed",
+          "W_max, rad/s, saturated and lagged rotor models, saturation [resolved]",
           [](auto& s) -> auto& { return s.plant.parameters.max_rotor_speed; }),
       choice(
           "rotor_model",
