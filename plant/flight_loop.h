@@ -20,6 +20,7 @@
 //                        const Scalar& theta_command, Scalar* error) const;
 // and its Output has phi_command and theta_command.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -220,7 +221,10 @@ class FlightStepper {
         y_[kPlantStateSize + i] = T(hover_rotor_speed(settings.parameters));
     if constexpr (kSampled) {
       integral_.fill(T(0.0));
-      pending_.assign(static_cast<std::size_t>(schedule.delay / schedule.period + 2), hover_);
+      // Commands in flight: those of the instants within the delay, and none that would take
+      // effect after the last node (control_instant queues none of those).
+      const long in_flight = std::min(schedule.delay, table.steps()) / schedule.period + 2;
+      pending_.assign(static_cast<std::size_t>(in_flight), hover_);
     }
   }
 
@@ -357,6 +361,7 @@ class FlightStepper {
     last_measured_ = read.measured;
     for (int i = 0; i < kTrackedCount; ++i)
       integral_[i] = integral_[i] + out.error[i] * control_period_s_;
+    if (n + schedule_.delay > table_.steps()) return;  // it would never take effect
     const std::size_t slot = (pending_head_ + pending_count_) % pending_.size();
     pending_[slot] = {n + schedule_.delay,
                       plant_.drive(out.u1, out.u2, out.u3, out.u4),

@@ -177,6 +177,24 @@ TEST(Realism, SampledControllerAtEveryStepIsCloseToContinuous) {
   EXPECT_GT(std::abs(delayed - continuous), std::abs(every_step - continuous));
 }
 
+// 9.2: a delay longer than the flight leaves the hover command acting throughout, and queues no
+// command that would never take effect.
+TEST(Realism, DelayBeyondTheFlightHoldsTheHoverCommand) {
+  const double long_delay = paper_j(with({"control_rate=500", "control_delay=20"}));
+  EXPECT_EQ(long_delay, paper_j(with({"control_rate=500", "control_delay=1000"})));
+  // Hovering at the origin, J is the RMS of the filtered references alone.
+  const ModelSettings s;
+  const ReferenceTable table(make_scenario("step"), s.plant.prefilter, s.plant.dt);
+  double j = 0.0;
+  for (int c : {0, 1, 2, 3}) {
+    double squares = 0.0;
+    for (long n = 1; n <= table.steps(); ++n)
+      squares += table.node(n).value[c] * table.node(n).value[c];
+    j += std::sqrt(squares / static_cast<double>(table.steps()));
+  }
+  EXPECT_NEAR(long_delay, j, 1e-12 * j);
+}
+
 // Sample standard deviation and lag-`lag` autocorrelation of a series.
 std::pair<double, double> std_and_correlation(const std::vector<double>& v, std::size_t lag) {
   double mean = 0.0;
