@@ -146,6 +146,14 @@ if(QUADTUNE_WITH_MPI)
   target_link_libraries(quadtune PRIVATE MPI::MPI_C)
 endif()
 
+# The reference optima (configs/reference_optima.json) compiled into the report library, so that
+# neither the installed tool nor the tests look for a data file; editing the file reconfigures.
+set(QUADTUNE_REFERENCE_OPTIMA_FILE ${CMAKE_CURRENT_SOURCE_DIR}/configs/reference_optima.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${QUADTUNE_REFERENCE_OPTIMA_FILE})
+file(READ ${QUADTUNE_REFERENCE_OPTIMA_FILE} QUADTUNE_REFERENCE_OPTIMA_JSON)
+set(QUADTUNE_REFERENCE_OPTIMA_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/generated/reference_optima_data.cpp)
+configure_file(reports/reference_optima_data.cpp.in ${QUADTUNE_REFERENCE_OPTIMA_SOURCE} @ONLY)
+
 # The report (DESIGN.md section 7): its statistics and runtime profiles, reading the result files,
 # the tables, findings, figures (gnuplot) and the HTML and Markdown writers. The standard library
 # and nlohmann/json only, and no header of plant/, controllers/, optimizers/ or benchmarks/: the
@@ -165,7 +173,17 @@ add_library(quadtune_reports STATIC
   reports/figures.cpp
   reports/html_writer.cpp
   reports/markdown_writer.cpp
-  reports/report.cpp)
+  reports/report.cpp
+  reports/reference_optima.cpp
+  reports/dfo_profiles.cpp
+  reports/profile_sets.cpp
+  reports/staging_dir.cpp
+  reports/export.cpp
+  reports/export_runs.cpp
+  reports/ioh_export.cpp
+  reports/coco_export.cpp
+  reports/csv_export.cpp
+  ${QUADTUNE_REFERENCE_OPTIMA_SOURCE})
 add_library(quadtune::reports ALIAS quadtune_reports)
 set_target_properties(quadtune_reports PROPERTIES EXPORT_NAME reports)
 target_include_directories(quadtune_reports PUBLIC
@@ -184,6 +202,7 @@ add_library(quadtune_cli_library
   benchmarks/cli/tune_command.cpp
   benchmarks/cli/campaign_command.cpp
   benchmarks/cli/report_command.cpp
+  benchmarks/cli/export_command.cpp
   benchmarks/report_flights.cpp)
 add_library(quadtune::cli ALIAS quadtune_cli_library)
 set_target_properties(quadtune_cli_library PROPERTIES OUTPUT_NAME quadtune_cli EXPORT_NAME cli)
@@ -223,5 +242,6 @@ configure_package_config_file(cmake/quadtuneConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/quadtuneConfig.cmake INSTALL_DESTINATION ${QUADTUNE_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/quadtuneConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
+install(FILES configs/reference_optima.json DESTINATION ${CMAKE_INSTALL_DATADIR}/quadtune)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/quadtuneConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/quadtuneConfigVersion.cmake DESTINATION ${QUADTUNE_CMAKE_DIR})

@@ -85,16 +85,40 @@ const OptimizerResults* ProblemAnalysis::find(const std::string& optimizer) cons
   return nullptr;
 }
 
-ProblemAnalysis analyse_problem(const CampaignData& data, const std::string& problem) {
+namespace {
+
+void set_targets(ProblemAnalysis& analysis, const CampaignData& data,
+                 const ReferenceOptima& optima) {
+  analysis.reference = optima.find(analysis.problem);
+  analysis.target_base = analysis.reference ? analysis.reference->f_ref : analysis.f_star;
+  const double base = analysis.target_base;
+  const std::string name = analysis.reference ? "f_ref" : "f*";
+  for (int k = 0; k < kTargetCount; ++k) {
+    const auto i = static_cast<std::size_t>(k);
+    const double precision = std::pow(10.0, -k);
+    const std::string power = "10^-" + std::to_string(k);
+    // Relative targets need a positive base; below that, absolute ones.
+    analysis.targets[i] = base > 0 ? base * (1.0 + precision) : base + precision;
+    analysis.target_names[i] = base > 0 ? name + "(1+" + power + ")" : name + "+" + power;
+  }
+  if (!analysis.reference) return;
+  for (const RunRecord& r : data.records)
+    if (r.problem == analysis.problem && r.best_f && *r.best_f < analysis.reference->f_ref)
+      analysis.below_reference.push_back({r.optimizer, r.seed, *r.best_f, r.best_x});
+  std::sort(analysis.below_reference.begin(), analysis.below_reference.end(),
+            [](const BelowReference& a, const BelowReference& b) { return a.j < b.j; });
+}
+
+}  // namespace
+
+ProblemAnalysis analyse_problem(const CampaignData& data, const std::string& problem,
+                                const ReferenceOptima& optima) {
   ProblemAnalysis analysis;
   analysis.problem = problem;
   analysis.f_star = std::numeric_limits<double>::infinity();
   for (const RunRecord& r : data.records)
     if (r.problem == problem && r.best_f) analysis.f_star = std::min(analysis.f_star, *r.best_f);
-  // f*(1 + 10^-k); with f* <= 0 the relative targets would lie below f*, so they become f* itself.
-  for (int k = 0; k < kTargetCount; ++k)
-    analysis.targets[static_cast<std::size_t>(k)] =
-        analysis.f_star > 0 ? analysis.f_star * (1.0 + std::pow(10.0, -k)) : analysis.f_star;
+  set_targets(analysis, data, optima);
 
   for (const std::string& optimizer : data.optimizers) {
     const std::vector<const RunRecord*> records = data.runs(optimizer, problem);

@@ -11,11 +11,14 @@
 #include <vector>
 
 #include "reports/campaign_data.h"
+#include "reports/reference_optima.h"
 #include "reports/runtime_profiles.h"
 
 namespace quadtune::reports {
 
-// Targets f*(1 + 10^-k), k = 0..3 (COCO's relative precisions).
+// Targets f_ref(1 + 10^-k), k = 0..3 (COCO's relative precisions), with f_ref the problem's
+// reference optimum (reports/reference_optima.h); where f_ref <= 0 (the test functions' 0) they
+// are absolute, f_ref + 10^-k. A problem without a reference uses the campaign's best J instead.
 inline constexpr int kTargetCount = 4;
 
 // The significance level of the rank-sum tests, after Holm's correction.
@@ -58,10 +61,22 @@ struct OptimizerResults {
   const RunRecord* best_record = nullptr;  // lowest final J over seeds
 };
 
+// A run whose best J lies below the problem's f_ref: the reference file should be updated.
+struct BelowReference {
+  std::string optimizer;
+  unsigned long long seed = 0;
+  double j = 0.0;
+  std::vector<double> x;
+};
+
 struct ProblemAnalysis {
   std::string problem;
-  double f_star = 0.0;  // the best J in the campaign on this problem
+  double f_star = 0.0;                        // the best J in the campaign on this problem
+  std::optional<ReferenceOptimum> reference;  // from the reference file, where it lists the problem
+  double target_base = 0.0;                   // f_ref, or f_star without a reference
   std::array<double, kTargetCount> targets{};
+  std::array<std::string, kTargetCount> target_names;  // e.g. "f_ref(1+10^-2)"
+  std::vector<BelowReference> below_reference;         // best first
   double max_evaluations = 0.0;
   double max_seconds = 0.0;
   std::vector<OptimizerResults> optimizers;  // in the campaign's order
@@ -71,7 +86,8 @@ struct ProblemAnalysis {
   const OptimizerResults* find(const std::string& optimizer) const;
 };
 
-ProblemAnalysis analyse_problem(const CampaignData& data, const std::string& problem);
+ProblemAnalysis analyse_problem(const CampaignData& data, const std::string& problem,
+                                const ReferenceOptima& optima = ReferenceOptima::builtin());
 
 // Friedman mean ranks of the optimizers over the problems (blocks), on the median final J; only the
 // optimizers that ran on every problem take part.

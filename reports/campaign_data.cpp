@@ -68,6 +68,11 @@ RunRecord parse_record(const nlohmann::json& j) {
   const nlohmann::json& best = j.at("best_f");
   if (best.is_number() && std::isfinite(best.get<double>())) r.best_f = best.get<double>();
   r.termination = string_or_empty(j, "termination");
+  r.options = j.value("options", nlohmann::json::object());
+  if (const auto k = j.find("repetition"); k != j.end() && k->is_number_unsigned())
+    r.repetition = k->get<unsigned long long>();
+  if (const auto x = j.find("best_x"); x != j.end() && x->is_array())
+    r.best_x = x->get<std::vector<double>>();
   if (const auto g = j.find("best_gains"); g != j.end() && g->is_array())
     r.best_gains = g->get<std::vector<double>>();
   for (const nlohmann::json& entry : j.at("history")) {

@@ -21,11 +21,14 @@ inline constexpr double kDivergencePenalty = 1e3;
 
 struct RunRecord {
   std::string optimizer;  // the report's label for the optimizer (see CampaignData::optimizers)
+  nlohmann::json options = nlohmann::json::object();  // the resolved options, as recorded
   std::string problem;
   unsigned long long seed = 0;
+  std::optional<unsigned long long> repetition;  // the cell's repetition, where recorded
   double budget = 0.0;
   double evaluations = 0.0;
   std::optional<double> best_f;  // nullopt where the record holds null
+  std::vector<double> best_x;    // the problem's point (its dimension is the problem's)
   std::vector<double> best_gains;
   std::vector<std::pair<double, double>> history;  // (evaluations, best_f), finite entries only
   double wall_s = 0.0;

@@ -100,6 +100,28 @@ std::string trace_panel(const std::vector<FlightSeries>& series, const std::stri
   return out + plot_command("plot", items);
 }
 
+// Step curves from (x_min, 0) through every point to the end of the axis, one data file each.
+std::vector<std::string> step_items(GnuplotFigure& figure, const std::vector<EcdfSeries>& series,
+                                    double x_min, double x_max, const std::string& prefix,
+                                    bool titled) {
+  std::vector<std::string> items;
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    std::ostringstream data = numbers();
+    data << x_min << " 0\n";
+    double last = 0.0;
+    for (const EcdfPoint& p : series[i].points) {
+      data << std::max(p.x, x_min) << ' ' << p.fraction << '\n';
+      last = p.fraction;
+    }
+    data << x_max << ' ' << last << '\n';
+    const std::string file = prefix + data_name(i);
+    figure.data_files.emplace_back(file, data.str());
+    items.push_back(gnuplot_quote(file) + " using 1:2 with steps " + line_style(series[i].colour) +
+                    (titled ? " title " + gnuplot_quote(series[i].label) : " notitle"));
+  }
+  return items;
+}
+
 }  // namespace
 
 std::string optimizer_colour(std::size_t index) {
@@ -112,22 +134,32 @@ GnuplotFigure ecdf_figure(const Labels& labels, const std::vector<EcdfSeries>& s
   std::ostringstream script = numbers();
   script << gnuplot_preamble(900, 480) << axes(labels) << "set logscale x\nset xrange [" << x_min
          << ":" << x_max << "]\nset yrange [0:1.02]\n";
-  std::vector<std::string> items;
-  for (std::size_t i = 0; i < series.size(); ++i) {
-    // From (x_min, 0) through every step to the end of the axis.
-    std::ostringstream data = numbers();
-    data << x_min << " 0\n";
-    double last = 0.0;
-    for (const EcdfPoint& p : series[i].points) {
-      data << std::max(p.x, x_min) << ' ' << p.fraction << '\n';
-      last = p.fraction;
-    }
-    data << x_max << ' ' << last << '\n';
-    figure.data_files.emplace_back(data_name(i), data.str());
-    items.push_back(gnuplot_quote(data_name(i)) + " using 1:2 with steps " +
-                    line_style(series[i].colour) + " title " + gnuplot_quote(series[i].label));
+  figure.script =
+      script.str() + plot_command("plot", step_items(figure, series, x_min, x_max, "", true));
+  return figure;
+}
+
+GnuplotFigure profile_figure(const std::string& title, const std::vector<ProfilePanel>& panels,
+                             int log_base) {
+  GnuplotFigure figure;
+  std::ostringstream script = numbers();
+  // The panels side by side, one legend below them all (none over a plot).
+  script << gnuplot_preamble(1200, 520) << "set multiplot layout 1," << panels.size() << " title "
+         << gnuplot_quote(title) << "\nset bmargin 7\nset logscale x " << log_base
+         << "\nset yrange [0:1.02]\n";
+  for (std::size_t k = 0; k < panels.size(); ++k) {
+    const ProfilePanel& panel = panels[k];
+    script << axes(panel.labels) << "set xrange [" << panel.x_min << ":" << panel.x_max << "]\n"
+           << (k == 0 ? "set key at screen 0.5, screen 0.02 center bottom horizontal\n"
+                      : "unset key\n");
+    // Each panel's data files are named apart (GCC 12 warns falsely on "p" + to_string(k)).
+    std::string prefix = std::to_string(k);
+    prefix.insert(0, 1, 'p');
+    prefix += '-';
+    script << plot_command(
+        "plot", step_items(figure, panel.series, panel.x_min, panel.x_max, prefix, k == 0));
   }
-  figure.script = script.str() + plot_command("plot", items);
+  figure.script = script.str() + "unset multiplot\n";
   return figure;
 }
 

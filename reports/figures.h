@@ -32,6 +32,17 @@ struct EcdfSeries {
 GnuplotFigure ecdf_figure(const Labels& labels, const std::vector<EcdfSeries>& series, double x_min,
                           double x_max);
 
+// One panel of a profile figure: its axes and range, and a step curve per optimizer.
+struct ProfilePanel {
+  Labels labels;
+  std::vector<EcdfSeries> series;
+  double x_min = 1.0, x_max = 10.0;
+};
+// Step profiles (data or performance profiles) in panels side by side on a log x axis of the
+// given base, with one legend under them.
+GnuplotFigure profile_figure(const std::string& title, const std::vector<ProfilePanel>& panels,
+                             int log_base);
+
 struct BandSeries {
   std::string label, colour;
   std::vector<ConvergencePoint> points;

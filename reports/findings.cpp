@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "reports/format.h"
@@ -29,12 +30,13 @@ std::vector<const OptimizerResults*> by_ert(const ProblemAnalysis& a, int k) {
   return out;
 }
 
-std::string ert_comparison(const OptimizerResults& faster, const OptimizerResults& slower, int k) {
+std::string ert_comparison(const ProblemAnalysis& problem, const OptimizerResults& faster,
+                           const OptimizerResults& slower, int k) {
   const double a = faster.targets[static_cast<std::size_t>(k)].ert;
   const double b = slower.targets[static_cast<std::size_t>(k)].ert;
-  return faster.optimizer + " reaches " + target_name(k) + " in " + format_ratio(b / a) +
-         " fewer evaluations than " + slower.optimizer + " (ERT " + format_number(a, 4) +
-         " against " + format_number(b, 4) + ")";
+  return faster.optimizer + " reaches " + problem.target_names[static_cast<std::size_t>(k)] +
+         " in " + format_ratio(b / a) + " fewer evaluations than " + slower.optimizer + " (ERT " +
+         format_number(a, 4) + " against " + format_number(b, 4) + ")";
 }
 
 }  // namespace
@@ -76,23 +78,23 @@ std::string target_finding(const ProblemAnalysis& a) {
     });
     if (reference == reached.end() || reached.size() < 2) continue;
     if (reached.front() != *reference)
-      return ert_comparison(*reached.front(), **reference, k) + ".";
-    return ert_comparison(**reference, *reached[1], k) + ".";
+      return ert_comparison(a, *reached.front(), **reference, k) + ".";
+    return ert_comparison(a, **reference, *reached[1], k) + ".";
   }
   for (int k = kTargetCount - 1; k >= 0; --k) {
     const auto reached = by_ert(a, k);
-    if (reached.size() >= 2) return ert_comparison(*reached[0], *reached[1], k) + ".";
+    if (reached.size() >= 2) return ert_comparison(a, *reached[0], *reached[1], k) + ".";
   }
   // Here at most one optimizer reaches even the loosest target.
   for (int k = kTargetCount - 1; k >= 0; --k) {
     const auto reached = by_ert(a, k);
     if (!reached.empty())
-      return "Only " + reached.front()->optimizer + " reaches any target, up to " + target_name(k) +
-             " with an ERT of " +
+      return "Only " + reached.front()->optimizer + " reaches any target, up to " +
+             a.target_names[static_cast<std::size_t>(k)] + " with an ERT of " +
              format_number(reached.front()->targets[static_cast<std::size_t>(k)].ert, 4) +
              " evaluations.";
   }
-  return "No optimizer reaches even " + target_name(0) + ".";
+  return "No optimizer reaches even " + a.target_names[0] + ".";
 }
 
 std::string budget_finding(const ProblemAnalysis& a) {
@@ -211,6 +213,28 @@ std::string problem_finding(const ProblemAnalysis& a) {
   std::string s = "By median final J over seeds: ";
   for (std::size_t i = 0; i < ranked.size(); ++i) s += (i ? " < " : "") + ranked[i]->optimizer;
   return s;
+}
+
+std::string profile_finding(const ProfileSet& set) {
+  const std::size_t middle = set.by_tolerance.size() / 2;
+  const ConvergenceTimes& t = set.by_tolerance.at(middle);
+  const std::size_t pairs = set.pairs.size();
+  std::size_t best = 0;
+  std::vector<std::size_t> passed(set.solvers.size()), fastest(set.solvers.size());
+  for (std::size_t s = 0; s < set.solvers.size(); ++s) {
+    const double all = data_profile_at(t, s, std::numeric_limits<double>::infinity());
+    passed[s] = static_cast<std::size_t>(std::lround(all * static_cast<double>(pairs)));
+    fastest[s] = static_cast<std::size_t>(
+        std::lround(performance_profile_at(t, s, 1.0) * static_cast<double>(pairs)));
+    if (passed[s] > passed[best] || (passed[s] == passed[best] && fastest[s] > fastest[best]))
+      best = s;
+  }
+  const std::string tau = "tau = " + format_tolerance(t.tau);
+  if (passed[best] == 0) return "At " + tau + " no optimizer passes the convergence test.";
+  return "At " + tau + ", " + set.solvers[best] + " passes the convergence test on the most " +
+         "(problem, seed) pairs, " + std::to_string(passed[best]) + " of " + std::to_string(pairs) +
+         ", and is the fastest to pass on " + std::to_string(fastest[best]) + " of the " +
+         std::to_string(pairs) + ".";
 }
 
 std::string ranking_finding(const std::vector<ProblemAnalysis>& problems,

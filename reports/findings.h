@@ -10,6 +10,7 @@
 #include "reports/analysis.h"
 #include "reports/benchmark_data.h"
 #include "reports/flights.h"
+#include "reports/profile_sets.h"
 
 namespace quadtune::reports {
 
@@ -21,6 +22,8 @@ std::string cost_finding(const ProblemAnalysis& analysis, const BenchmarkFile* b
 std::string generalisation_finding(const ProblemFlights& flights);
 std::string paper_figures_finding(const ProblemFlights& flights);
 std::string problem_finding(const ProblemAnalysis& analysis);
+// At the middle tolerance, the optimizer that passes the convergence test on the most pairs.
+std::string profile_finding(const ProfileSet& set);
 std::string ranking_finding(const std::vector<ProblemAnalysis>& problems,
                             const std::optional<CrossProblemRanking>& ranking);
 

@@ -39,8 +39,16 @@ std::string format_p(double p) {
   return format_number(p, 3);
 }
 
-std::string target_name(int k) {
-  return "f*(1+10^-" + std::to_string(k) + ")";
+std::string format_point(const std::vector<double>& x) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < x.size(); ++i) out += (i ? ", " : "") + format_number(x[i], 10);
+  return out + "]";
+}
+
+std::string format_tolerance(double tau) {
+  const long k = std::lround(-std::log10(tau));
+  if (k > 0 && std::pow(10.0, static_cast<double>(-k)) == tau) return "1e-" + std::to_string(k);
+  return format_number(tau);
 }
 
 std::string format_percent(double fraction) {

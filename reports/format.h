@@ -3,6 +3,7 @@
 // How numbers read in the report's tables and sentences.
 
 #include <string>
+#include <vector>
 
 namespace quadtune::reports {
 
@@ -17,8 +18,10 @@ std::string format_seconds(double seconds);
 std::string format_ratio(double ratio);
 // A p-value: "0.0123", or "< 1e-4".
 std::string format_p(double p);
-// "f*(1+10^-k)".
-std::string target_name(int k);
+// A point as "[a, b, c]", each coordinate to ten significant digits.
+std::string format_point(const std::vector<double>& x);
+// A tolerance 10^-k as "1e-k" (other values as format_number's).
+std::string format_tolerance(double tau);
 // "60%".
 std::string format_percent(double fraction);
 

@@ -1,8 +1,8 @@
 #include "reports/report.h"
 
-#include <unistd.h>
-
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -17,6 +17,8 @@
 #include "reports/gnuplot.h"
 #include "reports/html_writer.h"
 #include "reports/markdown_writer.h"
+#include "reports/profile_sets.h"
+#include "reports/staging_dir.h"
 #include "reports/tables.h"
 
 namespace quadtune::reports {
@@ -37,40 +39,6 @@ void write_text(const fs::path& path, const std::string& text) {
   out.close();
   if (!out) throw std::runtime_error("cannot write " + path.string());
 }
-
-// A folder beside the report that is removed unless it is committed.
-class StagingDir {
- public:
-  explicit StagingDir(fs::path path) : path_(std::move(path)) {
-    fs::remove_all(path_);
-    std::error_code error;
-    fs::create_directories(path_ / "figures", error);
-    if (error)
-      throw std::invalid_argument("cannot create " + path_.string() + ": " + error.message());
-  }
-  StagingDir(const StagingDir&) = delete;
-  StagingDir& operator=(const StagingDir&) = delete;
-  ~StagingDir() {
-    std::error_code ignored;
-    if (!committed_) fs::remove_all(path_, ignored);
-  }
-  const fs::path& path() const { return path_; }
-
-  // Puts the finished report in place of `target` (an older report there is replaced).
-  void commit(const fs::path& target) {
-    const fs::path old = target.string() + ".old-" + std::to_string(::getpid());
-    const bool replacing = fs::exists(target);
-    if (replacing) fs::rename(target, old);
-    fs::rename(path_, target);
-    committed_ = true;
-    std::error_code ignored;
-    if (replacing) fs::remove_all(old, ignored);
-  }
-
- private:
-  fs::path path_;
-  bool committed_ = false;
-};
 
 // Refuses to replace a folder that is neither empty nor a report.
 void check_replaceable(const fs::path& dir) {
@@ -114,7 +82,19 @@ class ReportBuilder {
     if (ranking) overview.tables.push_back(ranking_table(*ranking));
     for (const std::string& warning : data_.warnings)
       overview.notes.push_back("Warning: " + warning);
+    for (const ProblemAnalysis& a : problems)
+      if (!a.below_reference.empty())
+        overview.notes.push_back(
+            "Below f_ref: " + std::to_string(a.below_reference.size()) + " run(s) on " + a.problem +
+            " reached a J below its reference optimum f_ref = " +
+            format_number(a.reference->f_ref, 10) + ", the best " +
+            format_number(a.below_reference.front().j, 10) + " by " +
+            a.below_reference.front().optimizer + "; update " + kReferenceOptimaFile +
+            " (see the problem's fixed-target section).");
     doc.sections.push_back(std::move(overview));
+    if (data_.problems.size() > 1)
+      doc.sections.push_back(
+          profiles(profile_set(data_, data_.problems, "all problems"), "all", 2));
 
     for (const ProblemAnalysis& a : problems) add_problem(doc, a);
     doc.provenance = provenance();
@@ -142,6 +122,13 @@ class ReportBuilder {
     doc.sections.push_back(std::move(accuracy));
 
     Section target{3, target_finding(a), a.problem + ": fixed target", {}, {target_table(a)}, {}};
+    for (const BelowReference& b : a.below_reference)
+      target.notes.push_back("Below f_ref: " + b.optimizer + " with seed " +
+                             std::to_string(b.seed) + " reached J = " + format_number(b.j, 10) +
+                             ", under f_ref = " + format_number(a.reference->f_ref, 10) +
+                             ". Update " + kReferenceOptimaFile + " with this run's J and gains (" +
+                             format_point(b.x) +
+                             ") and rebuild, so that later reports measure against it.");
     std::vector<EcdfSeries> by_evaluations, by_seconds;
     double min_seconds = a.max_seconds;
     for (const OptimizerResults& o : a.optimizers) {
@@ -151,7 +138,7 @@ class ReportBuilder {
         if (point.x > 0) min_seconds = std::min(min_seconds, point.x);
     }
     const std::string targets =
-        "targets " + target_name(0) + " to " + target_name(kTargetCount - 1);
+        "targets " + a.target_names.front() + " to " + a.target_names.back();
     target.figures.push_back(
         render(ecdf_figure({a.problem + ": runtime ECDF over " + targets, "evaluations (log)",
                             "fraction of (run, target) pairs solved"},
@@ -187,6 +174,7 @@ class ReportBuilder {
                p + "-final-j",
                "Box plots of the final J over seeds (whiskers 1.5 IQR, outliers as dots)."));
     doc.sections.push_back(std::move(budget));
+    doc.sections.push_back(profiles(profile_set(data_, {a.problem}, a.problem), p, 3));
 
     Section statistics{3, statistics_finding(a), a.problem + ": statistics", {}, {}, {}};
     if (!a.comparisons.empty()) statistics.tables.push_back(comparison_table(a));
@@ -201,6 +189,63 @@ class ReportBuilder {
     if (!flights.flown.empty()) generalisation.tables.push_back(generalisation_table(flights));
     doc.sections.push_back(std::move(generalisation));
     if (!flights.flown.empty()) doc.sections.push_back(paper_figures(a, flights));
+  }
+
+  // Data and performance profiles of one problem set, one panel per tolerance.
+  Section profiles(const ProfileSet& set, const std::string& file_prefix, int level) {
+    Section s{level, profile_finding(set), set.name + ": data and performance profiles", {}, {},
+              {}};
+    s.notes.push_back(
+        "Moré and Wild's \"problem\" is here a (problem, seed) pair: each repetition of the "
+        "campaign on a problem is one of the " +
+        std::to_string(set.pairs.size()) +
+        " pairs, and f_L is the best J any optimizer found on that pair. A run passes when "
+        "f(x0) - f(x) >= (1 - tau)(f(x0) - f_L), x0 its first point and f(x) its best-so-far J. "
+        "Data profiles (Moré & Wild 2009): the fraction of pairs passed within alpha simplex "
+        "gradients, n + 1 evaluations each. Performance profiles (Dolan & Moré 2002): the fraction "
+        "of pairs passed within r times the evaluations of the fastest optimizer on the pair; a "
+        "failure lies at infinity and never counts.");
+    double alpha_min = std::numeric_limits<double>::infinity(), alpha_max = 0.0, ratio_max = 1.0;
+    for (const ProfileProblem& p : set.pairs)
+      for (const auto& run : p.runs)
+        if (run) {
+          const double n1 = static_cast<double>(p.dimension + 1);
+          alpha_min = std::min(alpha_min, 1.0 / n1);
+          alpha_max = std::max(alpha_max, run->evaluations / n1);
+        }
+    if (!std::isfinite(alpha_min)) alpha_min = 0.5;
+    alpha_max = std::max(alpha_max, 2.0 * alpha_min);
+    for (const ConvergenceTimes& t : set.by_tolerance)
+      for (std::size_t k = 0; k < set.solvers.size(); ++k)
+        for (const EcdfPoint& point : performance_profile(t, k))
+          ratio_max = std::max(ratio_max, point.x);
+    std::vector<ProfilePanel> data_panels, performance_panels;
+    for (const ConvergenceTimes& t : set.by_tolerance) {
+      const std::string tau = "tau = " + format_tolerance(t.tau);
+      ProfilePanel d{{tau, "alpha, simplex gradients (log)", "fraction of (problem, seed) pairs"},
+                     {},
+                     alpha_min / 1.5,
+                     alpha_max * 1.05};
+      ProfilePanel r{{tau, "performance ratio r (log2)", "fraction of (problem, seed) pairs"},
+                     {},
+                     1.0,
+                     2.0 * ratio_max};
+      for (std::size_t k = 0; k < set.solvers.size(); ++k) {
+        d.series.push_back({set.solvers[k], colour(set.solvers[k]), data_profile(t, k)});
+        r.series.push_back({set.solvers[k], colour(set.solvers[k]), performance_profile(t, k)});
+      }
+      data_panels.push_back(std::move(d));
+      performance_panels.push_back(std::move(r));
+    }
+    s.figures.push_back(render(profile_figure(set.name + ": data profiles", data_panels, 10),
+                               file_prefix + "-data-profiles",
+                               "Data profiles d_s(alpha) at tau = 1e-1, 1e-3 and 1e-5."));
+    s.figures.push_back(
+        render(profile_figure(set.name + ": performance profiles", performance_panels, 2),
+               file_prefix + "-performance-profiles",
+               "Performance profiles rho_s(r) on evaluations at tau = 1e-1, 1e-3 and 1e-5, "
+               "up to twice the largest ratio."));
+    return s;
   }
 
   Section paper_figures(const ProblemAnalysis& a, const ProblemFlights& flights) {
@@ -279,13 +324,12 @@ ReportOutcome write_report(const ReportOptions& options, const FlightSimulator& 
   const CampaignData data = load_campaign(options.campaign_dir);
   std::optional<BenchmarkFile> bench;
   if (!options.bench_path.empty()) bench = load_benchmark_file(options.bench_path);
-  fs::path target = fs::absolute(options.report_dir()).lexically_normal();
-  if (target.filename().empty()) target = target.parent_path();  // "out/report/"
+  const fs::path target = normal_target(options.report_dir());
   check_replaceable(target);
 
   fs::create_directories(target.parent_path());
-  StagingDir staging(target.parent_path() /
-                     ("." + target.filename().string() + ".partial-" + std::to_string(::getpid())));
+  StagingDir staging(staging_path(target));
+  fs::create_directories(staging.path() / "figures");
   ReportOutcome outcome;
   {
     ReportBuilder builder(data, bench ? &*bench : nullptr, simulator, staging.path(),

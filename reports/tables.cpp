@@ -24,6 +24,18 @@ std::string trace_cell(const FlightTrace& trace) {
 
 }  // namespace
 
+std::string reference_sentence(const ProblemAnalysis& a) {
+  if (!a.reference)
+    return "f* = " + format_number(a.f_star, 6) + " the best J in the campaign on this problem (" +
+           std::string(kReferenceOptimaFile) + " lists no reference optimum for it).";
+  const ReferenceOptimum& r = *a.reference;
+  return "f_ref = " + format_number(r.f_ref, 6) + " the problem's " +
+         (r.analytic ? "exact minimum" : "best J known") + ", from " + kReferenceOptimaFile +
+         " (how it was found: " + r.found_by +
+         "), not the campaign's own best (f* = " + format_number(a.f_star, 6) +
+         "), so that targets do not move when optimizers are added.";
+}
+
 std::string verdict_name(Verdict verdict) {
   switch (verdict) {
     case Verdict::won:
@@ -67,11 +79,12 @@ Table target_table(const ProblemAnalysis& a) {
   Table t;
   t.caption =
       "Success rate and ERT (COCO: evaluations of all runs until their hit or their end, "
-      "over the successes) for each target, f* = " +
-      format_number(a.f_star, 6) + " the best J in the campaign on this problem.";
+      "over the successes) for each target, " +
+      reference_sentence(a);
   t.header = {"optimizer"};
   for (int k = 0; k < kTargetCount; ++k) {
-    const std::string name = target_name(k) + " = " + format_number(a.targets[k], 5);
+    const auto i = static_cast<std::size_t>(k);
+    const std::string name = a.target_names[i] + " = " + format_number(a.targets[i], 5);
     t.header.push_back(name + ": success");
     t.header.push_back(name + ": ERT (evaluations)");
   }

@@ -34,5 +34,7 @@ Table generalisation_table(const ProblemFlights& flights);
 Table ranking_table(const CrossProblemRanking& ranking);
 
 std::string verdict_name(Verdict verdict);
+// Where the targets' base comes from: f_ref from the reference file, or the campaign's f*.
+std::string reference_sentence(const ProblemAnalysis& analysis);
 
 }  // namespace quadtune::reports

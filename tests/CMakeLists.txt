@@ -21,7 +21,10 @@ add_executable(quadtune-tests
   test_reference_table_cache.cpp
   test_statistics.cpp
   test_runtime_profiles.cpp
-  test_report.cpp)
+  test_report.cpp
+  test_export.cpp
+  test_dfo_profiles.cpp
+  test_reference_optima.cpp)
 if(QUADTUNE_WITH_CERES)
   target_sources(quadtune-tests PRIVATE test_ceres.cpp test_quadrotor_derivatives.cpp)
 endif()

@@ -10,6 +10,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -113,12 +115,14 @@ std::string slug(const std::string& problem) {
   return s;
 }
 
-// The figures a problem must have: the fixed-target and fixed-budget plots, and for these
-// quadrotor problems the paper's three figures on its three trajectories.
+// The figures a problem must have: the fixed-target and fixed-budget plots, its data and
+// performance profiles, and for these quadrotor problems the paper's three figures on its three
+// trajectories.
 std::vector<std::string> expected_figures(const std::string& problem) {
   const std::string p = "figures/" + slug(problem) + "-";
   std::vector<std::string> files = {p + "ecdf-evaluations.svg", p + "ecdf-seconds.svg",
-                                    p + "convergence.svg", p + "final-j.svg"};
+                                    p + "convergence.svg",      p + "final-j.svg",
+                                    p + "data-profiles.svg",    p + "performance-profiles.svg"};
   for (const char* scenario : {"figure8", "helix", "square"})
     for (const char* kind : {"inputs", "attitude", "path"})
       files.push_back(p + scenario + "-" + kind + ".svg");
@@ -170,26 +174,29 @@ TEST(Report, HasEveryTableAndFigureWellFormed) {
   // stdout is the one line naming index.html.
   EXPECT_EQ(report.cli.out, (report.dir / "index.html").string() + "\n");
 
+  // The profiles over all problems, then each problem's figures.
+  std::vector<std::string> figures = {"figures/all-data-profiles.svg",
+                                      "figures/all-performance-profiles.svg"};
   for (const std::string& problem : kProblems)
-    for (const std::string& figure : expected_figures(problem)) {
-      const fs::path svg = report.dir / figure;
-      ASSERT_TRUE(fs::exists(svg)) << figure;
-      const std::string text = read_file(svg);
-      ASSERT_GT(text.size(), 500u) << figure;
-      const quadtune::testing::XmlCheck xml = quadtune::testing::check_xml(text);
-      EXPECT_TRUE(xml.well_formed) << figure << ": " << xml.error;
-      EXPECT_EQ(xml.root, "svg") << figure;
-      // Every optimizer appears in the legend of every figure but the box plot's axis, too.
-      for (const std::string& optimizer : kOptimizers)
-        EXPECT_NE(text.find(">" + optimizer), std::string::npos) << optimizer << " in " << figure;
-    }
+    for (const std::string& figure : expected_figures(problem)) figures.push_back(figure);
+  for (const std::string& figure : figures) {
+    const fs::path svg = report.dir / figure;
+    ASSERT_TRUE(fs::exists(svg)) << figure;
+    const std::string text = read_file(svg);
+    ASSERT_GT(text.size(), 500u) << figure;
+    const quadtune::testing::XmlCheck xml = quadtune::testing::check_xml(text);
+    EXPECT_TRUE(xml.well_formed) << figure << ": " << xml.error;
+    EXPECT_EQ(xml.root, "svg") << figure;
+    // Every optimizer appears in the legend of every figure but the box plot's axis, too.
+    for (const std::string& optimizer : kOptimizers)
+      EXPECT_NE(text.find(">" + optimizer), std::string::npos) << optimizer << " in " << figure;
+  }
   // No temporary file is left behind: only the expected figures.
   std::set<std::string> files;
   for (const auto& entry : fs::recursive_directory_iterator(report.dir))
     if (entry.is_regular_file()) files.insert(fs::relative(entry.path(), report.dir).string());
   std::set<std::string> expected = {"index.html", "report.md"};
-  for (const std::string& problem : kProblems)
-    for (const std::string& figure : expected_figures(problem)) expected.insert(figure);
+  for (const std::string& figure : figures) expected.insert(figure);
   EXPECT_EQ(files, expected);
   for (const auto& entry : fs::directory_iterator(report.dir.parent_path()))
     EXPECT_EQ(entry.path().filename(), "report") << "left beside the report: " << entry.path();
@@ -306,6 +313,76 @@ TEST(Report, ACorruptLineIsSkippedWithAWarningNamingIt) {
   EXPECT_NE(md.find("line 3"), std::string::npos);
   // Every record is used, the one with the unknown field included.
   EXPECT_NE(md.find("24 runs of 4 optimizers on 2 problems"), std::string::npos);
+}
+
+// f_ref of a problem, read from the repository's file independently of the report.
+double reference_optimum(const std::string& problem) {
+  const nlohmann::json file = nlohmann::json::parse(
+      read_file(fs::path(QUADTUNE_SOURCE_DIR) / "configs" / "reference_optima.json"));
+  return file["problems"][problem]["f_ref"];
+}
+
+std::string printed(const char* format, double value) {
+  char text[64];
+  std::snprintf(text, sizeof(text), format, value);
+  return text;
+}
+
+TEST(Report, FixedTargetsComeFromTheReferenceOptimaAndTheProfilesAreExplained) {
+  const Report report = make_report("targets");
+  ASSERT_EQ(report.cli.status, 0) << report.cli.err;
+  const std::string md = read_file(report.dir / "report.md");
+  for (const std::string& problem : kProblems) {
+    const double f_ref = reference_optimum(problem);
+    const std::size_t section = md.find("(" + problem + ": fixed target)");
+    ASSERT_NE(section, std::string::npos) << problem;
+    // The caption names f_ref and its file, and the targets are f_ref (1 + 10^-k).
+    EXPECT_NE(md.find("f_ref = " + printed("%.6g", f_ref) +
+                          " the problem's best J known, from configs/reference_optima.json",
+                      section),
+              std::string::npos)
+        << problem;
+    EXPECT_NE(md.find("f_ref(1+10^-1) = " + printed("%.5g", f_ref * 1.1) + ": success", section),
+              std::string::npos)
+        << problem;
+    EXPECT_NE(md.find("(" + problem + ": data and performance profiles)"), std::string::npos);
+  }
+  EXPECT_EQ(md.find("Below f_ref"), std::string::npos);
+  EXPECT_NE(md.find("Moré and Wild's \"problem\" is here a (problem, seed) pair"),
+            std::string::npos);
+}
+
+TEST(Report, ARunBelowTheReferenceOptimumIsFlagged) {
+  const fs::path dir = scratch("below") / "campaign";
+  fs::create_directories(dir);
+  fs::copy_file(campaign_dir() / "campaign.json", dir / "campaign.json");
+  std::istringstream lines(read_file(campaign_dir() / "results.jsonl"));
+  std::string line, text;
+  nlohmann::json lowered;
+  const double f_ref = reference_optimum("step");
+  while (std::getline(lines, line)) {
+    nlohmann::json r = nlohmann::json::parse(line);
+    // The first record on step ends at half of f_ref.
+    if (lowered.is_null() && r["problem"] == "step") {
+      r["best_f"] = f_ref / 2;
+      r["history"].push_back({r["evaluations"], f_ref / 2});
+      lowered = r;
+    }
+    text += r.dump() + "\n";
+  }
+  write_file(dir / "results.jsonl", text);
+  const CliResult r = run_quadtune("report " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string md = read_file(dir / "report" / "report.md");
+  const std::string flag = "Below f_ref: " + lowered["optimizer"].get<std::string>() +
+                           " with seed " + std::to_string(lowered["seed"].get<std::uint64_t>()) +
+                           " reached J = " + printed("%.10g", f_ref / 2) +
+                           ", under f_ref = " + printed("%.10g", f_ref) +
+                           ". Update configs/reference_optima.json";
+  EXPECT_NE(md.find(flag), std::string::npos) << flag;
+  // Also in the overview, and the targets stay f_ref's.
+  EXPECT_LT(md.find("Below f_ref: 1 run(s) on step"), md.find("(step: fixed target)"));
+  EXPECT_NE(md.find("f_ref(1+10^-0) = " + printed("%.5g", 2 * f_ref)), std::string::npos);
 }
 
 // Bad input: status 2, one line on stderr, and no report directory.

@@ -8,9 +8,18 @@
 #include "benchmarks/problem_registry.h"
 #include "optimizers/test_functions.h"
 #include "plant/trajectory.h"
+#include "reports/format.h"
+#include "reports/reference_optima.h"
 
 namespace quadtune::cli {
 namespace {
+
+// "f_ref = 0.1234" from configs/reference_optima.json, or a note that it lists none.
+std::string reference_text(const std::string& problem) {
+  const auto reference = reports::ReferenceOptima::builtin().find(problem);
+  return reference ? "f_ref = " + reports::format_number(reference->f_ref, 10)
+                   : std::string("f_ref not known");
+}
 
 int run_list(const OptimizerRegistry& registry) {
   const ModelSettings defaults;
@@ -28,10 +37,12 @@ int run_list(const OptimizerRegistry& registry) {
     const std::size_t dimension = d.tuned_gains.empty()
                                       ? static_cast<std::size_t>(gain_count(d.layout))
                                       : d.tuned_gains.size();
-    fmt::print("  {:<15} {:>2} gains  {}\n", d.name, dimension, d.description);
+    fmt::print("  {:<15} {:>2} gains  {}; {}\n", d.name, dimension, d.description,
+               reference_text(d.name));
   }
   for (const std::string& family : test_function_families())
-    fmt::print("  {:<15}  N gains  {}\n", family + ":N", test_function_description(family));
+    fmt::print("  {:<15}  N gains  {}; {}\n", family + ":N", test_function_description(family),
+               reference_text(family + ":1"));
   fmt::print("scenarios:\n");
   for (const std::string& name : scenario_names())
     fmt::print("  {:<15} {}\n", name, scenario_description(name));

@@ -47,9 +47,10 @@ if(NOT page_status STREQUAL "ok")
 endif()
 string(REGEX MATCH "data-images=\"([0-9]+)\"" images_attribute "${check}")
 set(images "${CMAKE_MATCH_1}")
-# Per problem: 2 ECDFs, convergence, box plot and the paper's 9 figures.
-if(NOT images EQUAL 26)
-  message(FATAL_ERROR "the page loaded ${images} images, not 26")
+# Per problem: 2 ECDFs, convergence, box plot, data and performance profiles and the paper's 9
+# figures; and the profiles over both problems.
+if(NOT images EQUAL 32)
+  message(FATAL_ERROR "the page loaded ${images} images, not 32")
 endif()
 
 run_checked(${browser} --screenshot=${WORK_DIR}/screenshot.png --window-size=1280,3000
