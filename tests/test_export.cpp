@@ -372,6 +372,8 @@ TEST(Export, CsvRoundTripsToTheRecordsHistories) {
     const auto& run = rows.at(r["seed"].get<unsigned long long>());
     const nlohmann::json& history = r["history"];
     ASSERT_EQ(run.size(), history.size());
+    // The history starts at evaluation 1, the run's first point x0 (the profiles' f(x0)).
+    EXPECT_EQ(history[0][0], 1);
     for (std::size_t k = 0; k < run.size(); ++k) {
       EXPECT_EQ(nlohmann::json::parse(run[k][1]), r["options"]);
       EXPECT_EQ(run[k][2], r["problem"]);
