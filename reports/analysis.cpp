@@ -101,7 +101,8 @@ void set_targets(ProblemAnalysis& analysis, const CampaignData& data,
     analysis.targets[i] = base > 0 ? base * (1.0 + precision) : base + precision;
     analysis.target_names[i] = base > 0 ? name + "(1+" + power + ")" : name + "+" + power;
   }
-  if (!analysis.reference) return;
+  // Below a proven minimum is only rounding (ackley's 0 can come out as -4e-16).
+  if (!analysis.reference || analysis.reference->analytic) return;
   for (const RunRecord& r : data.records)
     if (r.problem == analysis.problem && r.best_f && *r.best_f < analysis.reference->f_ref)
       analysis.below_reference.push_back({r.optimizer, r.seed, *r.best_f, r.best_x});

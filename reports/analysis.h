@@ -76,7 +76,7 @@ struct ProblemAnalysis {
   double target_base = 0.0;                   // f_ref, or f_star without a reference
   std::array<double, kTargetCount> targets{};
   std::array<std::string, kTargetCount> target_names;  // e.g. "f_ref(1+10^-2)"
-  std::vector<BelowReference> below_reference;         // best first
+  std::vector<BelowReference> below_reference;         // best first; never for an analytic f_ref
   double max_evaluations = 0.0;
   double max_seconds = 0.0;
   std::vector<OptimizerResults> optimizers;  // in the campaign's order
