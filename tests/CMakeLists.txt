@@ -30,7 +30,11 @@ add_executable(quadtune-tests
   fuzz/fuzz_registry.cpp fuzz/fuzz_campaign_config.cpp fuzz/fuzz_results_jsonl.cpp
   fuzz/fuzz_campaign_json.cpp fuzz/fuzz_benchmark_json.cpp fuzz/fuzz_gains.cpp fuzz/fuzz_settings.cpp
   fuzz/fuzz_option.cpp
-  test_realism.cpp)
+  test_realism.cpp
+
+  test_export.cpp
+  test_dfo_profiles.cpp
+  test_reference_optima.cpp)
 if(QUADTUNE_WITH_CERES)
   target_sources(quadtune-tests PRIVATE test_ceres.cpp test_quadrotor_derivatives.cpp)
 endif()
