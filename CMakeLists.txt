@@ -84,11 +84,9 @@ endif()
 
 include(cmake/GitRevision.cmake)
 
-add_library(quadtune
-  plant/trajectory.cpp
-  plant/reference_table.cpp
-  plant/reference_table_cache.cpp
-  controllers/gains.cpp
+# The optimizer layer's own sources (no NLopt, Ceres or pagmo): the library's, and those the
+# fuzz targets' parsers compile (tests/fuzz/CMakeLists.txt).
+set(QUADTUNE_OPTIMIZER_SOURCES
   optimizers/problem.cpp
   optimizers/summary.cpp
   optimizers/context.cpp
@@ -111,7 +109,15 @@ add_library(quadtune
   optimizers/cmaes_termination.cpp
   optimizers/cmaes.cpp
   optimizers/lshade_memory.cpp
-  optimizers/lshade.cpp
+  optimizers/lshade.cpp)
+list(TRANSFORM QUADTUNE_OPTIMIZER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
+
+add_library(quadtune
+  plant/trajectory.cpp
+  plant/reference_table.cpp
+  plant/reference_table_cache.cpp
+  controllers/gains.cpp
+  ${QUADTUNE_OPTIMIZER_SOURCES}
   benchmarks/model_settings.cpp
   benchmarks/tuning_problem.cpp
   benchmarks/quadrotor_batch.cpp

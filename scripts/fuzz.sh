@@ -13,7 +13,7 @@ seconds=${QUADTUNE_FUZZ_SECONDS:-25}
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_CXX_COMPILER="${CXX_FUZZ:-clang++-14}" -DQUADTUNE_FUZZ=ON -DQUADTUNE_BUILD_TESTS=OFF \
   -DQUADTUNE_BUILD_BENCHMARKS=OFF -DQUADTUNE_WITH_CERES=OFF -DQUADTUNE_WITH_NLOPT=OFF \
-  -DQUADTUNE_WITH_MPI=OFF "$@" >/dev/null
+  -DQUADTUNE_WITH_MPI=OFF -DQUADTUNE_WITH_PAGMO=OFF "$@" >/dev/null
 cmake --build "$build_dir" -j2 --target quadtune_fuzz_targets
 targets=(campaign_config results_jsonl campaign_json benchmark_json gains settings option)
 for target in "${targets[@]}"; do

@@ -8,21 +8,7 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 set(fuzz_flags -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
 add_library(quadtune_fuzz_parsers STATIC
-  ${PROJECT_SOURCE_DIR}/optimizers/problem.cpp
-  ${PROJECT_SOURCE_DIR}/optimizers/summary.cpp
-  ${PROJECT_SOURCE_DIR}/optimizers/context.cpp
-  ${PROJECT_SOURCE_DIR}/optimizers/minimize.cpp
-  ${PROJECT_SOURCE_DIR}/optimizers/registry.cpp
-  ${PROJECT_SOURCE_DIR}/optimizers/observers.cpp
-  ${PROJECT_SOURCE_DIR}/optimizers/test_functions.cpp
-  ${PROJECT_SOURCE_DIR}/optimizers/builtin_optimizers.cpp
-  ${PROJECT_SOURCE_DIR}/optimizers/random_search.cpp
-  ${PROJECT_SOURCE_DIR}/optimizers/pso.cpp
-  ${PROJECT_SOURCE_DIR}/optimizers/bat.cpp
-  ${PROJECT_SOURCE_DIR}/optimizers/genetic_algorithm.cpp
-  ${PROJECT_SOURCE_DIR}/optimizers/levy.cpp
-  ${PROJECT_SOURCE_DIR}/optimizers/fpa.cpp
-  ${PROJECT_SOURCE_DIR}/optimizers/fpa_yang.cpp
+  ${QUADTUNE_OPTIMIZER_SOURCES}
   ${PROJECT_SOURCE_DIR}/controllers/gains.cpp
   ${PROJECT_SOURCE_DIR}/benchmarks/model_settings.cpp
   ${PROJECT_SOURCE_DIR}/benchmarks/campaign_config.cpp
