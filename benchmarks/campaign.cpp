@@ -64,7 +64,7 @@ void prepare_manifest(const fs::path& dir, const nlohmann::ordered_json& config)
     nlohmann::json existing;
     try {
       existing = nlohmann::json::parse(read_file_text(manifest).value_or(""));
-    } catch (const nlohmann::json::parse_error&) {
+    } catch (const nlohmann::json::exception&) {  // parse_error, or out_of_range for 1e99999
       throw std::invalid_argument(manifest.string() + " is not valid JSON");
     }
     if (!existing.contains("config") || existing["config"] != nlohmann::json(config))

@@ -72,7 +72,7 @@ CampaignConfig parse_campaign_config(const std::string& text, const OptimizerReg
   nlohmann::json doc;
   try {
     doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e99999
     throw std::invalid_argument(std::string("campaign config is not valid JSON: ") + e.what());
   }
   if (!doc.is_object()) throw std::invalid_argument("campaign config must be a JSON object");

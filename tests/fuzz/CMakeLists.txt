@@ -11,6 +11,9 @@ add_library(quadtune_fuzz_parsers STATIC
   ${QUADTUNE_OPTIMIZER_SOURCES}
   ${PROJECT_SOURCE_DIR}/controllers/gains.cpp
   ${PROJECT_SOURCE_DIR}/benchmarks/model_settings.cpp
+  ${PROJECT_SOURCE_DIR}/benchmarks/flight_conditions.cpp
+  ${PROJECT_SOURCE_DIR}/plant/reference_table.cpp
+  ${PROJECT_SOURCE_DIR}/plant/trajectory.cpp
   ${PROJECT_SOURCE_DIR}/benchmarks/campaign_config.cpp
   ${PROJECT_SOURCE_DIR}/benchmarks/results_file.cpp
   ${PROJECT_SOURCE_DIR}/reports/campaign_data.cpp
