@@ -1,5 +1,7 @@
 // `--set name=value`, one assignment a line (benchmarks/model_settings.h): whatever is accepted
-// leaves settings that validate.
+// leaves every value in its range. Checks across settings (control_delay needs a control_rate,
+// motor_tau at least dt, ...) run once all are set, so that their order does not matter: the
+// whole set then validates to a message or to nothing, without throwing.
 
 #include "benchmarks/model_settings.h"
 #include "tests/fuzz/fuzz_target.h"
@@ -14,9 +16,10 @@ QUADTUNE_FUZZ_TARGET(settings) {
       apply_setting_assignment(settings, input.substr(start, end - start));
     } catch (const std::invalid_argument&) {
     }
-    fuzz::require(validate(settings).empty(), "the settings stay valid");
+    fuzz::require(validate_values(settings).empty(), "every accepted value is in its range");
     start = end + 1;
   }
+  (void)validate(settings);
   const nlohmann::json values = to_json(settings);
   fuzz::require(values.is_object(), "the settings print");
 }
