@@ -10,6 +10,9 @@ cd "$(dirname "$0")/.."
 root=$(pwd)
 build_dir=$(realpath -m "${QUADTUNE_FUZZ_BUILD_DIR:-build-fuzz}")
 seconds=${QUADTUNE_FUZZ_SECONDS:-25}
+# A fixed libFuzzer seed, so that CI mutates the same way on every run and a finding reproduces
+# (QUADTUNE_FUZZ_SEED=0 for a random one, to explore further by hand).
+seed=${QUADTUNE_FUZZ_SEED:-1}
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release \
   -DCMAKE_CXX_COMPILER="${CXX_FUZZ:-clang++-14}" -DQUADTUNE_FUZZ=ON -DQUADTUNE_BUILD_TESTS=OFF \
   -DQUADTUNE_BUILD_BENCHMARKS=OFF -DQUADTUNE_WITH_CERES=OFF -DQUADTUNE_WITH_NLOPT=OFF \
@@ -22,7 +25,7 @@ for target in "${targets[@]}"; do
   log="$build_dir/fuzz-$target.log"
   if ! (cd "$build_dir" && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
         "./tests/fuzz/fuzz_$target" "$work" "$root/tests/fuzz/corpus/$target" \
-        -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
+        -max_total_time="$seconds" -seed="$seed" -timeout=10 -rss_limit_mb=2048 -max_len=8192 \
         -print_final_stats=1) >"$log" 2>&1; then
     tail -n 60 "$log"
     echo "fuzz: $target FAILED (log: $log)"
