@@ -61,6 +61,10 @@ RunRecord parse_record(const nlohmann::json& j) {
   RunRecord r;
   r.optimizer = j.at("optimizer").get<std::string>();
   r.problem = j.at("problem").get<std::string>();
+  // A seed is a JSON unsigned integer: a float such as 1e30 has no unsigned value (converting it
+  // would be undefined behaviour; found by the fuzzer).
+  if (!j.at("seed").is_number_unsigned())
+    throw std::invalid_argument("'seed' is not a non-negative integer");
   r.seed = j.at("seed").get<unsigned long long>();
   r.budget = number(j, "budget");
   r.evaluations = number(j, "evaluations");
