@@ -34,7 +34,6 @@ std::string slug(const std::string& text) {
   return out;
 }
 
-
 // Refuses to replace a folder that is neither empty nor a report.
 void check_replaceable(const fs::path& dir) {
   if (!fs::exists(dir)) return;
