@@ -99,6 +99,14 @@ std::string unavailable_reason(int a) {
       return algorithm_string(a) + " is only in NLopt's C++ library (libnlopt_cxx), not the C one";
     case NLOPT_LN_NEWUOA:
       return "LN_NEWUOA ignores the bounds and would evaluate outside the box; use LN_NEWUOA_BOUND";
+    // Their runs depend on what the heap held before them: with glibc's MALLOC_PERTURB_ set,
+    // the same seed gives other points (and, on rastrigin:4, a NaN step). Not reproducible, so
+    // not a benchmark entry. Test: Nlopt.EveryOfferedAlgorithmIgnoresTheHeapsContents.
+    case NLOPT_LD_TNEWTON_PRECOND:
+    case NLOPT_LD_TNEWTON_PRECOND_RESTART:
+      return algorithm_string(a) +
+             " reads uninitialised memory in NLopt 2.7 (its runs depend on the heap's contents); use"
+             " LD_TNEWTON or LD_TNEWTON_RESTART";
     default:
       return "";
   }

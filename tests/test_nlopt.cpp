@@ -1,6 +1,7 @@
 // nlopt:<ALGORITHM>: names, the exact budget, seeds, gradients, restarts and observer stops.
 
 #include <gtest/gtest.h>
+#include <malloc.h>
 
 #include <algorithm>
 #include <functional>
@@ -10,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "optimizers/minimize.h"
@@ -246,6 +248,32 @@ TEST(Nlopt, EveryOfferedAlgorithmKeepsItsBudgetAndTheBox) {
       }
     }
   }
+}
+
+// Reproducible means independent of what the heap held before the run: glibc fills every
+// allocation with a byte of our choice (M_PERTURB, as MALLOC_PERTURB_ does), and each offered
+// algorithm must take the same points under two bytes. LD_TNEWTON_PRECOND(_RESTART) did not, so
+// they are not offered (under ASan its own allocator fills memory and this checks nothing more).
+TEST(Nlopt, EveryOfferedAlgorithmIgnoresTheHeapsContents) {
+  const auto run_with_heap_byte = [](const std::string& name, int byte) {
+    mallopt(M_PERTURB, byte);
+    const Summary s = minimize(make(name), make_test_function("rastrigin:4"), {300, 3, {}});
+    mallopt(M_PERTURB, 0);
+    return std::make_tuple(s.best_x, s.message, s.evaluations, s.restarts, s.history);
+  };
+  for (std::string name : NloptOptimizer::algorithm_names()) {
+    const auto p = name.find('[');
+    if (p != std::string::npos) name = name.substr(0, p);
+    const auto q = name.find("+<LOCAL>");
+    if (q != std::string::npos) name = name.substr(0, q) + "+LN_BOBYQA";
+    const auto plain = run_with_heap_byte(name, 0);
+    for (int byte : {0x01, 0x5a, 0xa5, 0xfe})
+      EXPECT_EQ(run_with_heap_byte(name, byte), plain) << name << ", heap byte " << byte;
+  }
+  EXPECT_NE(error_of([] {
+              builtin_optimizers().make("nlopt:LD_TNEWTON_PRECOND");
+            }).find("reads uninitialised memory"),
+            std::string::npos);
 }
 
 // PRAXIS is unconstrained: NLopt answers its steps outside the box with +infinity, without
