@@ -2,7 +2,8 @@ cmake_minimum_required(VERSION 3.22)
 project(quadtune VERSION 0.1.0 LANGUAGES CXX)
 
 # quadtune: a benchmark suite for optimizers that tune a quadrotor's decentralized PID.
-# Layers (see DESIGN.md section 2): plant/ <- controllers/ <- benchmarks/.
+# Layers (see DESIGN.md section 2): plant/ <- controllers/ <- problems/ <- campaign/ <- cli/;
+# optimizers/ knows none of them, reports/ reads only result files; bench/ is quadtune-bench.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -118,19 +119,19 @@ add_library(quadtune
   plant/reference_table_cache.cpp
   controllers/gains.cpp
   ${QUADTUNE_OPTIMIZER_SOURCES}
-  benchmarks/model_settings.cpp
-  benchmarks/tuning_problem.cpp
-  benchmarks/quadrotor_batch.cpp
-  benchmarks/problem_registry.cpp
-  benchmarks/result_record.cpp
-  benchmarks/tuning_run.cpp
-  benchmarks/campaign_config.cpp
-  benchmarks/campaign.cpp
-  benchmarks/campaign_lock.cpp
-  benchmarks/results_file.cpp
-  benchmarks/flight_recording.cpp
-  benchmarks/flight_conditions.cpp
-  benchmarks/flight_metrics.cpp
+  problems/model_settings.cpp
+  problems/tuning_problem.cpp
+  problems/quadrotor_batch.cpp
+  problems/problem_registry.cpp
+  campaign/result_record.cpp
+  campaign/tuning_run.cpp
+  campaign/campaign_config.cpp
+  campaign/campaign.cpp
+  campaign/campaign_lock.cpp
+  campaign/results_file.cpp
+  problems/flight_recording.cpp
+  problems/flight_conditions.cpp
+  problems/flight_metrics.cpp
   ${QUADTUNE_GIT_REVISION_SOURCE})
 add_library(quadtune::quadtune ALIAS quadtune)
 add_dependencies(quadtune quadtune_git_revision)
@@ -143,15 +144,15 @@ target_include_directories(quadtune SYSTEM PRIVATE ${QUADTUNE_XSIMD_INCLUDE_DIRS
 target_compile_features(quadtune PUBLIC cxx_std_20)
 if(QUADTUNE_WITH_CERES)
   # One Jet size per file, so they compile in parallel.
-  target_sources(quadtune PRIVATE benchmarks/quadrotor_derivatives.cpp
-    benchmarks/quadrotor_derivatives_3.cpp benchmarks/quadrotor_derivatives_12.cpp
-    benchmarks/quadrotor_derivatives_18.cpp optimizers/ceres_optimizer.cpp)
+  target_sources(quadtune PRIVATE problems/quadrotor_derivatives.cpp
+    problems/quadrotor_derivatives_3.cpp problems/quadrotor_derivatives_12.cpp
+    problems/quadrotor_derivatives_18.cpp optimizers/ceres_optimizer.cpp)
   if(QUADTUNE_SANITIZE)
     # Under UBSan, GCC spends minutes on the inlined Jet simulations (over 4 minutes for
     # Jet<18> at -O3, 8 s with ASan alone); without inlining they take seconds, still fully
     # instrumented, and the derivative tests run at about the same speed.
-    set_source_files_properties(benchmarks/quadrotor_derivatives_3.cpp
-      benchmarks/quadrotor_derivatives_12.cpp benchmarks/quadrotor_derivatives_18.cpp
+    set_source_files_properties(problems/quadrotor_derivatives_3.cpp
+      problems/quadrotor_derivatives_12.cpp problems/quadrotor_derivatives_18.cpp
       PROPERTIES COMPILE_OPTIONS "-O1;-fno-inline")
   endif()
   target_compile_definitions(quadtune PUBLIC QUADTUNE_HAVE_CERES)
@@ -180,7 +181,7 @@ if(QUADTUNE_WITH_PAGMO)
 endif()
 if(QUADTUNE_WITH_MPI)
   # mpi.h stays inside campaign_mpi.cpp: users of the library need MPI to link, not to compile.
-  target_sources(quadtune PRIVATE benchmarks/campaign_mpi.cpp)
+  target_sources(quadtune PRIVATE campaign/campaign_mpi.cpp)
   target_compile_definitions(quadtune PUBLIC QUADTUNE_HAVE_MPI)
   target_link_libraries(quadtune PRIVATE MPI::MPI_C)
 endif()
@@ -195,9 +196,9 @@ configure_file(reports/reference_optima_data.cpp.in ${QUADTUNE_REFERENCE_OPTIMA_
 
 # The report (DESIGN.md section 7): its statistics and runtime profiles, reading the result files,
 # the tables, findings, figures (gnuplot) and the HTML and Markdown writers. The standard library
-# and nlohmann/json only, and no header of plant/, controllers/, optimizers/ or benchmarks/: the
+# and nlohmann/json only, and no header of plant/, controllers/, optimizers/, problems/ or campaign/: the
 # flights it plots come through reports/flight_simulator.h, implemented in
-# benchmarks/report_flights.cpp.
+# cli/report_flights.cpp.
 add_library(quadtune_reports STATIC
   reports/statistics.cpp
   reports/runtime_profiles.cpp
@@ -235,27 +236,27 @@ target_compile_features(quadtune_reports PUBLIC cxx_std_20)
 # The command line as a library (quadtune::run_cli), so that out-of-tree programs can offer every
 # subcommand for optimizers of their own.
 add_library(quadtune_cli_library
-  benchmarks/cli/cli.cpp
-  benchmarks/cli/list_command.cpp
-  benchmarks/cli/simulate_command.cpp
-  benchmarks/cli/tune_command.cpp
-  benchmarks/cli/campaign_command.cpp
-  benchmarks/cli/report_command.cpp
-  benchmarks/cli/stop_signals.cpp
-  benchmarks/cli/export_command.cpp
-  benchmarks/report_flights.cpp)
+  cli/cli.cpp
+  cli/list_command.cpp
+  cli/simulate_command.cpp
+  cli/tune_command.cpp
+  cli/campaign_command.cpp
+  cli/report_command.cpp
+  cli/stop_signals.cpp
+  cli/export_command.cpp
+  cli/report_flights.cpp)
 add_library(quadtune::cli ALIAS quadtune_cli_library)
 set_target_properties(quadtune_cli_library PROPERTIES OUTPUT_NAME quadtune_cli EXPORT_NAME cli)
 target_link_libraries(quadtune_cli_library PUBLIC quadtune quadtune_reports
   PRIVATE $<BUILD_INTERFACE:quadtune_flags> CLI11::CLI11 fmt::fmt)
 
-add_executable(quadtune_cli benchmarks/cli/main.cpp)
+add_executable(quadtune_cli cli/main.cpp)
 set_target_properties(quadtune_cli PROPERTIES OUTPUT_NAME quadtune)
 target_link_libraries(quadtune_cli PRIVATE quadtune_cli_library quadtune_flags)
 
 if(QUADTUNE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  add_executable(quadtune-bench benchmarks/bench/quadtune_bench.cpp)
+  add_executable(quadtune-bench bench/quadtune_bench.cpp)
   target_link_libraries(quadtune-bench PRIVATE quadtune quadtune_flags benchmark::benchmark)
 endif()
 
@@ -276,7 +277,7 @@ install(TARGETS quadtune quadtune_reports quadtune_cli_library quadtune_cli
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY plant controllers optimizers benchmarks reports util
+install(DIRECTORY plant controllers optimizers problems campaign cli reports util
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quadtune
   FILES_MATCHING PATTERN "*.h")
 set(QUADTUNE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/quadtune)

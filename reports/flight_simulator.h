@@ -1,7 +1,7 @@
 #pragma once
 
 // What the report needs from the plant, declared here so that reports/ never includes a plant or
-// benchmark header (DESIGN.md section 2): benchmarks/report_flights.h implements it with the
+// benchmark header (DESIGN.md section 2): cli/report_flights.h implements it with the
 // simulation the tuning problems use.
 
 #include <span>

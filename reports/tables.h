@@ -13,7 +13,7 @@
 
 namespace quadtune::reports {
 
-// The problem Google Benchmark's BM_TuneStep runs (benchmarks/bench/quadtune_bench.cpp).
+// The problem Google Benchmark's BM_TuneStep runs (bench/quadtune_bench.cpp).
 inline constexpr const char* kBenchmarkedProblem = "step";
 
 // Time per evaluation of each optimizer on one problem: from the Google Benchmark file where it

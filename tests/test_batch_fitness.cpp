@@ -1,4 +1,4 @@
-// The batched fitness (benchmarks/quadrotor_batch.h): candidates side by side in SIMD lanes run
+// The batched fitness (problems/quadrotor_batch.h): candidates side by side in SIMD lanes run
 // the same closed loop as the scalar path, so every lane's J is the scalar J to a relative 1e-12,
 // and a diverging lane fails at the same step, with the same penalty, as it does alone.
 
@@ -14,9 +14,9 @@
 #include <tuple>
 #include <vector>
 
-#include "benchmarks/problem_registry.h"
-#include "benchmarks/quadrotor_batch.h"
-#include "benchmarks/quadrotor_simulation.h"
+#include "problems/problem_registry.h"
+#include "problems/quadrotor_batch.h"
+#include "problems/quadrotor_simulation.h"
 #include "plant/simd.h"
 
 namespace quadtune {

@@ -16,7 +16,7 @@
 #include <sstream>
 #include <thread>
 
-#include "benchmarks/campaign.h"
+#include "campaign/campaign.h"
 #include "optimizers/optimizer.h"
 #include "optimizers/registry.h"
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "benchmarks/problem_registry.h"
+#include "problems/problem_registry.h"
 #include "optimizers/minimize.h"
 #include "optimizers/observers.h"
 #include "optimizers/registry.h"

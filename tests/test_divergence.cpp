@@ -9,9 +9,9 @@
 #include <span>
 #include <vector>
 
-#include "benchmarks/fitness.h"
-#include "benchmarks/problem_registry.h"
-#include "benchmarks/quadrotor_simulation.h"
+#include "problems/fitness.h"
+#include "problems/problem_registry.h"
+#include "problems/quadrotor_simulation.h"
 
 namespace quadtune {
 namespace {

@@ -10,8 +10,8 @@
 #include <span>
 #include <vector>
 
-#include "benchmarks/fitness.h"
-#include "benchmarks/quadrotor_simulation.h"
+#include "problems/fitness.h"
+#include "problems/quadrotor_simulation.h"
 
 namespace quadtune {
 namespace {

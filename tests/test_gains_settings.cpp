@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "benchmarks/fitness.h"
-#include "benchmarks/model_settings.h"
-#include "benchmarks/problem_registry.h"
-#include "benchmarks/quadrotor_simulation.h"
+#include "problems/fitness.h"
+#include "problems/model_settings.h"
+#include "problems/problem_registry.h"
+#include "problems/quadrotor_simulation.h"
 #include "controllers/gains.h"
 #include "plant/reference_table.h"
 

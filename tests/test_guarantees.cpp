@@ -20,9 +20,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "benchmarks/campaign.h"
-#include "benchmarks/campaign_lock.h"
-#include "benchmarks/result_record.h"
+#include "campaign/campaign.h"
+#include "campaign/campaign_lock.h"
+#include "campaign/result_record.h"
 #include "tests/child_process.h"
 
 namespace quadtune {

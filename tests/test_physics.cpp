@@ -8,7 +8,7 @@
 #include <random>
 #include <span>
 
-#include "benchmarks/quadrotor_simulation.h"
+#include "problems/quadrotor_simulation.h"
 #include "plant/dynamics.h"
 #include "plant/rk4.h"
 #include "plant/rotor.h"

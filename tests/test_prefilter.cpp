@@ -6,9 +6,9 @@
 #include <cmath>
 #include <span>
 
-#include "benchmarks/fitness.h"
-#include "benchmarks/model_settings.h"
-#include "benchmarks/quadrotor_simulation.h"
+#include "problems/fitness.h"
+#include "problems/model_settings.h"
+#include "problems/quadrotor_simulation.h"
 #include "plant/reference_table.h"
 
 namespace quadtune {

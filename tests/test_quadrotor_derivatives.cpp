@@ -1,4 +1,4 @@
-// The quadrotor's exact residual Jacobian (benchmarks/quadrotor_derivatives.h, forward-mode Jets)
+// The quadrotor's exact residual Jacobian (problems/quadrotor_derivatives.h, forward-mode Jets)
 // against central differences of QuadrotorTuningProblem::residuals.
 //
 // The residuals are only piecewise smooth: where the tilt limit binds, or a rotor's squared speed
@@ -15,8 +15,8 @@
 #include <cmath>
 #include <vector>
 
-#include "benchmarks/problem_registry.h"
-#include "benchmarks/quadrotor_derivatives.h"
+#include "problems/problem_registry.h"
+#include "problems/quadrotor_derivatives.h"
 #include "optimizers/random.h"
 
 namespace quadtune {

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "benchmarks/problem_registry.h"
+#include "problems/problem_registry.h"
 #include "optimizers/minimize.h"
 #include "optimizers/registry.h"
 

@@ -16,17 +16,17 @@
 #include <utility>
 #include <vector>
 
-#include "benchmarks/fitness.h"
-#include "benchmarks/flight_conditions.h"
-#include "benchmarks/flight_recording.h"
-#include "benchmarks/problem_registry.h"
-#include "benchmarks/quadrotor_batch.h"
-#include "benchmarks/quadrotor_simulation.h"
-#include "benchmarks/tuning_run.h"
+#include "problems/fitness.h"
+#include "problems/flight_conditions.h"
+#include "problems/flight_recording.h"
+#include "problems/problem_registry.h"
+#include "problems/quadrotor_batch.h"
+#include "problems/quadrotor_simulation.h"
+#include "campaign/tuning_run.h"
 #include "optimizers/registry.h"
 #include "plant/turbulence.h"
 #ifdef QUADTUNE_HAVE_CERES
-#include "benchmarks/quadrotor_derivatives.h"
+#include "problems/quadrotor_derivatives.h"
 #endif
 
 namespace quadtune {

@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "benchmarks/problem_registry.h"
+#include "problems/problem_registry.h"
 #include "optimizers/test_functions.h"
 #include "reports/reference_optima.h"
 #include "tests/cli_runner.h"

@@ -4,8 +4,8 @@
 
 #include <span>
 
-#include "benchmarks/fitness.h"
-#include "benchmarks/quadrotor_simulation.h"
+#include "problems/fitness.h"
+#include "problems/quadrotor_simulation.h"
 
 namespace quadtune {
 namespace {

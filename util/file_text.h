@@ -1,7 +1,7 @@
 #pragma once
 
 // The whole content of a file, for the readers of configs, manifests, results and benchmark
-// JSON (benchmarks/ and reports/ alike), and its writer.
+// JSON (campaign/, cli/ and reports/ alike), and its writer.
 
 #include <fcntl.h>
 #include <unistd.h>

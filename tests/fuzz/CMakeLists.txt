@@ -10,12 +10,12 @@ set(fuzz_flags -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-
 add_library(quadtune_fuzz_parsers STATIC
   ${QUADTUNE_OPTIMIZER_SOURCES}
   ${PROJECT_SOURCE_DIR}/controllers/gains.cpp
-  ${PROJECT_SOURCE_DIR}/benchmarks/model_settings.cpp
-  ${PROJECT_SOURCE_DIR}/benchmarks/flight_conditions.cpp
+  ${PROJECT_SOURCE_DIR}/problems/model_settings.cpp
+  ${PROJECT_SOURCE_DIR}/problems/flight_conditions.cpp
   ${PROJECT_SOURCE_DIR}/plant/reference_table.cpp
   ${PROJECT_SOURCE_DIR}/plant/trajectory.cpp
-  ${PROJECT_SOURCE_DIR}/benchmarks/campaign_config.cpp
-  ${PROJECT_SOURCE_DIR}/benchmarks/results_file.cpp
+  ${PROJECT_SOURCE_DIR}/campaign/campaign_config.cpp
+  ${PROJECT_SOURCE_DIR}/campaign/results_file.cpp
   ${PROJECT_SOURCE_DIR}/reports/campaign_data.cpp
   ${PROJECT_SOURCE_DIR}/reports/benchmark_data.cpp)
 target_include_directories(quadtune_fuzz_parsers PUBLIC ${PROJECT_SOURCE_DIR})

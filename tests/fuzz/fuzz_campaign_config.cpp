@@ -1,7 +1,7 @@
-// The campaign config parser (benchmarks/campaign_config.h): accepted configs resolve to a
+// The campaign config parser (campaign/campaign_config.h): accepted configs resolve to a
 // config that parses back to itself, within the limits on cells.
 
-#include "benchmarks/campaign_config.h"
+#include "campaign/campaign_config.h"
 #include "optimizers/test_functions.h"
 #include "tests/fuzz/fuzz_target.h"
 

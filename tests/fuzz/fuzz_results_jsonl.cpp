@@ -1,7 +1,7 @@
-// results.jsonl, read by the campaign on resume (benchmarks/results_file.h) and by the report
+// results.jsonl, read by the campaign on resume (campaign/results_file.h) and by the report
 // (reports/campaign_data.h).
 
-#include "benchmarks/results_file.h"
+#include "campaign/results_file.h"
 #include "reports/campaign_data.h"
 #include "tests/fuzz/fuzz_target.h"
 

@@ -1,9 +1,9 @@
-// `--set name=value`, one assignment a line (benchmarks/model_settings.h): whatever is accepted
+// `--set name=value`, one assignment a line (problems/model_settings.h): whatever is accepted
 // leaves every value in its range. Checks across settings (control_delay needs a control_rate,
 // motor_tau at least dt, ...) run once all are set, so that their order does not matter: the
 // whole set then validates to a message or to nothing, without throwing.
 
-#include "benchmarks/model_settings.h"
+#include "problems/model_settings.h"
 #include "tests/fuzz/fuzz_target.h"
 
 QUADTUNE_FUZZ_TARGET(settings) {

@@ -1,4 +1,4 @@
-# CTest script: `quadtune campaign` under mpirun on two ranks (benchmarks/campaign_mpi.h) gives
+# CTest script: `quadtune campaign` under mpirun on two ranks (campaign/campaign_mpi.h) gives
 # the records of a single process, resumes after a partial last line, fails cleanly on bad
 # input, with status 2 and one line from rank 0, and stops every rank on SIGTERM to one.
 #   cmake -DMPIEXEC=... -DQUADTUNE=... -DWORK_DIR=... [-DSANITIZE=ON] -P run_test.cmake

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <vector>
 
-#include <benchmarks/cli/cli.h>
+#include <cli/cli.h>
 #include <optimizers/optimizer.h>
 
 struct CompassSearchOptions {

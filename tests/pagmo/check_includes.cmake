@@ -6,7 +6,7 @@
 set(allowed "optimizers/pagmo_adapter.cpp")
 set(offenders "")
 set(adapter_includes 0)
-foreach(dir plant controllers optimizers benchmarks reports util tests)
+foreach(dir plant controllers optimizers problems campaign cli bench reports util tests)
   file(GLOB_RECURSE sources RELATIVE ${SOURCE_DIR} ${SOURCE_DIR}/${dir}/*.h
        ${SOURCE_DIR}/${dir}/*.hpp ${SOURCE_DIR}/${dir}/*.cpp ${SOURCE_DIR}/${dir}/*.cc)
   foreach(source ${sources})

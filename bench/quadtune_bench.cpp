@@ -1,0 +1,304 @@
+// quadtune-bench: Google Benchmark measurements of the fitness (DESIGN.md section 8).
+//
+//   ./build/quadtune-bench --benchmark_out=bench.json --benchmark_out_format=json
+//
+// The JSON context carries the git revision and the model settings, so a result file says what
+// it measured.
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <thread>
+#include <vector>
+
+#include "problems/problem_registry.h"
+#ifdef QUADTUNE_HAVE_CERES
+#include "problems/quadrotor_derivatives.h"
+#endif
+#include "problems/quadrotor_simulation.h"
+#include "campaign/version.h"
+#include "optimizers/minimize.h"
+#include "optimizers/registry.h"
+#include "optimizers/test_functions.h"
+
+namespace quadtune {
+namespace {
+
+// Seconds per `count` units of work, reported by Google Benchmark as a time (e.g. "2.8m").
+benchmark::Counter seconds_per(double count) {
+  return benchmark::Counter(
+      count, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void set_step_counters(benchmark::State& state, long steps) {
+  state.SetItemsProcessed(state.iterations());  // `step` evaluations per second
+  state.counters["s_per_eval"] = seconds_per(1.0);
+  state.counters["s_per_rk4_step"] = seconds_per(static_cast<double>(steps));
+}
+
+// Every setting of MODEL.md section 9 on, for BM_StepEvaluationRealism and BM_StepBatchRealism:
+// lagged rotors (25 ms), a 500 Hz controller with a 4 ms delay, all four noise channels (the
+// levels of MODEL.md section 10), drag 0.15 N s/m against a 3 m/s wind with light turbulence,
+// and every scale away from 1.
+ModelSettings realism_settings() {
+  ModelSettings s;
+  for (const char* assignment :
+       {"motor_tau=0.025", "control_rate=500", "control_delay=0.004", "noise_position=5e-3",
+        "noise_velocity=1e-2", "noise_angle=1e-3", "noise_rate=1e-2", "drag=0.15", "wind_speed=3",
+        "wind_direction=0.5", "turbulence=light", "mass_scale=1.1", "Ixx_scale=0.9",
+        "Iyy_scale=1.1", "Izz_scale=1.05", "thrust_scale=0.95", "torque_scale=1.05"})
+    apply_setting_assignment(s, assignment);
+  return s;
+}
+
+// One evaluation of the `step` problem at the paper's gains: the shared reference table, 18 states.
+void step_evaluation(benchmark::State& state, const ModelSettings& settings) {
+  const QuadrotorTuningProblem problem = make_quadrotor_problem("step", settings);
+  const std::vector<double> gains = problem.paper_point();
+  double j = 0.0;
+  for (auto _ : state) benchmark::DoNotOptimize(j = problem(gains));
+  if (j >= settings.divergence_penalty) state.SkipWithError("the paper's gains diverged");
+  set_step_counters(state, 10000);
+}
+void BM_StepEvaluation(benchmark::State& state) {
+  step_evaluation(state, ModelSettings{});
+}
+BENCHMARK(BM_StepEvaluation)->Unit(benchmark::kMillisecond);
+// The same under every section-9 setting (realism_settings): target at most 1.5x
+// BM_StepEvaluation.
+void BM_StepEvaluationRealism(benchmark::State& state) {
+  step_evaluation(state, realism_settings());
+}
+BENCHMARK(BM_StepEvaluationRealism)->Unit(benchmark::kMillisecond);
+
+#ifdef QUADTUNE_HAVE_CERES
+// The derivatives of `step` at the paper's gains, to set against BM_StepEvaluation: the exact
+// residual Jacobian (the simulation on 12-wide Jets), the same Jacobian by central differences
+// (2n + 1 = 25 residual evaluations, as `ceres` takes it) and the exact gradient of J.
+void BM_StepResidualJacobianAutodiff(benchmark::State& state) {
+  const QuadrotorTuningProblem problem = make_quadrotor_problem("step");
+  const std::vector<double> gains = problem.paper_point();
+  std::vector<double> r(problem.residual_count()),
+      jacobian(problem.residual_count() * problem.dimension());
+  double f = 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(quadrotor_residual_jacobian(problem, gains, r, jacobian, f));
+  set_step_counters(state, 10000);
+}
+BENCHMARK(BM_StepResidualJacobianAutodiff)->Unit(benchmark::kMillisecond);
+
+void BM_StepResidualJacobianCentral(benchmark::State& state) {
+  const QuadrotorTuningProblem problem = make_quadrotor_problem("step");
+  const std::vector<double> gains = problem.paper_point();
+  const std::size_t n = problem.dimension(), m = problem.residual_count();
+  std::vector<double> r(m), up(m), down(m), jacobian(m * n);
+  double f = 0;
+  for (auto _ : state) {
+    problem.residuals(gains, r, f);
+    for (std::size_t j = 0; j < n; ++j) {
+      std::vector<double> x = gains;
+      const double h = 1e-6 * std::max(1.0, std::abs(x[j]));
+      x[j] = gains[j] + h;
+      problem.residuals(x, up, f);
+      x[j] = gains[j] - h;
+      problem.residuals(x, down, f);
+      for (std::size_t i = 0; i < m; ++i) jacobian[i * n + j] = (up[i] - down[i]) / (2 * h);
+    }
+    benchmark::DoNotOptimize(jacobian.data());
+  }
+  set_step_counters(state, 10000);
+}
+BENCHMARK(BM_StepResidualJacobianCentral)->Unit(benchmark::kMillisecond);
+
+void BM_StepGradientAutodiff(benchmark::State& state) {
+  const QuadrotorTuningProblem problem = make_quadrotor_problem("step");
+  const std::vector<double> gains = problem.paper_point();
+  std::vector<double> gradient(problem.dimension());
+  for (auto _ : state) benchmark::DoNotOptimize(quadrotor_gradient(problem, gains, gradient));
+  set_step_counters(state, 10000);
+}
+BENCHMARK(BM_StepGradientAutodiff)->Unit(benchmark::kMillisecond);
+#endif
+// `width` evaluations of the `step` problem through its batch objective, the candidates side by
+// side in SIMD lanes (problems/quadrotor_batch.h): items per second are `step` evaluations per
+// second, s_per_eval the time per candidate. The candidates are the paper's gains scaled by up to
+// +-10%, all stable, so that no lane stops early.
+void step_batch(benchmark::State& state, const ModelSettings& settings) {
+  const auto problem =
+      std::make_shared<const QuadrotorTuningProblem>(make_quadrotor_problem("step", settings));
+  const Problem generic = as_generic_problem(problem);
+  const std::size_t width = static_cast<std::size_t>(state.range(0));
+  const std::vector<double> paper = problem->paper_point();
+  std::vector<double> points;
+  for (std::size_t i = 0; i < width; ++i)
+    for (double g : paper)
+      points.push_back(g * (0.9 + 0.2 * static_cast<double>(i) / static_cast<double>(width)));
+  std::vector<double> values(width);
+  for (auto _ : state) {
+    generic.batch_objective(PointSet{points, paper.size()}, values);
+    benchmark::DoNotOptimize(values.data());
+  }
+  for (double j : values)
+    if (j >= settings.divergence_penalty) state.SkipWithError("a candidate diverged");
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(width));
+  state.counters["s_per_eval"] = seconds_per(static_cast<double>(width));
+  state.counters["s_per_rk4_step"] = seconds_per(static_cast<double>(width) * 10000.0);
+}
+void BM_StepBatch(benchmark::State& state) {
+  step_batch(state, ModelSettings{});
+}
+BENCHMARK(BM_StepBatch)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
+// The same under every section-9 setting: target at most 1.5x BM_StepBatch at the same width.
+void BM_StepBatchRealism(benchmark::State& state) {
+  step_batch(state, realism_settings());
+}
+BENCHMARK(BM_StepBatchRealism)->Arg(8)->Unit(benchmark::kMillisecond);
+
+// The same evaluation through the literal 38-state ODE (prefilter integrated with the plant):
+// what a plain scalar loop of the model costs.
+void BM_StepEvaluationFullOde(benchmark::State& state) {
+  const ModelSettings settings;
+  const Trajectory trajectory = make_scenario("step");
+  const LoopGains<double> gains =
+      expand_gains(GainLayout::kShared12, std::span<const double>(kPaperGains));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(simulate_quadrotor_full_ode(settings, trajectory, gains).rmse);
+  set_step_counters(state, 10000);
+}
+BENCHMARK(BM_StepEvaluationFullOde)->Unit(benchmark::kMillisecond);
+
+// Building a scenario's reference table, which every problem does once.
+void BM_StepReferenceTable(benchmark::State& state) {
+  const ModelSettings settings;
+  const Trajectory trajectory = make_scenario("step");
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        ReferenceTable(trajectory, settings.plant.prefilter, settings.plant.dt).steps());
+}
+BENCHMARK(BM_StepReferenceTable)->Unit(benchmark::kMillisecond);
+
+// The objective alone: sphere:12, the cheap function of the overhead benchmarks.
+void BM_Sphere12Objective(benchmark::State& state) {
+  const Problem sphere = make_test_function("sphere:12");
+  std::vector<double> x(12, 0.3);
+  for (auto _ : state) {
+    x[0] += 1e-9;
+    benchmark::DoNotOptimize(sphere.objective(x));
+  }
+  state.counters["s_per_eval"] = seconds_per(1.0);
+}
+BENCHMARK(BM_Sphere12Objective);
+
+// A whole run on sphere:12: its time per evaluation, less BM_Sphere12Objective's, is what the
+// optimizer itself costs per evaluation (target: under 1% of one `step` evaluation).
+void optimizer_overhead(benchmark::State& state, const std::string& name) {
+  const Optimizer optimizer = builtin_optimizers().make(name);
+  const Problem sphere = make_test_function("sphere:12");
+  constexpr std::size_t kBudget = 20000;
+  double evaluations = 0;
+  for (auto _ : state) {
+    const Summary s = minimize(optimizer, sphere, {kBudget, 1, {}});
+    evaluations += static_cast<double>(s.evaluations);
+    benchmark::DoNotOptimize(s.best_f);
+  }
+  state.counters["s_per_eval"] =
+      benchmark::Counter(evaluations, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+// One full `tune` run on `step` at a small budget, with the best J it reached and the evaluations
+// it spent as counters.
+constexpr std::size_t kTuneBudget = 200;
+constexpr std::uint64_t kTuneSeed = 1;
+
+void tune_run(benchmark::State& state, const std::string& name) {
+  const Optimizer optimizer = builtin_optimizers().make(name);
+  const Problem step = make_problem("step");
+  Summary summary;
+  for (auto _ : state) summary = minimize(optimizer, step, {kTuneBudget, kTuneSeed, {}});
+  state.counters["best_J"] = summary.best_f;
+  state.counters["evaluations"] = static_cast<double>(summary.evaluations);
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(summary.evaluations));
+}
+
+// Thread scaling: `threads` independent runs on `step` (as campaign cells are) on as many threads.
+// Items per second are `step` evaluations per second over all threads. Two kinds of cell:
+// random search evaluates SIMD batches, LN_BOBYQA one scalar point at a time.
+void BM_CellThreadScaling(benchmark::State& state, const char* optimizer_name) {
+  const std::size_t threads = static_cast<std::size_t>(state.range(0));
+  const Optimizer optimizer = builtin_optimizers().make(optimizer_name);
+  const Problem step = make_problem("step");
+  constexpr std::size_t kBudget = 100;
+  for (auto _ : state) {
+    std::vector<std::thread> workers;
+    for (std::size_t t = 0; t < threads; ++t)
+      workers.emplace_back([&, t] {
+        benchmark::DoNotOptimize(minimize(optimizer, step, {kBudget, t + 1, {}}).best_f);
+      });
+    for (std::thread& w : workers) w.join();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(threads * kBudget));
+}
+BENCHMARK_CAPTURE(BM_CellThreadScaling, batch_random, "random")
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+#ifdef QUADTUNE_HAVE_NLOPT
+BENCHMARK_CAPTURE(BM_CellThreadScaling, scalar_bobyqa, "nlopt:LN_BOBYQA")
+    ->Arg(1)
+    ->Arg(2)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+#endif
+
+void register_optimizer_benchmarks() {
+  const OptimizerRegistry registry = builtin_optimizers();
+  for (const OptimizerInfo& info : registry.list()) {
+    if (info.name.find('<') != std::string::npos) continue;  // a family, such as nlopt:<ALG>
+    benchmark::RegisterBenchmark(("BM_OptimizerOverhead/" + info.name).c_str(), optimizer_overhead,
+                                 info.name)
+        ->Unit(benchmark::kMillisecond);
+  }
+  std::vector<std::string> tuned;
+  for (const OptimizerInfo& info : registry.list())
+    if (info.name.find('<') == std::string::npos) tuned.push_back(info.name);
+  for (const char* member : {"nlopt:LN_BOBYQA", "nlopt:LN_SBPLX", "nlopt:GN_CRS2_LM"}) {
+    try {
+      registry.make(member);
+      tuned.emplace_back(member);
+    } catch (const std::invalid_argument&) {
+      // this build has no NLopt
+    }
+  }
+  for (const std::string& name : tuned)
+    benchmark::RegisterBenchmark(("BM_TuneStep/" + name).c_str(), tune_run, name)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->Iterations(1);
+}
+
+}  // namespace
+}  // namespace quadtune
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  quadtune::register_optimizer_benchmarks();
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+  benchmark::AddCustomContext("git_revision", quadtune::git_revision());
+  benchmark::AddCustomContext("model_settings",
+                              quadtune::to_json(quadtune::ModelSettings{}).dump());
+  benchmark::AddCustomContext("realism_settings",
+                              quadtune::to_json(quadtune::realism_settings()).dump());
+  benchmark::AddCustomContext("fitness_scenario", "step");
+  benchmark::AddCustomContext("tune_budget", std::to_string(quadtune::kTuneBudget));
+  benchmark::AddCustomContext("seeds",
+                              "BM_TuneStep: " + std::to_string(quadtune::kTuneSeed) +
+                                  "; BM_OptimizerOverhead: 1; BM_CellThreadScaling: 1..threads");
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

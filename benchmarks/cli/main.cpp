@@ -1,8 +1,0 @@
-// quadtune: the command-line tool (DESIGN.md section 5).
-
-#include "benchmarks/cli/cli.h"
-
-int main(int argc, char** argv) {
-  const quadtune::OptimizerRegistry registry = quadtune::builtin_optimizers();
-  return quadtune::run_cli(argc, argv, registry);
-}

@@ -1,0 +1,407 @@
+#include "campaign/campaign.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <deque>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <optional>
+#include <ostream>
+#include <set>
+#include <span>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include "campaign/campaign_lock.h"
+#include "problems/problem_registry.h"
+#include "campaign/result_record.h"
+#include "campaign/results_file.h"
+#include "campaign/tuning_run.h"
+#include "campaign/version.h"
+#include "optimizers/observer.h"
+#include "util/file_text.h"
+
+namespace quadtune {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Writes `text` to `path` through a temporary file and a rename, so a reader never sees half.
+void write_atomically(const fs::path& path, const std::string& text) {
+  const fs::path temporary = path.string() + ".partial";
+  try {
+    write_file_text(temporary, text);
+  } catch (const std::runtime_error&) {
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    throw;
+  }
+  fs::rename(temporary, path);
+}
+
+std::string utc_now() {
+  const std::time_t now = std::time(nullptr);
+  char text[32];
+  std::strftime(text, sizeof(text), "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  return text;
+}
+
+// Checks or creates DIR/campaign.json.
+void prepare_manifest(const fs::path& dir, const nlohmann::ordered_json& config) {
+  const fs::path manifest = dir / "campaign.json";
+  if (fs::exists(manifest)) {
+    nlohmann::json existing;
+    try {
+      existing = nlohmann::json::parse(read_file_text(manifest).value_or(""));
+    } catch (const nlohmann::json::exception&) {  // parse_error, or out_of_range for 1e99999
+      throw std::invalid_argument(manifest.string() + " is not valid JSON");
+    }
+    if (!existing.contains("config") || existing["config"] != nlohmann::json(config))
+      throw std::invalid_argument(dir.string() +
+                                  " holds a different campaign; resume it with its own config "
+                                  "(see its campaign.json) or choose another --out");
+    return;
+  }
+  const nlohmann::ordered_json doc = {{"config", config},
+                                      {"provenance",
+                                       {{"version", git_revision()},
+                                        {"compiler", compiler_description()},
+                                        {"host", host_name()},
+                                        {"started", utc_now()}}}};
+  write_atomically(manifest, doc.dump(2) + "\n");
+}
+
+// Reads the finished cells of DIR/results.jsonl. A last line without its newline, or one that is
+// not a complete record, was cut by a kill: it is removed from the file, with a warning. Several
+// records of one cell (only a writer that ignored the lock can leave them) are counted once.
+std::set<std::string> finished_cells(const fs::path& results, std::ostream& log) {
+  std::set<std::string> done;
+  if (!fs::exists(results)) return done;
+  const std::optional<std::string> text = read_file_text(results);
+  if (!text) throw std::invalid_argument("cannot read " + results.string());
+  const ResultsScan scan = scan_results(*text);
+  if (scan.bad_line > 0)
+    throw std::invalid_argument(results.string() + ": line " + std::to_string(scan.bad_line) +
+                                " is not a result record; remove it to resume");
+  std::string repeated;
+  for (const auto& [key, line] : scan.records)
+    if (!done.insert(key).second) repeated += (repeated.empty() ? "" : ", ") + std::to_string(line);
+  if (!repeated.empty())
+    log << "quadtune campaign: warning: " << results.string() << " lines " << repeated
+        << " repeat cells of earlier lines (a writer that ignored the campaign lock); each cell "
+           "counts once\n";
+  if (scan.partial_last_line) {
+    log << "quadtune campaign: discarding a partial last line (" << text->size() - scan.kept_bytes
+        << " bytes) of " << results.string() << ", left by an interrupted run\n";
+    fs::resize_file(results, scan.kept_bytes);
+  } else if (scan.missing_newline) {
+    // A whole record without its newline: keep it and finish the line.
+    std::ofstream out(results, std::ios::binary | std::ios::app);
+    out << '\n';
+    out.close();
+    if (!out) throw std::runtime_error("cannot write " + results.string());
+  }
+  return done;
+}
+
+// Stops a cell's optimizer at its next evaluation once `stop` is set: the cell is abandoned.
+class StopObserver : public Observer {
+ public:
+  explicit StopObserver(const std::atomic<bool>& stop) : stop_(stop) {}
+  bool on_evaluation(std::span<const double>, double, const Progress&) override { return stop_; }
+  bool on_generation(const Progress&) override { return stop_; }
+
+ private:
+  const std::atomic<bool>& stop_;
+};
+
+// Progress on stderr: cells done of the total, evaluations per second and an ETA; a bar on a
+// terminal, a line every few seconds otherwise. One thread at a time.
+class CampaignProgress {
+ public:
+  CampaignProgress(std::size_t total, std::size_t done, bool enabled, std::ostream& log)
+      : total_(total),
+        done_(done),
+        start_done_(done),
+        log_(log),
+        enabled_(enabled),
+        terminal_(::isatty(STDERR_FILENO) == 1),
+        started_(std::chrono::steady_clock::now()) {}
+
+  void cell_finished(std::size_t evaluations) {
+    ++done_;
+    evaluations_ += evaluations;
+    draw(false);
+  }
+  void finish() { draw(true); }
+
+ private:
+  void draw(bool final) {
+    if (!enabled_) return;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    if (!final && elapsed - last_drawn_ < (terminal_ ? 0.2 : 5.0)) return;
+    last_drawn_ = elapsed;
+    const std::size_t ran = done_ - start_done_;
+    const double rate = elapsed > 0 ? static_cast<double>(evaluations_) / elapsed : 0.0;
+    const double eta =
+        ran > 0 ? elapsed / static_cast<double>(ran) * static_cast<double>(total_ - done_) : 0.0;
+    char line[160];
+    if (terminal_) {
+      constexpr int kWidth = 30;
+      const int filled =
+          total_
+              ? static_cast<int>(kWidth * static_cast<double>(done_) / static_cast<double>(total_))
+              : kWidth;
+      std::string bar(static_cast<std::size_t>(filled), '#');
+      bar.resize(kWidth, '.');
+      std::snprintf(line, sizeof(line), "\r[%s] %zu/%zu cells  %.0f evals/s  ETA %.0f s  ",
+                    bar.c_str(), done_, total_, rate, eta);
+      log_ << line << (final ? "\n" : "") << std::flush;
+    } else {
+      std::snprintf(line, sizeof(line),
+                    "quadtune campaign: %zu/%zu cells, %.0f evals/s, ETA %.0f s\n", done_, total_,
+                    rate, eta);
+      log_ << line << std::flush;
+    }
+  }
+
+  std::size_t total_, done_, start_done_;
+  std::size_t evaluations_ = 0;
+  std::ostream& log_;
+  bool enabled_, terminal_;
+  double last_drawn_ = -1e9;
+  std::chrono::steady_clock::time_point started_;
+};
+
+}  // namespace
+
+// Here rather than in campaign_config.cpp, so that the parser links without the plant.
+CampaignConfig parse_campaign_config(const std::string& text, const OptimizerRegistry& registry) {
+  return parse_campaign_config(text, registry, [](const std::string& name) { make_problem(name); });
+}
+
+std::string compiler_description() {
+#if defined(__clang__)
+  return std::string("clang ") + __clang_version__;
+#elif defined(__GNUC__)
+  return std::string("gcc ") + __VERSION__;
+#else
+  return "unknown";
+#endif
+}
+
+struct CampaignWriter::State {
+  std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+  std::vector<CampaignCell> cells;
+  std::vector<std::size_t> remaining;
+  std::size_t already_done = 0;
+  std::size_t appended = 0;
+  std::set<std::string> recorded;  // the cells in results.jsonl
+  std::optional<CampaignLock> lock;
+  std::optional<ResultAppender> writer;
+  std::ostream* log = nullptr;
+  std::optional<CampaignProgress> progress;
+};
+
+CampaignWriter::CampaignWriter(const CampaignConfig& config, const CampaignRunOptions& options,
+                               std::ostream& log)
+    : state_(std::make_unique<State>()) {
+  const fs::path dir(options.out_dir);
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error || !fs::is_directory(dir))
+    throw std::invalid_argument("cannot create --out directory " + dir.string());
+  State& s = *state_;
+  s.lock.emplace(dir);  // before anything in DIR is read or written
+  s.log = &log;
+  prepare_manifest(dir, to_json(config));
+  const fs::path results = dir / "results.jsonl";
+  s.recorded = finished_cells(results, log);
+
+  s.cells = campaign_cells(config);
+  for (std::size_t i = 0; i < s.cells.size(); ++i) {
+    if (s.recorded.count(cell_key(config, s.cells[i])))
+      ++s.already_done;
+    else
+      s.remaining.push_back(i);
+  }
+  if (options.max_cells > 0 && s.remaining.size() > options.max_cells)
+    s.remaining.resize(options.max_cells);
+  s.writer.emplace(results);
+  s.progress.emplace(s.cells.size(), s.already_done, options.progress, log);
+}
+
+CampaignWriter::~CampaignWriter() = default;
+
+const std::vector<CampaignCell>& CampaignWriter::cells() const {
+  return state_->cells;
+}
+const std::vector<std::size_t>& CampaignWriter::remaining() const {
+  return state_->remaining;
+}
+
+bool CampaignWriter::append(const std::string& record, std::size_t evaluations) {
+  State& s = *state_;
+  const std::string others = s.writer->appended_by_others();
+  for (const auto& [key, line] : scan_results(others).records) s.recorded.insert(key);
+  const std::string key = record_cell_key(nlohmann::json::parse(record));
+  if (!s.recorded.insert(key).second) {
+    *s.log << "quadtune campaign: warning: not appending a second record of cell " << key
+           << ", which another writer put in results.jsonl\n";
+    return false;
+  }
+  try {
+    s.writer->append(record);
+  } catch (...) {
+    s.recorded.erase(key);
+    throw;
+  }
+  ++s.appended;
+  s.progress->cell_finished(evaluations);
+  return true;
+}
+
+CampaignOutcome CampaignWriter::finish() {
+  state_->progress->finish();
+  CampaignOutcome outcome;
+  outcome.total_cells = state_->cells.size();
+  outcome.already_done = state_->already_done;
+  outcome.ran = state_->appended;
+  outcome.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - state_->started).count();
+  return outcome;
+}
+
+std::vector<CampaignCell> share_of(const std::vector<CampaignCell>& cells,
+                                   const std::vector<std::size_t>& remaining, std::size_t rank,
+                                   std::size_t ranks) {
+  std::vector<CampaignCell> share;
+  for (std::size_t i = rank; i < remaining.size(); i += ranks)
+    share.push_back(cells.at(remaining[i]));
+  return share;
+}
+
+std::exception_ptr run_cells(const CampaignConfig& config, const OptimizerRegistry& registry,
+                             const std::vector<CampaignCell>& cells, std::size_t jobs,
+                             const RecordHandler& on_record, const std::function<bool()>& poll) {
+  const ModelSettings settings;
+  std::mutex mutex;  // guards everything below but `next` and `stop`
+  std::condition_variable changed;
+  std::deque<std::pair<std::string, std::size_t>> finished;  // records not yet handed over
+  const std::size_t thread_count = std::min(std::max<std::size_t>(1, jobs), cells.size());
+  std::size_t running = thread_count;  // worker threads not yet finished
+  std::exception_ptr first_error;
+  std::atomic<std::size_t> next{0};
+  std::atomic<bool> stop{false};
+  auto fail = [&](std::exception_ptr error) {  // with `mutex` held
+    if (!first_error) first_error = error;
+    stop = true;
+  };
+
+  auto worker = [&] {
+    while (!stop) {
+      const std::size_t i = next++;
+      if (i >= cells.size()) break;
+      const CampaignCell& cell = cells[i];
+      try {
+        const CampaignOptimizer& o = config.optimizers[cell.optimizer];
+        StopObserver stopper(stop);
+        const TuningRun run = run_tuning(registry.make(o.name, o.options), cell.problem, settings,
+                                         config.budget, cell.seed, {&stopper});
+        // Stopped in the middle: abandoned, to run again on resume.
+        if (run.summary.termination == Termination::kStoppedByObserver) continue;
+        nlohmann::ordered_json record = result_record(run.summary, run.extras);
+        record["repetition"] = cell.repetition;
+        record["campaign_seed"] = config.seed;
+        std::lock_guard<std::mutex> lock(mutex);
+        finished.emplace_back(record.dump(), run.summary.evaluations);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        fail(std::current_exception());
+      }
+      changed.notify_one();
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    --running;
+    changed.notify_one();
+  };
+  std::vector<std::thread> threads;
+  for (std::size_t j = 0; j < thread_count; ++j) threads.emplace_back(worker);
+
+  // The calling thread hands the records over, so that on_record and poll never run
+  // concurrently (MPI needs only MPI_THREAD_FUNNELED).
+  std::unique_lock<std::mutex> lock(mutex);
+  bool handing_over = true;  // until on_record fails (a full disk): then no record more
+  for (;;) {
+    while (!finished.empty()) {
+      const auto [record, evaluations] = std::move(finished.front());
+      finished.pop_front();
+      if (!handing_over) continue;
+      lock.unlock();
+      try {
+        on_record(record, evaluations);
+      } catch (...) {
+        lock.lock();
+        fail(std::current_exception());
+        handing_over = false;
+        lock.unlock();
+      }
+      lock.lock();
+    }
+    if (running == 0) break;
+    const auto ready = [&] { return !finished.empty() || running == 0; };
+    if (!poll) {
+      changed.wait(lock, ready);
+      continue;
+    }
+    lock.unlock();
+    bool stop_now = false;
+    try {
+      stop_now = poll();
+    } catch (...) {
+      lock.lock();
+      fail(std::current_exception());
+      lock.unlock();
+    }
+    lock.lock();
+    if (stop_now) stop = true;
+    changed.wait_for(lock, std::chrono::milliseconds(5), ready);
+  }
+  lock.unlock();
+  for (std::thread& t : threads) t.join();
+  return first_error;
+}
+
+int interrupt_signal(const CampaignRunOptions& options) {
+  return options.interrupt ? options.interrupt->load() : 0;
+}
+
+CampaignOutcome run_campaign(const CampaignConfig& config, const OptimizerRegistry& registry,
+                             const CampaignRunOptions& options, std::ostream& log) {
+  CampaignWriter writer(config, options, log);
+  const std::exception_ptr error = run_cells(
+      config, registry, share_of(writer.cells(), writer.remaining(), 0, 1), options.jobs,
+      [&](const std::string& record, std::size_t evaluations) {
+        writer.append(record, evaluations);
+      },
+      [&] { return interrupt_signal(options) != 0; });
+  if (error) std::rethrow_exception(error);
+  CampaignOutcome outcome = writer.finish();
+  if (outcome.already_done + outcome.ran < outcome.total_cells)
+    outcome.interrupted_by = interrupt_signal(options);
+  return outcome;
+}
+
+}  // namespace quadtune

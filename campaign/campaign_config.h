@@ -1,0 +1,80 @@
+#pragma once
+
+// A campaign: the optimizer x problem x seed grid of DESIGN.md section 5, from a JSON config.
+//
+//   {"optimizers": [{"name": "pso", "options": {"population": 40}}, {"name": "ga"}],
+//    "problems": ["step"], "seeds": 10, "budget": 1000, "seed": 1}
+//
+// `seeds` is a count or a list. A count N gives N repetitions whose run seeds are derived from the
+// campaign seed and the cell (optimizer, options, problem, repetition), so no two cells share a
+// stream; a list gives the run seeds themselves, so any cell can be rerun with `quadtune tune
+// --seed S`.
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "optimizers/registry.h"
+
+namespace quadtune {
+
+struct CampaignOptimizer {
+  std::string name;
+  std::vector<OptionAssignment> options;    // as given
+  nlohmann::ordered_json resolved_options;  // every option's value, defaults included
+};
+
+struct CampaignConfig {
+  std::vector<CampaignOptimizer> optimizers;
+  std::vector<std::string> problems;
+  std::size_t seed_count = 10;           // used when seed_list is empty
+  std::vector<std::uint64_t> seed_list;  // explicit run seeds
+  std::size_t budget = 1000;
+  std::uint64_t seed = 1;  // the campaign seed
+};
+
+// One run of the grid.
+struct CampaignCell {
+  std::size_t optimizer = 0;  // index into CampaignConfig::optimizers
+  std::string problem;
+  std::size_t repetition = 0;
+  std::uint64_t seed = 0;  // the run's seed
+};
+
+// Parses and fully validates a config. Throws std::invalid_argument naming the offending key and
+// value (malformed JSON, unknown keys, wrong types, a budget below 1 or above 10^12, an empty list,
+// unknown optimizers, options or problems, duplicate cells, more than 10^6 cells). Each problem
+// is checked by making it once (problems/problem_registry.h).
+CampaignConfig parse_campaign_config(const std::string& text, const OptimizerRegistry& registry);
+
+// The same with the problem check given: it throws std::invalid_argument for a name that is not
+// usable. Without the plant behind make_problem, the parser links alone (the fuzz target,
+// tests/fuzz/fuzz_campaign_config.cpp).
+using ProblemCheck = std::function<void(const std::string& name)>;
+CampaignConfig parse_campaign_config(const std::string& text, const OptimizerRegistry& registry,
+                                     const ProblemCheck& check_problem);
+
+// The largest budget and number of cells a config may ask for.
+inline constexpr std::uint64_t kMaxBudget = 1'000'000'000'000;
+inline constexpr std::size_t kMaxCells = 1'000'000;
+
+// The built-in default campaign (fpa, fpa-yang, ga, pso, bat, random, nlopt:LN_BOBYQA,
+// nlopt:LN_SBPLX, nlopt:GN_CRS2_LM and ceres on `step`, 10 seeds, budget 1000), less the
+// optimizers this build lacks.
+CampaignConfig default_campaign_config(const OptimizerRegistry& registry);
+
+// The resolved config, as written to campaign.json and compared on resume.
+nlohmann::ordered_json to_json(const CampaignConfig& config);
+
+// Every cell, optimizers outermost, then problems, then repetitions.
+std::vector<CampaignCell> campaign_cells(const CampaignConfig& config);
+
+// The identity of a cell: optimizer, options, problem and seed, as record_cell_key
+// (campaign/results_file.h) reads it from the cell's record.
+std::string cell_key(const CampaignConfig& config, const CampaignCell& cell);
+
+}  // namespace quadtune

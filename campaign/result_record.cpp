@@ -1,0 +1,56 @@
+#include "campaign/result_record.h"
+
+#include <unistd.h>
+
+#include <cmath>
+
+#include "campaign/version.h"
+
+namespace quadtune {
+namespace {
+
+nlohmann::ordered_json finite_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+
+}  // namespace
+
+std::string host_name() {
+  char name[256] = {};
+  if (::gethostname(name, sizeof(name) - 1) != 0) return "unknown";
+  return name;
+}
+
+nlohmann::ordered_json result_record(const Summary& s, const RecordExtras& extras) {
+  nlohmann::ordered_json history = nlohmann::ordered_json::array();
+  for (const auto& [evaluations, best] : s.history)
+    history.push_back({evaluations, finite_or_null(best)});
+  nlohmann::ordered_json r = {
+      {"optimizer", s.optimizer},
+      {"options", s.options},
+      {"problem", s.problem},
+      {"seed", s.seed},
+      {"budget", s.budget},
+      {"evaluations", s.evaluations},
+      {"gradient_evaluations", s.gradient_evaluations},
+      {"best_f", finite_or_null(s.best_f)},
+      {"best_x", s.best_x},
+      {"termination", termination_name(s.termination)},
+      {"wall_s", s.wall_seconds},
+      {"history", history},
+  };
+  if (!extras.generalisation.empty()) {
+    nlohmann::ordered_json g = nlohmann::ordered_json::object();
+    for (const auto& [scenario, j] : extras.generalisation) g[scenario] = finite_or_null(j);
+    r["generalisation"] = g;
+  }
+  if (!extras.best_gains.empty()) r["best_gains"] = extras.best_gains;
+  r["restarts"] = s.restarts;
+  r["generations"] = s.generations;
+  if (!s.message.empty()) r["message"] = s.message;
+  r["version"] = git_revision();
+  r["host"] = host_name();
+  return r;
+}
+
+}  // namespace quadtune

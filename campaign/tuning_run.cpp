@@ -1,0 +1,30 @@
+#include "campaign/tuning_run.h"
+
+#include <memory>
+
+#include "problems/problem_registry.h"
+#include "optimizers/test_functions.h"
+
+namespace quadtune {
+
+TuningRun run_tuning(const Optimizer& optimizer, std::string_view problem_name,
+                     const ModelSettings& settings, std::size_t budget, std::uint64_t seed,
+                     std::vector<Observer*> observers) {
+  std::shared_ptr<const QuadrotorTuningProblem> quadrotor;
+  Problem problem;
+  if (is_test_function_name(problem_name)) {
+    problem = make_test_function(problem_name);
+  } else {
+    quadrotor = std::make_shared<const QuadrotorTuningProblem>(
+        make_quadrotor_problem(problem_name, settings));
+    problem = as_generic_problem(quadrotor);
+  }
+  TuningRun run{minimize(optimizer, problem, {budget, seed, std::move(observers)}), {}};
+  if (quadrotor && !run.summary.best_x.empty()) {
+    run.extras.generalisation = generalisation(*quadrotor, run.summary.best_x);
+    run.extras.best_gains = quadrotor->full_gains(run.summary.best_x);
+  }
+  return run;
+}
+
+}  // namespace quadtune

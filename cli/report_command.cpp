@@ -1,0 +1,46 @@
+// `quadtune report DIR [--out REPORTDIR] [--bench BENCH.json]` (DESIGN.md sections 5 and 7): the
+// comparison report of a campaign directory, REPORTDIR defaulting to DIR/report.
+
+#include <fmt/core.h>
+
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "cli/command.h"
+#include "cli/report_flights.h"
+#include "reports/report.h"
+
+namespace quadtune::cli {
+namespace {
+
+int run_report(const reports::ReportOptions& options) {
+  const QuadrotorFlights flights;
+  const reports::ReportOutcome outcome = reports::write_report(options, flights);
+  for (const std::string& warning : outcome.warnings)
+    std::cerr << "quadtune report: warning: " << warning << '\n';
+  // The one line on stdout, so that scripts can open it: the report's page.
+  fmt::print("{}\n", outcome.index_html.string());
+  return 0;
+}
+
+}  // namespace
+
+void add_report_command(CLI::App& app, CommandAction& action) {
+  auto options = std::make_shared<reports::ReportOptions>();
+  CLI::App* report = app.add_subcommand(
+      "report",
+      "Write the comparison report of a campaign: REPORTDIR/index.html, report.md and "
+      "figures/*.svg; prints the path of index.html");
+  report
+      ->add_option("dir", options->campaign_dir,
+                   "Campaign directory (campaign.json and results.jsonl)")
+      ->required();
+  report->add_option("--out", options->out_dir, "Report directory (default: DIR/report)");
+  report->add_option("--bench", options->bench_path,
+                     "Google Benchmark JSON from quadtune-bench --benchmark_out=F "
+                     "--benchmark_out_format=json, for the cost table");
+  report->callback([&action, options] { action = [options] { return run_report(*options); }; });
+}
+
+}  // namespace quadtune::cli

@@ -1,0 +1,105 @@
+// `quadtune tune --optimizer O --problem P --budget N --seed S [--json]` (DESIGN.md section 5):
+// one run, printed as the result record of section 6.
+
+#include <fmt/core.h>
+#include <fmt/ranges.h>
+
+#include <charconv>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "campaign/campaign_config.h"
+#include "cli/command.h"
+#include "campaign/tuning_run.h"
+#include "optimizers/observers.h"
+
+namespace quadtune::cli {
+namespace {
+
+struct TuneOptions {
+  std::string optimizer;
+  std::string problem = "step";
+  std::string budget = "1000";
+  std::string seed = "1";
+  std::vector<std::string> options;
+  std::vector<std::string> settings;
+  bool json = false;
+};
+
+template <class Integer>
+Integer parse_integer(const std::string& what, const std::string& text, Integer minimum) {
+  Integer value{};
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || text[0] == '-' || error != std::errc() || end != text.data() + text.size() ||
+      value < minimum)
+    throw UsageError(what + " must be an integer of at least " + std::to_string(minimum) +
+                     ", got '" + text + "'");
+  return value;
+}
+
+int run_tune(const TuneOptions& options, const OptimizerRegistry& registry) {
+  const auto budget = parse_integer<std::size_t>("--budget", options.budget, 1);
+  if (budget > kMaxBudget)
+    throw UsageError("--budget must be at most " + std::to_string(kMaxBudget) + ", got '" +
+                     options.budget + "'");
+  const auto seed = parse_integer<std::uint64_t>("--seed", options.seed, 0);
+
+  std::vector<OptionAssignment> assignments;
+  for (const std::string& text : options.options) {
+    const QualifiedOption o = parse_qualified_option(text);
+    if (o.optimizer != options.optimizer)
+      throw UsageError("option '" + text + "' is for " + o.optimizer + ", not " +
+                       options.optimizer);
+    assignments.emplace_back(o.key, o.value);
+  }
+  const Optimizer optimizer = registry.make(options.optimizer, assignments);
+
+  ModelSettings settings;
+  for (const std::string& assignment : options.settings)
+    apply_setting_assignment(settings, assignment);
+  ProgressBar progress;
+  const TuningRun run = run_tuning(optimizer, options.problem, settings, budget, seed, {&progress});
+  const Summary& summary = run.summary;
+  const RecordExtras& extras = run.extras;
+
+  if (options.json) {
+    fmt::print("{}\n", result_record(summary, extras).dump());
+    return 0;
+  }
+  fmt::print("{} on {}: best f = {:.6g} after {} evaluations ({}, {:.2f} s)\n", summary.optimizer,
+             summary.problem, summary.best_f, summary.evaluations,
+             termination_name(summary.termination), summary.wall_seconds);
+  fmt::print("best x = [{:.6g}]\n", fmt::join(summary.best_x, ", "));
+  for (const auto& [scenario, j] : extras.generalisation)
+    fmt::print("  on {:<8} J = {:.6g}{}\n", scenario, j,
+               j >= settings.divergence_penalty ? " (diverged)" : "");
+  return 0;
+}
+
+}  // namespace
+
+void add_tune_command(CLI::App& app, CommandAction& action, const OptimizerRegistry& registry) {
+  auto options = std::make_shared<TuneOptions>();
+  CLI::App* tune =
+      app.add_subcommand("tune", "Run one optimizer on one problem and print the result");
+  tune->add_option("--optimizer", options->optimizer, "Optimizer name (see `quadtune list`)")
+      ->required();
+  tune->add_option("--problem", options->problem,
+                   "Problem name: step, step18, loop:..., sphere:N, rosenbrock:N, rastrigin:N, "
+                   "ackley:N, ellipsoid:N, ellipsoid_rotated:N")
+      ->capture_default_str();
+  tune->add_option("--budget", options->budget, "Objective evaluations allowed (at least 1)")
+      ->capture_default_str();
+  tune->add_option("--seed", options->seed, "Seed of the run's generator (a non-negative integer)")
+      ->capture_default_str();
+  tune->add_option("--option", options->options,
+                   "Optimizer option as name.key=value, repeatable (see `quadtune list`)");
+  tune->add_option("--set", options->settings, "Model setting name=value, repeatable");
+  tune->add_flag("--json", options->json, "Print the result record (DESIGN.md section 6) as JSON");
+  tune->callback([&action, &registry, options] {
+    action = [options, &registry] { return run_tune(*options, registry); };
+  });
+}
+
+}  // namespace quadtune::cli

@@ -1,0 +1,331 @@
+#include "problems/model_settings.h"
+#include "problems/flight_conditions.h"
+#include "util/join.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+
+namespace quadtune {
+namespace {
+
+struct Setting {
+  SettingInfo info;
+  std::function<void(ModelSettings&, std::string_view)> set;
+  std::function<nlohmann::json(const ModelSettings&)> get;
+};
+
+std::string format_number(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+double parse_number(std::string_view name, std::string_view text) {
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size())
+    throw std::invalid_argument("setting " + std::string(name) + ": '" + std::string(text) +
+                                "' is not a number");
+  if (!std::isfinite(value))
+    throw std::invalid_argument("setting " + std::string(name) + " must be finite");
+  return value;
+}
+
+template <class Access>
+Setting number(const char* name, const char* description, Access access) {
+  return {{name, description},
+          [name, access](ModelSettings& s, std::string_view text) {
+            access(s) = parse_number(name, text);
+          },
+          [access](const ModelSettings& s) { return nlohmann::json(access(s)); }};
+}
+
+template <class Access>
+Setting flag(const char* name, const char* description, Access access) {
+  return {{name, description},
+          [name, access](ModelSettings& s, std::string_view text) {
+            if (text == "true" || text == "on" || text == "1")
+              access(s) = true;
+            else if (text == "false" || text == "off" || text == "0")
+              access(s) = false;
+            else
+              throw std::invalid_argument("setting " + std::string(name) +
+                                          " must be true or false, got '" + std::string(text) +
+                                          "'");
+          },
+          [access](const ModelSettings& s) { return nlohmann::json(access(s)); }};
+}
+
+// A setting that takes one of a few names: `names[i]` is `values[i]`.
+template <class Value, std::size_t N, class Access>
+Setting choice(const char* name, const char* description, const char* const (&names)[N],
+               const Value (&values)[N], Access access) {
+  return {{name, description},
+          [name, &names, &values, access](ModelSettings& s, std::string_view text) {
+            for (std::size_t i = 0; i < N; ++i)
+              if (text == names[i]) {
+                access(s) = values[i];
+                return;
+              }
+            std::string valid;
+            for (std::size_t i = 0; i < N; ++i)
+              valid += std::string(i == 0 ? "" : i + 1 == N ? " or " : ", ") + names[i];
+            throw std::invalid_argument("setting " + std::string(name) + " must be " + valid +
+                                        ", got '" + std::string(text) + "'");
+          },
+          [&names, &values, access](const ModelSettings& s) {
+            for (std::size_t i = 0; i < N; ++i)
+              if (access(s) == values[i]) return nlohmann::json(names[i]);
+            return nlohmann::json(nullptr);
+          }};
+}
+
+constexpr const char* kRotorModelNames[] = {"ideal", "saturated", "lagged"};
+constexpr RotorModel kRotorModels[] = {RotorModel::kIdeal, RotorModel::kSaturated,
+                                       RotorModel::kLagged};
+constexpr const char* kTurbulenceNames[] = {"none", "light", "moderate"};
+constexpr Turbulence kTurbulences[] = {Turbulence::kNone, Turbulence::kLight,
+                                       Turbulence::kModerate};
+
+// A whole number >= 0, such as a seed.
+Setting seed(const char* name, const char* description, std::uint64_t RealismSettings::*member) {
+  return {{name, description},
+          [name, member](ModelSettings& s, std::string_view text) {
+            std::uint64_t value = 0;
+            const auto [end, error] =
+                std::from_chars(text.data(), text.data() + text.size(), value);
+            if (text.empty() || error != std::errc() || end != text.data() + text.size())
+              throw std::invalid_argument("setting " + std::string(name) +
+                                          " must be a whole number >= 0, got '" +
+                                          std::string(text) + "'");
+            s.plant.realism.*member = value;
+          },
+          [member](const ModelSettings& s) { return nlohmann::json(s.plant.realism.*member); }};
+}
+
+// A number of MODEL.md section 9.
+Setting realism(const char* name, const char* description, double RealismSettings::*member) {
+  return number(
+      name, description, [member](auto& s) -> auto& { return s.plant.realism.*member; });
+}
+
+const std::vector<Setting>& settings_table() {
+  static const std::vector<Setting> table = {
+      number(
+          "Ixx", "roll inertia, kg m^2", [](auto& s) -> auto& { return s.plant.parameters.Ixx; }),
+      number(
+          "Iyy", "pitch inertia, kg m^2", [](auto& s) -> auto& { return s.plant.parameters.Iyy; }),
+      number(
+          "Izz", "yaw inertia, kg m^2", [](auto& s) -> auto& { return s.plant.parameters.Izz; }),
+      number(
+          "Jr", "rotor inertia, kg m^2", [](auto& s) -> auto& { return s.plant.parameters.Jr; }),
+      number(
+          "arm_length", "l, m", [](auto& s) -> auto& { return s.plant.parameters.arm_length; }),
+      number(
+          "thrust_factor", "b, N s^2",
+          [](auto& s) -> auto& { return s.plant.parameters.thrust_factor; }),
+      number(
+          "drag_factor", "d, N m s^2",
+          [](auto& s) -> auto& { return s.plant.parameters.drag_factor; }),
+      number(
+          "mass", "m, kg [resolved: OS4's 0.65]",
+          [](auto& s) -> auto& { return s.plant.parameters.mass; }),
+      number(
+          "gravity", "g, m/s^2", [](auto& s) -> auto& { return s.plant.parameters.gravity; }),
+      number(
+          "max_rotor_speed",
+          "W_max, rad/s, saturated and lagged rotor models, saturation [resolved]",
+          [](auto& s) -> auto& { return s.plant.parameters.max_rotor_speed; }),
+      choice(
+          "rotor_model",
+          "ideal, saturated or lagged (9.1: needs motor_tau > 0, which implies it) "
+          "[resolved: ideal]",
+          kRotorModelNames, kRotorModels, [](auto& s) -> auto& { return s.plant.rotor_model; }),
+      number(
+          "prefilter_pole", "pole of the reference prefilter, rad/s",
+          [](auto& s) -> auto& { return s.plant.prefilter.pole; }),
+      number(
+          "prefilter_dc_gain", "DC gain of the prefilter [resolved: 1, the paper prints 1e-10]",
+          [](auto& s) -> auto& { return s.plant.prefilter.dc_gain; }),
+      number(
+          "dt", "RK4 step, s", [](auto& s) -> auto& { return s.plant.dt; }),
+      number(
+          "divergence_angle", "|phi| or |theta| beyond which a run diverges, rad",
+          [](auto& s) -> auto& { return s.plant.divergence_angle; }),
+      number(
+          "tilt_limit", "bound on phi_d and theta_d, rad [resolved: pi/4]",
+          [](auto& s) -> auto& { return s.pid.tilt_limit; }),
+      flag(
+          "gravity_compensation", "u1 = m (g + Uz) / (cos phi cos theta) [resolved: true]",
+          [](auto& s) -> auto& { return s.pid.gravity_compensation; }),
+      number(
+          "kp_max", "upper bound of every Kp in the search box [resolved: 40]",
+          [](auto& s) -> auto& { return s.box.kp_max; }),
+      number(
+          "ki_max", "upper bound of every Ki in the search box [resolved: 10]",
+          [](auto& s) -> auto& { return s.box.ki_max; }),
+      number(
+          "kd_max", "upper bound of every Kd in the search box [resolved: 20]",
+          [](auto& s) -> auto& { return s.box.kd_max; }),
+      number(
+          "divergence_penalty", "J of a diverged run is this + (T - t_f) / T",
+          [](auto& s) -> auto& { return s.divergence_penalty; }),
+      // MODEL.md section 9: flight realism; every default keeps sections 1-8 exact.
+      realism("motor_tau", "9.1 rotor speed lag, s; > 0 makes the rotors lagged (0 = none)",
+              &RealismSettings::motor_tau),
+      realism("control_rate",
+              "9.2 sampled-data controller rate, Hz, a whole number of dt steps per period "
+              "(0 = continuous)",
+              &RealismSettings::control_rate),
+      realism("control_delay",
+              "9.2 delay of each command, s, a whole number of dt steps (needs control_rate)",
+              &RealismSettings::control_delay),
+      realism("noise_position", "9.3 measurement noise std of x, y, z, m",
+              &RealismSettings::noise_position),
+      realism("noise_velocity", "9.3 measurement noise std of x', y', z', m/s",
+              &RealismSettings::noise_velocity),
+      realism("noise_angle", "9.3 measurement noise std of phi, theta, psi, rad",
+              &RealismSettings::noise_angle),
+      realism("noise_rate", "9.3 measurement noise std of phi', theta', psi', rad/s",
+              &RealismSettings::noise_rate),
+      seed("disturbance_seed", "9.3-9.4 seed of the noise and turbulence sequences",
+           &RealismSettings::disturbance_seed),
+      realism("drag", "9.4 linear drag against the air, N s/m (suggested 0.15)",
+              &RealismSettings::drag),
+      realism("wind_speed", "9.4 mean horizontal wind, m/s", &RealismSettings::wind_speed),
+      realism("wind_direction", "9.4 the mean wind blows along (cos, sin, 0) of this, rad",
+              &RealismSettings::wind_direction),
+      choice(
+          "turbulence", "9.4 Dryden turbulence (MIL-F-8785C): none, light or moderate",
+          kTurbulenceNames, kTurbulences,
+          [](auto& s) -> auto& { return s.plant.realism.turbulence; }),
+      realism("mass_scale", "9.5 the plant's m is the nominal one times this",
+              &RealismSettings::mass_scale),
+      realism("Ixx_scale", "9.5 the plant's Ixx is the nominal one times this",
+              &RealismSettings::Ixx_scale),
+      realism("Iyy_scale", "9.5 the plant's Iyy is the nominal one times this",
+              &RealismSettings::Iyy_scale),
+      realism("Izz_scale", "9.5 the plant's Izz is the nominal one times this",
+              &RealismSettings::Izz_scale),
+      realism("thrust_scale", "9.5 the plant's b is the nominal one times this",
+              &RealismSettings::thrust_scale),
+      realism("torque_scale", "9.5 the plant's d is the nominal one times this",
+              &RealismSettings::torque_scale),
+      number(
+          "effort_weight", "9.6 the fitness is J + this * effort (0 = J alone)",
+          [](auto& s) -> auto& { return s.effort_weight; }),
+  };
+  return table;
+}
+
+}  // namespace
+
+const std::vector<SettingInfo>& setting_infos() {
+  static const std::vector<SettingInfo> infos = [] {
+    std::vector<SettingInfo> all;
+    for (const Setting& s : settings_table()) all.push_back(s.info);
+    return all;
+  }();
+  return infos;
+}
+
+void set_setting(ModelSettings& settings, std::string_view name, std::string_view value) {
+  for (const Setting& s : settings_table()) {
+    if (s.info.name != name) continue;
+    ModelSettings candidate = settings;
+    s.set(candidate, value);
+    if (const std::string error = validate_values(candidate); !error.empty())
+      throw std::invalid_argument(error);
+    settings = candidate;
+    return;
+  }
+  const std::string valid =
+      join_names(settings_table(), [](const Setting& s) { return s.info.name; });
+  throw std::invalid_argument("unknown setting '" + std::string(name) + "' (valid: " + valid + ")");
+}
+
+void apply_setting_assignment(ModelSettings& settings, std::string_view assignment) {
+  const std::size_t eq = assignment.find('=');
+  if (eq == std::string_view::npos || eq == 0)
+    throw std::invalid_argument("expected name=value, got '" + std::string(assignment) + "'");
+  set_setting(settings, assignment.substr(0, eq), assignment.substr(eq + 1));
+}
+
+nlohmann::json to_json(const ModelSettings& settings) {
+  nlohmann::json out = nlohmann::json::object();
+  for (const Setting& s : settings_table()) out[s.info.name] = s.get(settings);
+  return out;
+}
+
+std::string validate_values(const ModelSettings& s) {
+  const QuadrotorParameters& p = s.plant.parameters;
+  const std::pair<const char*, double> positives[] = {
+      {"Ixx", p.Ixx},
+      {"Iyy", p.Iyy},
+      {"Izz", p.Izz},
+      {"arm_length", p.arm_length},
+      {"thrust_factor", p.thrust_factor},
+      {"drag_factor", p.drag_factor},
+      {"mass", p.mass},
+      {"gravity", p.gravity},
+      {"max_rotor_speed", p.max_rotor_speed},
+      {"prefilter_pole", s.plant.prefilter.pole},
+      {"dt", s.plant.dt},
+      {"divergence_angle", s.plant.divergence_angle},
+      {"kp_max", s.box.kp_max},
+      {"ki_max", s.box.ki_max},
+      {"kd_max", s.box.kd_max},
+      {"divergence_penalty", s.divergence_penalty}};
+  for (const auto& [name, value] : positives)
+    if (!(value > 0.0) || !std::isfinite(value))
+      return std::string("setting ") + name + " must be a positive number";
+  if (!(p.Jr >= 0.0)) return "setting Jr must not be negative";
+  if (!(s.pid.tilt_limit > 0.0 && s.pid.tilt_limit < 1.5707963267948966))
+    return "setting tilt_limit must lie in (0, pi/2)";
+  const RealismSettings& r = s.plant.realism;
+  const std::pair<const char*, double> non_negatives[] = {
+      {"motor_tau", r.motor_tau},           {"control_rate", r.control_rate},
+      {"control_delay", r.control_delay},   {"noise_position", r.noise_position},
+      {"noise_velocity", r.noise_velocity}, {"noise_angle", r.noise_angle},
+      {"noise_rate", r.noise_rate},         {"drag", r.drag},
+      {"wind_speed", r.wind_speed},         {"effort_weight", s.effort_weight}};
+  for (const auto& [name, value] : non_negatives)
+    if (!(value >= 0.0)) return std::string("setting ") + name + " must not be negative";
+  const std::pair<const char*, double> scales[] = {
+      {"mass_scale", r.mass_scale},     {"Ixx_scale", r.Ixx_scale},
+      {"Iyy_scale", r.Iyy_scale},       {"Izz_scale", r.Izz_scale},
+      {"thrust_scale", r.thrust_scale}, {"torque_scale", r.torque_scale}};
+  for (const auto& [name, value] : scales)
+    if (!(value > 0.0)) return std::string("setting ") + name + " must be positive";
+  return "";
+}
+
+std::string validate(const ModelSettings& s) {
+  if (std::string error = validate_values(s); !error.empty()) return error;
+  const RealismSettings& r = s.plant.realism;
+  const double dt = s.plant.dt;
+  if (s.plant.rotor_model == RotorModel::kLagged && !(r.motor_tau > 0.0))
+    return "setting rotor_model=lagged needs motor_tau > 0 (MODEL.md 9.1)";
+  if (r.motor_tau > 0.0 && r.motor_tau < dt)
+    return "setting motor_tau = " + format_number(r.motor_tau) +
+           " s is below dt = " + format_number(dt) + " s, where RK4 is unstable";
+  if (r.control_delay > 0.0 && !(r.control_rate > 0.0))
+    return "setting control_delay needs a control_rate (MODEL.md 9.2)";
+  if (r.control_rate > 0.0) {
+    const std::optional<long> period = whole_steps(1.0 / r.control_rate, dt);
+    if (!period || *period < 1)
+      return "setting control_rate = " + format_number(r.control_rate) +
+             " Hz: its period is not a whole number of dt = " + format_number(dt) + " s steps";
+    if (!whole_steps(r.control_delay, dt))
+      return "setting control_delay = " + format_number(r.control_delay) +
+             " s is not a whole number of dt = " + format_number(dt) + " s steps";
+  }
+  return "";
+}
+
+}  // namespace quadtune

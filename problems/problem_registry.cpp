@@ -1,0 +1,124 @@
+#include "problems/problem_registry.h"
+
+#include <stdexcept>
+
+#include "problems/fitness.h"
+#include "problems/quadrotor_batch.h"
+#ifdef QUADTUNE_HAVE_CERES
+#include "problems/quadrotor_derivatives.h"
+#endif
+#include "problems/quadrotor_simulation.h"
+#include "optimizers/test_functions.h"
+#include "plant/reference_table_cache.h"
+#include "util/join.h"
+
+namespace quadtune {
+
+const std::vector<TuningProblemDefinition>& quadrotor_problem_definitions() {
+  const std::vector<int> joint(std::begin(kJointFitnessLoops), std::end(kJointFitnessLoops));
+  // The per-loop problems tune one triple of the shared layout on `step`, the other gains held at
+  // the paper's values ("the evolution of the optimization algorithm was for each controller
+  // separate").
+  static const std::vector<TuningProblemDefinition> definitions = {
+      {"step",
+       "12 shared gains on the step scenario, J = J_x + J_y + J_z + J_psi (the default)",
+       GainLayout::kShared12,
+       {},
+       joint,
+       "step"},
+      {"step18",
+       "18 independent gains on the step scenario, J = J_x + J_y + J_z + J_psi",
+       GainLayout::kIndependent18,
+       {},
+       joint,
+       "step"},
+      {"loop:position",
+       "Kp_xy, Ki_xy, Kd_xy on step, J = J_x + J_y",
+       GainLayout::kShared12,
+       {0, 1, 2},
+       {kLoopX, kLoopY},
+       "step"},
+      {"loop:altitude",
+       "Kp_z, Ki_z, Kd_z on step, J = J_z",
+       GainLayout::kShared12,
+       {3, 4, 5},
+       {kLoopZ},
+       "step"},
+      {"loop:attitude",
+       "Kp_phitheta, Ki_phitheta, Kd_phitheta on step, J = J_phi + J_theta",
+       GainLayout::kShared12,
+       {6, 7, 8},
+       {kLoopPhi, kLoopTheta},
+       "step"},
+      {"loop:yaw",
+       "Kp_psi, Ki_psi, Kd_psi on step, J = J_psi",
+       GainLayout::kShared12,
+       {9, 10, 11},
+       {kLoopPsi},
+       "step"},
+  };
+  return definitions;
+}
+
+QuadrotorTuningProblem make_quadrotor_problem(std::string_view name,
+                                              const ModelSettings& settings) {
+  for (const TuningProblemDefinition& d : quadrotor_problem_definitions())
+    if (d.name == name) return QuadrotorTuningProblem(d, settings);
+  const std::string valid = join_names(quadrotor_problem_definitions(),
+                                       [](const TuningProblemDefinition& d) { return d.name; });
+  throw std::invalid_argument("unknown problem '" + std::string(name) + "' (valid: " + valid +
+                              ", sphere:N, rosenbrock:N, rastrigin:N, ackley:N, ellipsoid:N, "
+                              "ellipsoid_rotated:N)");
+}
+
+Problem as_generic_problem(std::shared_ptr<const QuadrotorTuningProblem> problem) {
+  Problem p;
+  p.name = problem->name();
+  p.lower = problem->lower_bounds();
+  p.upper = problem->upper_bounds();
+  p.objective = [problem](std::span<const double> x) { return (*problem)(x); };
+  p.batch_objective = [problem](const PointSet& points, std::span<double> values) {
+    evaluate_quadrotor_batch(*problem, points, values);
+  };
+  p.residual_count = problem->residual_count();
+  p.residual_groups = problem->residual_groups();
+  p.residuals = [problem](std::span<const double> x, std::span<double> r, double& f) {
+    return problem->residuals(x, r, f);
+  };
+#ifdef QUADTUNE_HAVE_CERES
+  p.residual_jacobian = [problem](std::span<const double> x, std::span<double> r,
+                                  std::span<double> jacobian, double& f) {
+    return quadrotor_residual_jacobian(*problem, x, r, jacobian, f);
+  };
+  p.gradient = [problem](std::span<const double> x, std::span<double> gradient) {
+    return quadrotor_gradient(*problem, x, gradient);
+  };
+#endif
+  return p;
+}
+
+Problem make_problem(std::string_view name, const ModelSettings& settings) {
+  if (is_test_function_name(name)) return make_test_function(name);
+  return as_generic_problem(
+      std::make_shared<const QuadrotorTuningProblem>(make_quadrotor_problem(name, settings)));
+}
+
+std::vector<std::pair<std::string, double>> generalisation(
+    const QuadrotorTuningProblem& problem, std::span<const double> x,
+    const std::vector<std::string>& scenarios) {
+  const std::vector<double> k = problem.full_gains(x);
+  const LoopGains<double> gains =
+      expand_gains(problem.definition().layout, std::span<const double>(k));
+  const ModelSettings& settings = problem.settings();
+  std::vector<std::pair<std::string, double>> out;
+  for (const std::string& scenario : scenarios) {
+    const auto table =
+        shared_reference_table(scenario, settings.plant.prefilter, settings.plant.dt);
+    out.emplace_back(scenario,
+                     fitness(simulate_quadrotor(settings, *table, gains), kJointFitnessLoops,
+                             settings.divergence_penalty, settings.effort_weight));
+  }
+  return out;
+}
+
+}  // namespace quadtune

@@ -1,0 +1,42 @@
+#pragma once
+
+// The named quadrotor tuning problems: `step`, `step18` and the per-loop problems of MODEL.md
+// section 7.
+
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "problems/tuning_problem.h"
+#include "optimizers/problem.h"
+
+namespace quadtune {
+
+// Every quadrotor problem, in the order `quadtune list` prints them.
+const std::vector<TuningProblemDefinition>& quadrotor_problem_definitions();
+
+// The problem of that name; throws std::invalid_argument, naming the valid ones, if unknown.
+QuadrotorTuningProblem make_quadrotor_problem(std::string_view name,
+                                              const ModelSettings& settings = {});
+
+// A quadrotor problem as the generic Problem that optimizers see. The problem is shared, so
+// copies of the returned Problem stay valid.
+Problem as_generic_problem(std::shared_ptr<const QuadrotorTuningProblem> problem);
+
+// Any named problem: a quadrotor problem or a test function such as `sphere:10`. Throws
+// std::invalid_argument, naming the valid problems, for an unknown name.
+Problem make_problem(std::string_view name, const ModelSettings& settings = {});
+
+// The held-out scenarios on which tuned gains are checked (MODEL.md section 6).
+inline const std::vector<std::string> kGeneralisationScenarios = {"figure8", "helix", "square"};
+
+// J = J_x + J_y + J_z + J_psi of the problem's gains x (completed with the paper's) on each
+// scenario; a diverged run scores the finite penalty.
+std::vector<std::pair<std::string, double>> generalisation(
+    const QuadrotorTuningProblem& problem, std::span<const double> x,
+    const std::vector<std::string>& scenarios = kGeneralisationScenarios);
+
+}  // namespace quadtune

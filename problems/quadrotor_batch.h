@@ -1,0 +1,44 @@
+#pragma once
+
+// The quadrotor fitness for many candidates at once: the templated closed loop on
+// xsimd::batch<double>, one candidate per SIMD lane (plant/batch_simulator.h, DESIGN.md
+// section 8). The problems' Problem::batch_objective (problems/problem_registry.cpp).
+//
+// Any number of candidates: full groups of batch_lane_count() go through the lanes, and a last,
+// partial group is padded with copies of its last candidate. A padded group costs what a full one
+// does (8 lanes: about 1.9 ms for `step`), which is less than one scalar evaluation (2.5 ms), so
+// padding beats the scalar path even for a single leftover candidate. A candidate's result does
+// not depend on its lane, its group or the other candidates.
+//
+// Each lane's J equals the scalar path's (QuadrotorTuningProblem::operator()) to a relative 1e-14
+// (measured; tests/test_batch_fitness.cpp holds it to 1e-12), with the same failing step and so
+// exactly the same penalty for a diverged run. It is not always the same to the last bit: the
+// lanes' sin and cos (plant/simd.h) are within an ulp of the C library's, not equal to them.
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "problems/model_settings.h"
+#include "problems/tuning_problem.h"
+#include "optimizers/problem.h"
+#include "plant/reference_table.h"
+#include "plant/simulator.h"
+
+namespace quadtune {
+
+// Candidates per SIMD batch: 8 with AVX-512, 4 with AVX2, 2 with SSE2.
+std::size_t batch_lane_count();
+
+// simulate_quadrotor for each set of gains, the sets side by side in SIMD lanes.
+std::vector<SimulationResult<double>> simulate_quadrotor_batch(
+    const ModelSettings& settings, const ReferenceTable& table,
+    std::span<const LoopGains<double>> gains);
+
+// values[i] = problem(points[i]) for every point, through the lanes. Throws
+// std::invalid_argument, as the problem does, for a wrong dimension or a non-finite gain, before
+// anything is simulated.
+void evaluate_quadrotor_batch(const QuadrotorTuningProblem& problem, const PointSet& points,
+                              std::span<double> values);
+
+}  // namespace quadtune

@@ -1,0 +1,94 @@
+#pragma once
+
+// The Jet-templated derivative kernels behind quadrotor_derivatives.h. Each Jet size is
+// instantiated in its own translation unit (quadrotor_derivatives_<N>.cpp): one simulation on
+// Jet<18> takes minutes to compile under the sanitizers, and separate files build in parallel.
+
+#include <ceres/jet.h>
+
+#include <algorithm>
+#include <span>
+#include <vector>
+
+#include "problems/fitness.h"
+#include "problems/quadrotor_residuals.h"
+#include "problems/tuning_problem.h"
+
+namespace quadtune {
+
+template <class T, int N>
+struct ScalarTraits<ceres::Jet<T, N>> {
+  static double value(const ceres::Jet<T, N>& x) { return x.a; }
+};
+
+// The problem's gains at x as Jets: tuned gain i carries the unit dual part e_i.
+namespace derivatives_detail {
+
+template <int N>
+LoopGains<ceres::Jet<double, N>> jet_gains(const QuadrotorTuningProblem& problem,
+                                           std::span<const double> x) {
+  using Jet = ceres::Jet<double, N>;
+  const std::vector<double> k = problem.full_gains(x);
+  std::vector<Jet> jets(k.begin(), k.end());
+  const std::vector<int>& tuned = problem.definition().tuned_gains;
+  for (std::size_t i = 0; i < tuned.size(); ++i)
+    jets[static_cast<std::size_t>(tuned[i])].v[static_cast<int>(i)] = 1.0;
+  return expand_gains(problem.definition().layout, std::span<const Jet>(jets));
+}
+
+// The values behind a run on Jets.
+template <int N>
+SimulationResult<double> values_of(const SimulationResult<ceres::Jet<double, N>>& run) {
+  SimulationResult<double> values{{},        run.diverged,      run.failure_time,
+                                  run.steps, run.planned_steps, run.duration};
+  for (const auto& v : run.rmse) values.rmse.push_back(v.a);
+  values.has_flight_metrics = run.has_flight_metrics;
+  values.effort = run.effort.a;
+  values.saturation = run.saturation;
+  return values;
+}
+
+template <int N>
+bool residual_jacobian_n(const QuadrotorTuningProblem& problem, std::span<const double> x,
+                         std::span<double> residuals, std::span<double> jacobian,
+                         double& objective) {
+  using Jet = ceres::Jet<double, N>;
+  std::vector<Jet> r(problem.residual_count(), Jet(0.0));
+  const auto run =
+      simulate_residuals(problem.settings(), problem.reference_table(), jet_gains<N>(problem, x),
+                         problem.definition().fitness_loops, std::span<Jet>(r));
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    residuals[i] = r[i].a;
+    for (int j = 0; j < N; ++j) jacobian[i * N + static_cast<std::size_t>(j)] = r[i].v[j];
+  }
+  objective = problem.fitness_of(values_of<N>(run));
+  return !run.diverged;
+}
+
+template <int N>
+double gradient_n(const QuadrotorTuningProblem& problem, std::span<const double> x,
+                  std::span<double> gradient) {
+  const auto run =
+      simulate_quadrotor(problem.settings(), problem.reference_table(), jet_gains<N>(problem, x));
+  std::fill(gradient.begin(), gradient.end(), 0.0);
+  if (!run.diverged)
+    for (int loop : problem.definition().fitness_loops)
+      for (int j = 0; j < N; ++j) gradient[static_cast<std::size_t>(j)] += run.rmse[loop].v[j];
+  // MODEL.md 9.6: the effort term, diverged runs included.
+  const double effort_weight = problem.settings().effort_weight;
+  if (effort_weight > 0.0)
+    for (int j = 0; j < N; ++j)
+      gradient[static_cast<std::size_t>(j)] += effort_weight * run.effort.v[j];
+  return problem.fitness_of(values_of<N>(run));
+}
+
+}  // namespace derivatives_detail
+}  // namespace quadtune
+
+// Instantiates both kernels for one Jet size; the dispatcher declares them extern.
+#define QUADTUNE_DERIVATIVE_KERNELS(N)                                           \
+  template bool quadtune::derivatives_detail::residual_jacobian_n<N>(            \
+      const QuadrotorTuningProblem&, std::span<const double>, std::span<double>, \
+      std::span<double>, double&);                                               \
+  template double quadtune::derivatives_detail::gradient_n<N>(                   \
+      const QuadrotorTuningProblem&, std::span<const double>, std::span<double>)

@@ -1,0 +1,6 @@
+// The automatic-derivative kernels on Jet<double, 3>: see quadrotor_derivative_kernels.h.
+#include "problems/quadrotor_derivative_kernels.h"
+
+namespace quadtune {
+QUADTUNE_DERIVATIVE_KERNELS(3);
+}  // namespace quadtune

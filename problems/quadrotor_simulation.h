@@ -1,0 +1,90 @@
+#pragma once
+
+// The quadrotor closed loop under the decentralized PID: gains in, a simulation out. Templated on
+// the scalar type, so that gradients (ceres::Jet) and SIMD batches run this same code.
+
+#include <memory>
+#include <stdexcept>
+#include <type_traits>
+
+#include "problems/flight_conditions.h"
+#include "problems/model_settings.h"
+#include "controllers/decentralized_pid.h"
+#include "plant/flight_simulator.h"
+#include "plant/simulator.h"
+
+namespace quadtune {
+
+template <class T>
+using QuadrotorLoop = ClosedLoop<DecentralizedPid<T>>;
+
+// Whether the settings need the flight loop of MODEL.md section 9 (plant/flight_loop.h): a
+// realism setting away from its default, or an effort in the fitness. Otherwise the idealised
+// loop of sections 1-8 (ClosedLoop) flies, which gives the same results, bit for bit, faster.
+inline bool needs_flight_loop(const ModelSettings& settings) {
+  return !settings.plant.realism.idealised() || settings.effort_weight > 0.0;
+}
+
+// Runs `run(stepper)` on the FlightStepper that the settings call for: lagged rotors or not, a
+// sampled or a continuous controller.
+template <class Controller, class Run>
+auto with_flight_stepper(const ModelSettings& settings, const Controller& controller,
+                         const ReferenceTable& table, Run&& run) {
+  const PlantSettings& plant = settings.plant;
+  const std::shared_ptr<const DisturbanceTable> disturbances =
+      shared_disturbance_table(plant, table.steps());
+  const ControlSchedule schedule = control_schedule(plant);
+  auto fly = [&](auto lagged, auto sampled) {
+    FlightStepper<Controller, decltype(lagged)::value, decltype(sampled)::value> stepper(
+        plant, controller, table, disturbances->view(), schedule);
+    return run(stepper);
+  };
+  using Yes = std::true_type;
+  using No = std::false_type;
+  if (plant.realism.lagged()) return schedule.period > 0 ? fly(Yes{}, Yes{}) : fly(Yes{}, No{});
+  return schedule.period > 0 ? fly(No{}, Yes{}) : fly(No{}, No{});
+}
+
+// The flight loop, whatever the settings: `record(n, t, state, sample, reference)` at every node.
+template <class T, class Recorder = NoRecorder>
+SimulationResult<T> simulate_flight(const ModelSettings& settings, const ReferenceTable& table,
+                                    const LoopGains<T>& gains, Recorder&& record = Recorder{}) {
+  const QuadrotorParameters& p = settings.plant.parameters;
+  const DecentralizedPid<T> pid(gains, settings.pid, p.mass, p.gravity);
+  return with_flight_stepper(settings, pid, table, [&](auto& stepper) {
+    return run_flight(stepper, settings.plant.divergence_angle, hover_rotor_speed(p), record);
+  });
+}
+
+// The closed loop under `gains`: the flight loop where the settings need it, else ClosedLoop.
+// `record(n, t, state, node, reference)` gets a ClosedLoop::Evaluation or a FlightNode, whose
+// `control` (commanded u1..u4, tracked errors, attitude commands) and `body` read alike.
+template <class T, class Recorder = NoRecorder>
+SimulationResult<T> simulate_quadrotor(const ModelSettings& settings, const ReferenceTable& table,
+                                       const LoopGains<T>& gains, Recorder&& record = Recorder{}) {
+  if (needs_flight_loop(settings)) return simulate_flight(settings, table, gains, record);
+  const QuadrotorParameters& p = settings.plant.parameters;
+  const DecentralizedPid<T> pid(gains, settings.pid, p.mass, p.gravity);
+  const QuadrotorLoop<T> loop(settings.plant, pid);
+  return run_simulation(TableIntegrator<DecentralizedPid<T>>(loop, table),
+                        settings.plant.divergence_angle, std::forward<Recorder>(record));
+}
+
+// The same run through the literal 38-state ODE of MODEL.md section 5 (slower; the reference of
+// the idealised loop, so it refuses the realism settings).
+template <class T, class Recorder = NoRecorder>
+SimulationResult<T> simulate_quadrotor_full_ode(const ModelSettings& settings,
+                                                const Trajectory& trajectory,
+                                                const LoopGains<T>& gains,
+                                                Recorder&& record = Recorder{}) {
+  if (needs_flight_loop(settings))
+    throw std::invalid_argument("the literal 38-state ODE flies the idealised loop only");
+  const QuadrotorParameters& p = settings.plant.parameters;
+  const DecentralizedPid<T> pid(gains, settings.pid, p.mass, p.gravity);
+  const QuadrotorLoop<T> loop(settings.plant, pid);
+  return run_simulation(FullOdeIntegrator<DecentralizedPid<T>>(
+                            loop, trajectory, settings.plant.prefilter, settings.plant.dt),
+                        settings.plant.divergence_angle, std::forward<Recorder>(record));
+}
+
+}  // namespace quadtune
