@@ -16,14 +16,15 @@
 #include <vector>
 
 #include "problems/problem_registry.h"
+#include "util/large_allocations.h"
 #ifdef QUADTUNE_HAVE_CERES
 #include "problems/quadrotor_derivatives.h"
 #endif
-#include "problems/quadrotor_simulation.h"
 #include "campaign/version.h"
 #include "optimizers/minimize.h"
 #include "optimizers/registry.h"
 #include "optimizers/test_functions.h"
+#include "problems/quadrotor_simulation.h"
 
 namespace quadtune {
 namespace {
@@ -285,6 +286,8 @@ void register_optimizer_benchmarks() {
 }  // namespace quadtune
 
 int main(int argc, char** argv) {
+  // As the quadtune tool does (util/large_allocations.h), so that benchmarks measure its costs.
+  quadtune::keep_large_allocations_in_the_heap();
   benchmark::Initialize(&argc, argv);
   quadtune::register_optimizer_benchmarks();
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;

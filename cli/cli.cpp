@@ -10,6 +10,7 @@
 
 #include "cli/command.h"
 #include "util/join.h"
+#include "util/large_allocations.h"
 #ifdef QUADTUNE_HAVE_MPI
 #include "campaign/campaign_mpi.h"
 #endif
@@ -59,6 +60,7 @@ int usage_error(const std::string& line) {
 
 int run_cli(int argc, char** argv, const OptimizerRegistry& registry) {
   using namespace cli;
+  keep_large_allocations_in_the_heap();
   CLI::App app{"quadtune: a benchmark suite for optimizers that tune a quadrotor's PID gains"};
   app.require_subcommand(1);
   CommandAction action;
