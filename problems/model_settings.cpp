@@ -264,27 +264,34 @@ nlohmann::json to_json(const ModelSettings& settings) {
 
 std::string validate_values(const ModelSettings& s) {
   const QuadrotorParameters& p = s.plant.parameters;
-  const std::pair<const char*, double> positives[] = {
-      {"Ixx", p.Ixx},
-      {"Iyy", p.Iyy},
-      {"Izz", p.Izz},
-      {"arm_length", p.arm_length},
-      {"thrust_factor", p.thrust_factor},
-      {"drag_factor", p.drag_factor},
-      {"mass", p.mass},
-      {"gravity", p.gravity},
-      {"max_rotor_speed", p.max_rotor_speed},
-      {"prefilter_pole", s.plant.prefilter.pole},
-      {"dt", s.plant.dt},
-      {"divergence_angle", s.plant.divergence_angle},
-      {"kp_max", s.box.kp_max},
-      {"ki_max", s.box.ki_max},
-      {"kd_max", s.box.kd_max},
-      {"divergence_penalty", s.divergence_penalty}};
-  for (const auto& [name, value] : positives)
-    if (!(value > 0.0) || !std::isfinite(value))
-      return std::string("setting ") + name + " must be a positive number";
-  if (!(p.Jr >= 0.0)) return "setting Jr must not be negative";
+  // Each physical setting in (0, a bound): the bounds are far beyond any vehicle but keep a
+  // flight's squared errors finite (gravity = 1e300 gave J = inf with no divergence).
+  struct Range {
+    const char* name;
+    double value;
+    double upper;
+  };
+  const Range positives[] = {{"Ixx", p.Ixx, 1e3},
+                             {"Iyy", p.Iyy, 1e3},
+                             {"Izz", p.Izz, 1e3},
+                             {"arm_length", p.arm_length, 1e2},
+                             {"thrust_factor", p.thrust_factor, 1.0},
+                             {"drag_factor", p.drag_factor, 1.0},
+                             {"mass", p.mass, 1e4},
+                             {"gravity", p.gravity, 1e2},
+                             {"max_rotor_speed", p.max_rotor_speed, 1e5},
+                             {"prefilter_pole", s.plant.prefilter.pole, 1e4},
+                             {"dt", s.plant.dt, 1.0},
+                             {"divergence_angle", s.plant.divergence_angle, 3.141592653589793},
+                             {"kp_max", s.box.kp_max, 1e6},
+                             {"ki_max", s.box.ki_max, 1e6},
+                             {"kd_max", s.box.kd_max, 1e6},
+                             {"divergence_penalty", s.divergence_penalty, 1e12}};
+  for (const Range& r : positives)
+    if (!(r.value > 0.0 && r.value <= r.upper))
+      return std::string("setting ") + r.name + " must be a number in (0, " +
+             format_number(r.upper) + "]";
+  if (!(p.Jr >= 0.0 && p.Jr <= 1e3)) return "setting Jr must be a number in [0, 1000]";
   if (!(s.pid.tilt_limit > 0.0 && s.pid.tilt_limit < 1.5707963267948966))
     return "setting tilt_limit must lie in (0, pi/2)";
   const RealismSettings& r = s.plant.realism;

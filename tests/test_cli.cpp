@@ -366,6 +366,10 @@ const BadInput kBadInputs[] = {
      "turbulence must be none, light or moderate"},
     {"bad_disturbance_seed", "simulate --scenario step --set disturbance_seed=-3",
      "disturbance_seed"},
+    // A huge but finite gravity overflowed the squared errors: J = inf without a divergence.
+    {"gravity_out_of_range", "simulate --scenario step --set gravity=1e300",
+     "gravity must be a number in (0, 100]"},
+    {"zero_mass", "simulate --scenario step --set mass=0", "mass must be a number in (0, 10000]"},
     {"dt_too_small_for_memory", "simulate --scenario step --dt 1e-300", "fits in memory"},
     {"dt_subnormal", "simulate --scenario step --dt 1e-320", "fits in memory"},
     {"tune_control_rate_not_whole_steps",

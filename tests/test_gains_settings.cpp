@@ -234,7 +234,9 @@ TEST(ModelSettingsTest, RejectsBadSettings) {
   m = invalid_argument_message([&] { set_setting(s, "mass", "0"); });
   EXPECT_TRUE(contains(m, "mass")) << m;
   m = invalid_argument_message([&] { set_setting(s, "mass", "-1"); });
-  EXPECT_TRUE(contains(m, "positive")) << m;
+  EXPECT_TRUE(contains(m, "mass must be a number in (0, 10000]")) << m;
+  m = invalid_argument_message([&] { set_setting(s, "gravity", "1e300"); });
+  EXPECT_TRUE(contains(m, "gravity must be a number in (0, 100]")) << m;
   m = invalid_argument_message([&] { set_setting(s, "dt", "0"); });
   EXPECT_TRUE(contains(m, "dt")) << m;
   m = invalid_argument_message([&] { set_setting(s, "dt", "-0.001"); });
