@@ -122,6 +122,8 @@ add_library(quadtune
   problems/model_settings.cpp
   problems/tuning_problem.cpp
   problems/quadrotor_batch.cpp
+  problems/variant_batch.cpp
+  problems/held_out.cpp
   problems/problem_registry.cpp
   campaign/result_record.cpp
   campaign/tuning_run.cpp

@@ -44,6 +44,7 @@ nlohmann::ordered_json result_record(const Summary& s, const RecordExtras& extra
     for (const auto& [scenario, j] : extras.generalisation) g[scenario] = finite_or_null(j);
     r["generalisation"] = g;
   }
+  if (!extras.held_out.is_null()) r["held_out"] = extras.held_out;
   if (!extras.best_gains.empty()) r["best_gains"] = extras.best_gains;
   r["restarts"] = s.restarts;
   r["generations"] = s.generations;

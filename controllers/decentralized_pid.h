@@ -30,6 +30,8 @@ struct PidSettings {
   double tilt_limit = std::numbers::pi / 4;
   // [resolved] u1 carries the weight, m g. Without it the paper's small Ki_z cannot hover.
   bool gravity_compensation = true;
+
+  bool operator==(const PidSettings&) const = default;
 };
 
 // What one evaluation of the controller produces.

@@ -66,6 +66,8 @@ struct GainBox {
   double kp_max = 40.0;
   double ki_max = 10.0;
   double kd_max = 20.0;
+
+  bool operator==(const GainBox&) const = default;
 };
 
 std::vector<double> gain_upper_bounds(GainLayout layout, const GainBox& box = {});

@@ -35,6 +35,8 @@ struct PlantSettings {
   double divergence_angle = 1.5;  // rad
   // MODEL.md section 9; at its defaults the loop is this file's (plant/flight_loop.h otherwise).
   RealismSettings realism;
+
+  bool operator==(const PlantSettings&) const = default;
 };
 
 template <class Controller>

@@ -10,8 +10,8 @@
 namespace quadtune {
 
 // Writes d/dt of the 12 plant states into `dx`.
-template <class T>
-void plant_derivative(const PlantConstants& c, const T* x, const AttitudeTrig<T>& a,
+template <class T, class P>
+void plant_derivative(const PlantConstantsOf<P>& c, const T* x, const AttitudeTrig<T>& a,
                       const BodyInputs<T>& in, T* dx) {
   const T specific_thrust = in.u1 * c.inv_mass;  // u1 / m
   const T& p = x[kPhiRate];

@@ -10,8 +10,17 @@
 //        by the step (FlightDisturbances), the same for every candidate and every lane;
 //   9.5  model error: the plant's parameters scaled, the controller's nominal.
 // Nothing here branches on a state value; the settings choose the code (if constexpr, or a
-// branch on a setting). With every setting at its default, the continuous loop computes exactly
-// what ClosedLoop computes, bit for bit (tests/test_realism.cpp).
+// branch on a setting).
+//
+// The lane type P (plant/lanes.h) says what the lanes of a batched flight share. With P = double
+// (the default) they share everything but the controller: one flight, or candidates side by side.
+// With P the batch itself, lane i flies settings of its own (a variant, MODEL.md section 10): its
+// model error, motor_tau, drag, control delay, and noise and wind tables; the reference table,
+// the controller and every other setting are shared. Each lane's parameters are computed with
+// the double arithmetic of a single flight, and the step does the same operations on them, so a
+// lane computes what the single flight of its settings computes. With every setting at its default,
+// the continuous loop computes exactly what ClosedLoop computes, bit for bit
+// (tests/test_realism.cpp).
 //
 // A FlightStepper is one flight: node(n) processes node n (the controller, continuous or at a
 // control instant, and any command taking effect) and returns the fitness sample there;
@@ -24,9 +33,12 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <span>
+#include <type_traits>
 #include <vector>
 
 #include "plant/closed_loop.h"
+#include "plant/lanes.h"
 
 namespace quadtune {
 
@@ -64,8 +76,8 @@ inline double hover_rotor_speed(const QuadrotorParameters& p) {
 }
 
 // The plant of eq. (1) with rotors (9.1, 2), drag (9.4) and model error (9.5). Its state is the
-// 12 plant states, then the rotor speeds W1..W4 when lagged.
-template <class T, bool kLagged>
+// 12 plant states, then the rotor speeds W1..W4 when lagged. P: the lane type of its parameters.
+template <class T, bool kLagged, class P = double>
 class FlightPlant {
  public:
   static constexpr int kRotorStates = kLagged ? 4 : 0;
@@ -79,15 +91,36 @@ class FlightPlant {
   };
 
   explicit FlightPlant(const PlantSettings& s)
-      : nominal_(s.parameters),
-        actual_(scaled_parameters(s.parameters, s.realism)),
-        constants_(actual_),
-        model_(s.rotor_model),
-        thrust_scale_(s.realism.thrust_scale),
-        torque_scale_(s.realism.torque_scale),
-        inv_tau_(kLagged ? 1.0 / s.realism.motor_tau : 0.0),
-        drag_over_mass_(s.realism.drag / actual_.mass),
-        w2_max_(s.parameters.max_rotor_speed * s.parameters.max_rotor_speed) {}
+      : FlightPlant(std::span<const PlantSettings>(&s, 1)) {}
+
+  // Lane i under lanes[i]'s model error, motor_tau and drag; the nominal parameters and the rotor
+  // model are lanes[0]'s, which every lane must share.
+  explicit FlightPlant(std::span<const PlantSettings> lanes)
+      : nominal_(lanes[0].parameters),
+        constants_(actual_constants(lanes)),
+        thrust_factor_(
+            per_lane<P>(lanes,
+                        [](const PlantSettings& s) {
+                          return scaled_parameters(s.parameters, s.realism).thrust_factor;
+                        })),
+        drag_factor_(per_lane<P>(lanes,
+                                 [](const PlantSettings& s) {
+                                   return scaled_parameters(s.parameters, s.realism).drag_factor;
+                                 })),
+        model_(lanes[0].rotor_model),
+        thrust_scale_(
+            per_lane<P>(lanes, [](const PlantSettings& s) { return s.realism.thrust_scale; })),
+        torque_scale_(
+            per_lane<P>(lanes, [](const PlantSettings& s) { return s.realism.torque_scale; })),
+        inv_tau_(per_lane<P>(
+            lanes,
+            [](const PlantSettings& s) { return kLagged ? 1.0 / s.realism.motor_tau : 0.0; })),
+        drag_over_mass_(per_lane<P>(lanes,
+                                    [](const PlantSettings& s) {
+                                      return s.realism.drag /
+                                             scaled_parameters(s.parameters, s.realism).mass;
+                                    })),
+        w2_max_(lanes[0].parameters.max_rotor_speed * lanes[0].parameters.max_rotor_speed) {}
 
   // The controller's u1..u4 turned into what drives the plant: the mixer inverted with the
   // nominal b and d (the controller's), then the rotor model.
@@ -105,7 +138,7 @@ class FlightPlant {
     } else {
       RotorSpeedsSquared<T> w2 = d.commanded;
       for (T& w : w2) w = clamp_to_range(w, w2_max_);
-      const std::array<T, 4> u = mix(actual_, w2);
+      const std::array<T, 4> u = mix(thrust_factor_, drag_factor_, w2);
       d.body = {u[0], u[1], u[2], u[3], rotor_speed_sum(w2)};
     }
     return d;
@@ -117,7 +150,7 @@ class FlightPlant {
     if constexpr (kLagged) {
       const T* w = x + kPlantStateSize;
       const RotorSpeedsSquared<T> w2 = {w[0] * w[0], w[1] * w[1], w[2] * w[2], w[3] * w[3]};
-      const std::array<T, 4> u = mix(actual_, w2);
+      const std::array<T, 4> u = mix(thrust_factor_, drag_factor_, w2);
       return {u[0], u[1], u[2], u[3], w[0] - w[1] + w[2] - w[3]};
     } else {
       return d.body;
@@ -138,7 +171,7 @@ class FlightPlant {
   }
 
   // d/dt of the plant state; `wind` is the air's velocity (3 values) or null without drag.
-  void derivative(const T* x, const AttitudeTrig<T>& trig, const Drive& d, const double* wind,
+  void derivative(const T* x, const AttitudeTrig<T>& trig, const Drive& d, const P* wind,
                   T* dx) const {
     plant_derivative(constants_, x, trig, body(x, d), dx);
     if (wind) {  // F = -drag (v - v_w), x'' += F / m (9.4)
@@ -155,18 +188,26 @@ class FlightPlant {
   const QuadrotorParameters& nominal() const { return nominal_; }
 
  private:
-  QuadrotorParameters nominal_, actual_;
-  PlantConstants constants_;
+  static PlantConstantsOf<P> actual_constants(std::span<const PlantSettings> lanes) {
+    std::vector<PlantConstants> constants;
+    for (const PlantSettings& s : lanes)
+      constants.emplace_back(scaled_parameters(s.parameters, s.realism));
+    return PlantConstantsOf<P>(std::span<const PlantConstants>(constants));
+  }
+
+  QuadrotorParameters nominal_;
+  PlantConstantsOf<P> constants_;  // of the actual parameters (9.5)
+  P thrust_factor_, drag_factor_;  // the actual b and d
   RotorModel model_;
-  double thrust_scale_, torque_scale_;
-  double inv_tau_;
-  double drag_over_mass_;
+  P thrust_scale_, torque_scale_;
+  P inv_tau_;
+  P drag_over_mass_;
   double w2_max_;
 };
 
 // One fitness sample of a flight, and what `quadtune simulate --csv` records of it. Its control
 // and body are those of ClosedLoop::Evaluation, so that a recorder reads either alike.
-template <class T, int kTracked>
+template <class T, int kTracked, class P = double>
 struct FlightNode {
   struct Control {
     T u1, u2, u3, u4;               // the commanded inputs in effect
@@ -178,52 +219,66 @@ struct FlightNode {
   RotorSpeedsSquared<T> commanded;          // commanded squared speeds in effect, before clamping
   std::array<T, 4> speeds;                  // the rotor speeds of the effort (FlightPlant::speeds)
   std::array<T, kPlantStateSize> measured;  // the state the controller last read
-  std::array<double, 3> wind;               // the air's velocity over the next step
+  std::array<P, 3> wind;                    // the air's velocity over the next step
 };
 
-template <class Controller, bool kLagged, bool kSampled>
+template <class Controller, bool kLagged, bool kSampled, class P = double>
 class FlightStepper {
  public:
   using Scalar = typename Controller::Scalar;
   using T = Scalar;
-  using Plant = FlightPlant<T, kLagged>;
+  using Plant = FlightPlant<T, kLagged, P>;
   using Drive = typename Plant::Drive;
   static constexpr int kTrackedCount = Controller::kStateSize;
   static constexpr int kPlantPart = Plant::kStateSize;
   // The plant, then (continuous controller only) the controller's integrators.
   static constexpr int kStateSize = kPlantPart + (kSampled ? 0 : kTrackedCount);
   using State = std::array<T, kStateSize>;
-  using Sample = FlightNode<T, kTrackedCount>;
+  using Sample = FlightNode<T, kTrackedCount, P>;
 
   FlightStepper(const PlantSettings& settings, const Controller& controller,
                 const ReferenceTable& table, FlightDisturbances disturbances,
                 ControlSchedule schedule)
-      : plant_(settings),
+      : FlightStepper(std::span<const PlantSettings>(&settings, 1), controller, table,
+                      std::span<const FlightDisturbances>(&disturbances, 1),
+                      std::span<const ControlSchedule>(&schedule, 1)) {}
+
+  // Lane i flies lanes[i] (FlightPlant) under disturbances[i] and schedules[i]'s delay; the
+  // control period and every setting but the plant's per-lane ones are lanes[0]'s, and every lane
+  // has noise, or wind, if lane 0 has.
+  FlightStepper(std::span<const PlantSettings> lanes, const Controller& controller,
+                const ReferenceTable& table, std::span<const FlightDisturbances> disturbances,
+                std::span<const ControlSchedule> schedules)
+      : plant_(lanes),
         controller_(controller),
         table_(table),
-        noise_(disturbances.noise),
-        wind_(disturbances.wind),
-        schedule_(schedule),
-        control_period_s_(static_cast<double>(schedule.period) * table.dt()),
+        noise_(lane_tables(disturbances, &FlightDisturbances::noise)),
+        wind_(lane_tables(disturbances, &FlightDisturbances::wind)),
+        period_(schedules[0].period),
+        delays_(per_lane<P>(schedules,
+                            [](const ControlSchedule& c) { return static_cast<double>(c.delay); })),
+        min_delay_(extreme_delay(schedules, false)),
+        max_delay_(extreme_delay(schedules, true)),
+        control_period_s_(static_cast<double>(period_) * table.dt()),
         hover_{0,
-               plant_.drive(T(settings.parameters.mass * settings.parameters.gravity), T(0.0),
-                            T(0.0), T(0.0)),
-               T(settings.parameters.mass * settings.parameters.gravity),
+               plant_.drive(T(hover_thrust(lanes[0])), T(0.0), T(0.0), T(0.0)),
+               T(hover_thrust(lanes[0])),
                T(0.0),
                T(0.0),
                T(0.0),
                T(0.0),
                T(0.0)},
         active_(hover_) {
+    const PlantSettings& settings = lanes[0];
     y_.fill(T(0.0));  // MODEL.md section 5; the rotors start at the hover speed (9.1)
     if constexpr (kLagged)
       for (int i = 0; i < 4; ++i)
         y_[kPlantStateSize + i] = T(hover_rotor_speed(settings.parameters));
     if constexpr (kSampled) {
       integral_.fill(T(0.0));
-      // Commands in flight: those of the instants within the delay, and none that would take
-      // effect after the last node (control_instant queues none of those).
-      const long in_flight = std::min(schedule.delay, table.steps()) / schedule.period + 2;
+      // Commands in flight: those of the instants within the longest delay, and none that would
+      // take effect after the last node (control_instant queues none of those).
+      const long in_flight = std::min(max_delay_, table.steps()) / period_ + 2;
       pending_.assign(static_cast<std::size_t>(in_flight), hover_);
     }
   }
@@ -240,13 +295,9 @@ class FlightStepper {
     Sample s;
     s.wind = wind_at(n);
     if constexpr (kSampled) {
-      if (n % schedule_.period == 0) control_instant(n);
+      if (n % period_ == 0) control_instant(n);
       s.measured = last_measured_;
-      if (pending_count_ > 0 && pending_[pending_head_].effective_step == n) {
-        active_ = pending_[pending_head_];
-        pending_head_ = (pending_head_ + 1) % pending_.size();
-        --pending_count_;
-      }
+      take_effect(n);
       fill_sample(n, active_, s);
     } else {
       const auto out = evaluate(n, table_.node(n), y_, k1_, &s);
@@ -277,14 +328,14 @@ class FlightStepper {
     for (T& v : y_) v = select(running, v, T(0.0));
     if constexpr (kSampled) {
       for (T& v : integral_) v = select(running, v, T(0.0));
-      select_command(running, active_);
-      for (Command& c : pending_) select_command(running, c);
+      blend(!running, hover_, active_);
+      for (Command& c : pending_) blend(!running, hover_, c);
     }
   }
 
  private:
   struct Command {
-    long effective_step;
+    long instant;  // the step of the control instant that computed it
     Drive drive;
     T u1, u2, u3, u4;
     T phi_command, theta_command;
@@ -296,29 +347,61 @@ class FlightStepper {
     Drive drive;
   };
 
-  std::array<double, 3> wind_at(long n) const {
-    if (!wind_) return {0.0, 0.0, 0.0};
-    const double* w = wind_ + 3 * n;
+  // m g with the nominal mass: the hover command (9.2).
+  static double hover_thrust(const PlantSettings& s) {
+    return s.parameters.mass * s.parameters.gravity;
+  }
+  static LaneTables<P> lane_tables(std::span<const FlightDisturbances> disturbances,
+                                   const double* FlightDisturbances::*table) {
+    LaneTables<P> lanes;
+    for (std::size_t lane = 0; lane < lanes.tables.size(); ++lane)
+      lanes.tables[lane] = disturbances[std::min(lane, disturbances.size() - 1)].*table;
+    return lanes;
+  }
+  static long extreme_delay(std::span<const ControlSchedule> schedules, bool longest) {
+    long d = schedules[0].delay;
+    for (const ControlSchedule& c : schedules)
+      d = longest ? std::max(d, c.delay) : std::min(d, c.delay);
+    return d;
+  }
+
+  // The air's velocity during step n (3 values), or null without drag: the table's own row when
+  // the lanes share it, else the lanes' rows gathered once per step.
+  const P* air(long n) const {
+    if (!wind_.present()) return nullptr;
+    if constexpr (std::is_floating_point_v<P>) {
+      return wind_.tables[0] + 3 * n;
+    } else {
+      if (air_step_ != n) {
+        for (int c = 0; c < 3; ++c) air_[c] = wind_.at(3 * n + c);
+        air_step_ = n;
+      }
+      return air_.data();
+    }
+  }
+  std::array<P, 3> wind_at(long n) const {
+    const P* w = air(n);
+    if (!w) return {P(0.0), P(0.0), P(0.0)};
     return {w[0], w[1], w[2]};
   }
 
   // The measured plant state (9.3): x + n with the draws of noise instant `instant`.
   void measured_into(Sample& s, const T* x, long instant) const {
     for (int i = 0; i < kPlantStateSize; ++i)
-      s.measured[i] = noise_ ? x[i] + T(noise_[kPlantStateSize * instant + i]) : x[i];
+      s.measured[i] = noise_.present() ? x[i] + T(noise_.at(kPlantStateSize * instant + i)) : x[i];
   }
 
   // The controller at the state x under reference ref, reading the measured state of noise
   // instant `instant`; `s`, when given, receives the measured state.
   auto control(const FilteredReference& ref, const T* x, const T* integral,
                const AttitudeTrig<T>& trig, long instant, Sample* s) const {
-    if (!noise_) {
+    if (!noise_.present()) {
       if (s) measured_into(*s, x, instant);
       return controller_.evaluate(ref, x, integral, trig);
     }
     std::array<T, kPlantStateSize> measured;
     for (int i = 0; i < kPlantStateSize; ++i)
-      measured[i] = x[i] + T(noise_[kPlantStateSize * instant + i]);
+      measured[i] = x[i] + T(noise_.at(kPlantStateSize * instant + i));
     if (s) s->measured = measured;
     // Gravity compensation and eq. (16) use the measured angles too.
     const AttitudeTrig<T> measured_trig =
@@ -333,7 +416,7 @@ class FlightStepper {
     const AttitudeTrig<T> trig = AttitudeTrig<T>::from_angles(x[kPhi], x[kTheta], x[kPsi]);
     const auto out = control(ref, x, x + kPlantPart, trig, n, sample);
     const Drive drive = plant_.drive(out.u1, out.u2, out.u3, out.u4);
-    plant_.derivative(x, trig, drive, wind_ ? wind_ + 3 * n : nullptr, ds.data());
+    plant_.derivative(x, trig, drive, air(n), ds.data());
     for (int i = 0; i < kTrackedCount; ++i) ds[kPlantPart + i] = out.error[i];
     return {out, drive};
   }
@@ -346,24 +429,23 @@ class FlightStepper {
   [[gnu::flatten]] void plant_rates(long n, const State& s, State& ds) const {
     const T* x = s.data();
     const AttitudeTrig<T> trig = AttitudeTrig<T>::from_angles(x[kPhi], x[kTheta], x[kPsi]);
-    plant_.derivative(x, trig, active_.drive, wind_ ? wind_ + 3 * n : nullptr, ds.data());
+    plant_.derivative(x, trig, active_.drive, air(n), ds.data());
   }
 
   // 9.2: control instant k = n / period reads the measured state and the filtered reference at
   // t_n, outputs with I_k, steps I_{k+1} = I_k + T_c e1, and queues its command to take effect
-  // `delay` steps later.
+  // each lane's `delay` steps later.
   void control_instant(long n) {
     const T* x = y_.data();
     const AttitudeTrig<T> trig = AttitudeTrig<T>::from_angles(x[kPhi], x[kTheta], x[kPsi]);
     Sample read;
-    const auto out =
-        control(table_.node(n), x, integral_.data(), trig, n / schedule_.period, &read);
+    const auto out = control(table_.node(n), x, integral_.data(), trig, n / period_, &read);
     last_measured_ = read.measured;
     for (int i = 0; i < kTrackedCount; ++i)
       integral_[i] = integral_[i] + out.error[i] * control_period_s_;
-    if (n + schedule_.delay > table_.steps()) return;  // it would never take effect
+    if (n + min_delay_ > table_.steps()) return;  // it would never take effect
     const std::size_t slot = (pending_head_ + pending_count_) % pending_.size();
-    pending_[slot] = {n + schedule_.delay,
+    pending_[slot] = {n,
                       plant_.drive(out.u1, out.u2, out.u3, out.u4),
                       out.u1,
                       out.u2,
@@ -372,6 +454,24 @@ class FlightStepper {
                       out.phi_command,
                       out.theta_command};
     ++pending_count_;
+  }
+
+  // The queued commands whose delay ends at node n take effect (in the lanes with that delay);
+  // those every lane has taken leave the queue.
+  void take_effect(long n) {
+    for (std::size_t j = 0; j < pending_count_; ++j) {
+      const Command& c = pending_[(pending_head_ + j) % pending_.size()];
+      const long age = n - c.instant;
+      if (age < min_delay_ || age > max_delay_) continue;
+      if constexpr (std::is_floating_point_v<P>)
+        active_ = c;  // one delay: age is it
+      else
+        blend(delays_ == P(static_cast<double>(age)), c, active_);
+    }
+    while (pending_count_ > 0 && n - pending_[pending_head_].instant >= max_delay_) {
+      pending_head_ = (pending_head_ + 1) % pending_.size();
+      --pending_count_;
+    }
   }
 
   // The sample at node n under command c.
@@ -389,34 +489,38 @@ class FlightStepper {
     s.body = plant_.body(y_.data(), c.drive);
   }
 
+  // `into` takes `from`'s values in the lanes of `mask`.
   template <class Mask>
-  void select_command(const Mask& running, Command& c) const {
-    auto keep = [&](T& v, const T& rest) { v = select(running, v, rest); };
-    const Drive& h = hover_.drive;
-    keep(c.drive.body.u1, h.body.u1);
-    keep(c.drive.body.u2, h.body.u2);
-    keep(c.drive.body.u3, h.body.u3);
-    keep(c.drive.body.u4, h.body.u4);
-    keep(c.drive.body.rotor_speed_sum, h.body.rotor_speed_sum);
+  static void blend(const Mask& mask, const Command& from, Command& into) {
+    auto take = [&](T& v, const T& other) { v = select(mask, other, v); };
+    take(into.drive.body.u1, from.drive.body.u1);
+    take(into.drive.body.u2, from.drive.body.u2);
+    take(into.drive.body.u3, from.drive.body.u3);
+    take(into.drive.body.u4, from.drive.body.u4);
+    take(into.drive.body.rotor_speed_sum, from.drive.body.rotor_speed_sum);
     for (int i = 0; i < 4; ++i) {
-      keep(c.drive.speed_command[i], h.speed_command[i]);
-      keep(c.drive.commanded[i], h.commanded[i]);
+      take(into.drive.speed_command[i], from.drive.speed_command[i]);
+      take(into.drive.commanded[i], from.drive.commanded[i]);
     }
-    keep(c.u1, hover_.u1);
-    keep(c.u2, hover_.u2);
-    keep(c.u3, hover_.u3);
-    keep(c.u4, hover_.u4);
-    keep(c.phi_command, hover_.phi_command);
-    keep(c.theta_command, hover_.theta_command);
+    take(into.u1, from.u1);
+    take(into.u2, from.u2);
+    take(into.u3, from.u3);
+    take(into.u4, from.u4);
+    take(into.phi_command, from.phi_command);
+    take(into.theta_command, from.theta_command);
   }
 
   Plant plant_;
   const Controller& controller_;
   const ReferenceTable& table_;
-  const double* noise_;
-  const double* wind_;
-  ControlSchedule schedule_;
+  LaneTables<P> noise_;
+  LaneTables<P> wind_;
+  long period_;  // steps between control instants (9.2), shared by the lanes
+  P delays_;     // each lane's delay in steps, as a double
+  long min_delay_, max_delay_;
   double control_period_s_;
+  mutable std::array<P, 3> air_{};  // lane-wise wind: the air's velocity during step air_step_
+  mutable long air_step_ = -1;
   Command hover_;   // u = (m g, 0, 0, 0), phi_d = theta_d = 0, before any command (9.2)
   Command active_;  // the command in effect (sampled)
   State y_;

@@ -17,6 +17,8 @@ inline constexpr int kPrefilterStateSize = kPrefilterOrder * kReferenceChannels;
 struct PrefilterSettings {
   double pole = 10.0;    // rad/s
   double dc_gain = 1.0;  // [resolved] unity DC gain
+
+  bool operator==(const PrefilterSettings&) const = default;
 };
 
 // d/dt of one channel's cascade, q points to its kPrefilterOrder states.

@@ -54,6 +54,7 @@ struct RealismSettings {
   double thrust_scale = 1.0;
   double torque_scale = 1.0;
 
+  bool operator==(const RealismSettings&) const = default;
   bool lagged() const { return motor_tau > 0.0; }
   bool sampled() const { return control_rate > 0.0; }
   bool has_noise() const {

@@ -25,12 +25,15 @@ using RotorSpeedsSquared = std::array<T, 4>;
 // Eq. (3) with the last row corrected to `d -d d -d` [resolved]:
 //   u1 = b (W1^2 + W2^2 + W3^2 + W4^2),  u2 = b (W3^2 - W1^2),
 //   u3 = b (W4^2 - W2^2),                u4 = d (W1^2 - W2^2 + W3^2 - W4^2).
-template <class T>
-std::array<T, 4> mix(const QuadrotorParameters& p, const RotorSpeedsSquared<T>& w2) {
-  const double b = p.thrust_factor;
-  const double d = p.drag_factor;
+// b and d are doubles, or batches holding each lane's (plant/lanes.h).
+template <class T, class P>
+std::array<T, 4> mix(const P& b, const P& d, const RotorSpeedsSquared<T>& w2) {
   return {(w2[0] + w2[1] + w2[2] + w2[3]) * b, (w2[2] - w2[0]) * b, (w2[3] - w2[1]) * b,
           (w2[0] - w2[1] + w2[2] - w2[3]) * d};
+}
+template <class T>
+std::array<T, 4> mix(const QuadrotorParameters& p, const RotorSpeedsSquared<T>& w2) {
+  return mix(p.thrust_factor, p.drag_factor, w2);
 }
 
 // The inverse of eq. (3): squared rotor speeds that produce u1..u4. With A = u1/b and

@@ -24,6 +24,8 @@ struct ModelSettings {
   double divergence_penalty = 1e3;
   // MODEL.md 9.6: the fitness is J + effort_weight * effort.
   double effort_weight = 0.0;
+
+  bool operator==(const ModelSettings&) const = default;
 };
 
 struct SettingInfo {

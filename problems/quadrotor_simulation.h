@@ -7,11 +7,11 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include "problems/flight_conditions.h"
-#include "problems/model_settings.h"
 #include "controllers/decentralized_pid.h"
 #include "plant/flight_simulator.h"
 #include "plant/simulator.h"
+#include "problems/flight_conditions.h"
+#include "problems/model_settings.h"
 
 namespace quadtune {
 
@@ -25,8 +25,18 @@ inline bool needs_flight_loop(const ModelSettings& settings) {
   return !settings.plant.realism.idealised() || settings.effort_weight > 0.0;
 }
 
-// Runs `run(stepper)` on the FlightStepper that the settings call for: lagged rotors or not, a
-// sampled or a continuous controller.
+// Calls fly(lagged, sampled) with the kind of FlightStepper that the settings call for, as two
+// std::bool_constant: lagged rotors or not, a sampled or a continuous controller.
+template <class Fly>
+auto with_flight_kind(const PlantSettings& plant, Fly&& fly) {
+  using Yes = std::true_type;
+  using No = std::false_type;
+  const bool sampled = control_schedule(plant).period > 0;
+  if (plant.realism.lagged()) return sampled ? fly(Yes{}, Yes{}) : fly(Yes{}, No{});
+  return sampled ? fly(No{}, Yes{}) : fly(No{}, No{});
+}
+
+// Runs `run(stepper)` on the FlightStepper that the settings call for.
 template <class Controller, class Run>
 auto with_flight_stepper(const ModelSettings& settings, const Controller& controller,
                          const ReferenceTable& table, Run&& run) {
@@ -34,15 +44,11 @@ auto with_flight_stepper(const ModelSettings& settings, const Controller& contro
   const std::shared_ptr<const DisturbanceTable> disturbances =
       shared_disturbance_table(plant, table.steps());
   const ControlSchedule schedule = control_schedule(plant);
-  auto fly = [&](auto lagged, auto sampled) {
+  return with_flight_kind(plant, [&](auto lagged, auto sampled) {
     FlightStepper<Controller, decltype(lagged)::value, decltype(sampled)::value> stepper(
         plant, controller, table, disturbances->view(), schedule);
     return run(stepper);
-  };
-  using Yes = std::true_type;
-  using No = std::false_type;
-  if (plant.realism.lagged()) return schedule.period > 0 ? fly(Yes{}, Yes{}) : fly(Yes{}, No{});
-  return schedule.period > 0 ? fly(No{}, Yes{}) : fly(No{}, No{});
+  });
 }
 
 // The flight loop, whatever the settings: `record(n, t, state, sample, reference)` at every node.

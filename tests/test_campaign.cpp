@@ -44,13 +44,14 @@ std::vector<std::string> lines_of(const fs::path& path) {
   return lines;
 }
 
-// The records of a results file without their wall times, sorted: what must not depend on how
-// the campaign was run.
+// The records of a results file without their wall times (the run's and its held-out test's),
+// sorted: what must not depend on how the campaign was run.
 std::vector<std::string> canonical_records(const fs::path& results) {
   std::vector<std::string> records;
   for (const std::string& line : lines_of(results)) {
     nlohmann::json record = nlohmann::json::parse(line);
     record.erase("wall_s");
+    if (record.contains("held_out")) record["held_out"].erase("seconds");
     records.push_back(record.dump());
   }
   std::sort(records.begin(), records.end());

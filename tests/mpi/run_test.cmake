@@ -3,7 +3,7 @@
 # input, with status 2 and one line from rank 0, and stops every rank on SIGTERM to one.
 #   cmake -DMPIEXEC=... -DQUADTUNE=... -DWORK_DIR=... [-DSANITIZE=ON] -P run_test.cmake
 # The records are compared as tests/test_campaign.cpp's canonical_records does: sorted, without
-# wall_s, through CMake's own JSON parser (no Python on a fresh machine).
+# wall_s and held_out's seconds, through CMake's own JSON parser (no Python on a fresh machine).
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
 
@@ -54,6 +54,15 @@ function(canonical_records results out)
   set(records "")
   foreach(line IN LISTS lines)
     string(JSON record REMOVE "${line}" wall_s)
+    # Quadrotor records: the held-out test of all 128 flights, less its wall time.
+    string(JSON problem GET "${record}" problem)
+    if(problem STREQUAL "loop:yaw")
+      string(JSON flights GET "${record}" held_out flights)
+      if(NOT flights EQUAL 128)
+        message(FATAL_ERROR "a loop:yaw record without its held-out test: ${line}")
+      endif()
+      string(JSON record REMOVE "${record}" held_out seconds)
+    endif()
     list(APPEND records "${record}")
   endforeach()
   list(SORT records)

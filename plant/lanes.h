@@ -1,0 +1,59 @@
+#pragma once
+
+// Values that may differ from lane to lane. A flight's parameters and tables have a lane type P:
+// a double when every lane flies the same settings (one flight, or candidates side by side), or
+// the SIMD batch itself when each lane flies settings of its own (variants side by side,
+// problems/variant_batch.h). Lane i of a per-lane value is computed from lane i's own settings
+// with the same double arithmetic as a single flight's, so that the lanes hold the bits a single
+// flight holds.
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <functional>
+#include <span>
+#include <type_traits>
+
+namespace quadtune {
+
+// Lanes of P: 1 for a double, P::size for a batch.
+template <class P>
+constexpr std::size_t lane_count() {
+  if constexpr (std::is_floating_point_v<P>)
+    return 1;
+  else
+    return P::size;
+}
+
+// field(sources[i]) in lane i; lanes past the sources repeat the last one. For a double, the
+// first source's value.
+template <class P, class Source, class Field>
+P per_lane(std::span<const Source> sources, Field&& field) {
+  if constexpr (std::is_floating_point_v<P>) {
+    return std::invoke(field, sources[0]);
+  } else {
+    std::array<double, P::size> values;
+    for (std::size_t lane = 0; lane < P::size; ++lane)
+      values[lane] = std::invoke(field, sources[std::min(lane, sources.size() - 1)]);
+    return P::load_unaligned(values.data());
+  }
+}
+
+// One table per lane, read at the same index in every lane.
+template <class P>
+struct LaneTables {
+  std::array<const double*, lane_count<P>()> tables{};
+
+  bool present() const { return tables[0] != nullptr; }
+  P at(long index) const {
+    if constexpr (std::is_floating_point_v<P>) {
+      return tables[0][index];
+    } else {
+      std::array<double, P::size> values;
+      for (std::size_t lane = 0; lane < P::size; ++lane) values[lane] = tables[lane][index];
+      return P::load_unaligned(values.data());
+    }
+  }
+};
+
+}  // namespace quadtune
