@@ -120,6 +120,7 @@ add_library(quadtune
   controllers/gains.cpp
   ${QUADTUNE_OPTIMIZER_SOURCES}
   problems/model_settings.cpp
+  problems/variants.cpp
   problems/tuning_problem.cpp
   problems/quadrotor_batch.cpp
   problems/problem_registry.cpp
