@@ -15,15 +15,18 @@
 #include <thread>
 #include <vector>
 
+#include "problems/held_out.h"
 #include "problems/problem_registry.h"
 #ifdef QUADTUNE_HAVE_CERES
 #include "problems/quadrotor_derivatives.h"
 #endif
-#include "problems/quadrotor_simulation.h"
 #include "campaign/version.h"
 #include "optimizers/minimize.h"
 #include "optimizers/registry.h"
 #include "optimizers/test_functions.h"
+#include "plant/reference_table_cache.h"
+#include "problems/quadrotor_simulation.h"
+#include "problems/variants.h"
 
 namespace quadtune {
 namespace {
@@ -170,6 +173,62 @@ void BM_StepEvaluationFullOde(benchmark::State& state) {
   set_step_counters(state, 10000);
 }
 BENCHMARK(BM_StepEvaluationFullOde)->Unit(benchmark::kMillisecond);
+
+// The held-out test of one gain vector (problems/held_out.h), the paper's gains: the 32 test
+// variants side by side in SIMD lanes on step, figure8, helix and square, 128 flights (7040 s of
+// flight) per iteration, with the disturbance tables warm (a process builds them once:
+// BM_HeldOutTables). BM_HeldOutScalar flies the same 128 flights one at a time on the scalar path,
+// reading the same tables. Both against BM_StepEvaluation in the same run: the cost per cell.
+void BM_HeldOut(benchmark::State& state) {
+  const ModelSettings base;
+  const LoopGains<double> gains =
+      expand_gains(GainLayout::kShared12, std::span<const double>(kPaperGains));
+  HeldOut h = held_out_test(base, test_set(), gains);  // builds the tables
+  for (auto _ : state)
+    benchmark::DoNotOptimize((h = held_out_test(base, test_set(), gains)).failures);
+  state.counters["failures"] = static_cast<double>(h.failures);
+}
+BENCHMARK(BM_HeldOut)->Unit(benchmark::kMillisecond);
+
+void BM_HeldOutScalar(benchmark::State& state) {
+  const ModelSettings base;
+  const LoopGains<double> gains =
+      expand_gains(GainLayout::kShared12, std::span<const double>(kPaperGains));
+  const DecentralizedPid<double> pid(gains, base.pid, base.plant.parameters.mass,
+                                     base.plant.parameters.gravity);
+  std::vector<std::shared_ptr<const ReferenceTable>> tables;
+  for (const std::string& name : kHeldOutTrajectories)
+    tables.push_back(shared_reference_table(name, base.plant.prefilter, base.plant.dt));
+  const long longest = tables.back()->steps();  // square's
+  double failures = 0.0;
+  for (auto _ : state) {
+    failures = 0.0;
+    for (const Variant& variant : test_set().variants) {
+      const PlantSettings plant = apply_variant(base, variant).plant;
+      const auto disturbances = shared_disturbance_table(plant, longest);
+      for (const auto& table : tables)
+        failures += with_flight_kind(plant, [&](auto lagged, auto sampled) {
+          FlightStepper<DecentralizedPid<double>, decltype(lagged)::value, decltype(sampled)::value>
+              stepper(plant, pid, *table, disturbances->view(), control_schedule(plant));
+          return run_flight(stepper, plant.divergence_angle, hover_rotor_speed(plant.parameters))
+              .diverged;
+        });
+    }
+  }
+  state.counters["failures"] = failures;
+}
+BENCHMARK(BM_HeldOutScalar)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// What a process pays once before its first held-out test: the 32 variants' disturbance tables
+// for the longest trajectory (square, 80 s).
+void BM_HeldOutTables(benchmark::State& state) {
+  const ModelSettings base;
+  const long steps = shared_reference_table("square", base.plant.prefilter, base.plant.dt)->steps();
+  for (auto _ : state)
+    for (const Variant& variant : test_set().variants)
+      benchmark::DoNotOptimize(make_disturbance_table(apply_variant(base, variant).plant, steps));
+}
+BENCHMARK(BM_HeldOutTables)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 // Building a scenario's reference table, which every problem does once.
 void BM_StepReferenceTable(benchmark::State& state) {

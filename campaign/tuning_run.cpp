@@ -2,8 +2,9 @@
 
 #include <memory>
 
-#include "problems/problem_registry.h"
 #include "optimizers/test_functions.h"
+#include "problems/held_out.h"
+#include "problems/problem_registry.h"
 
 namespace quadtune {
 
@@ -22,6 +23,8 @@ TuningRun run_tuning(const Optimizer& optimizer, std::string_view problem_name,
   TuningRun run{minimize(optimizer, problem, {budget, seed, std::move(observers)}), {}};
   if (quadrotor && !run.summary.best_x.empty()) {
     run.extras.generalisation = generalisation(*quadrotor, run.summary.best_x);
+    run.extras.held_out = to_json(held_out_test(quadrotor->settings(), test_set(),
+                                                quadrotor->loop_gains(run.summary.best_x)));
     run.extras.best_gains = quadrotor->full_gains(run.summary.best_x);
   }
   return run;

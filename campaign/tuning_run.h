@@ -1,8 +1,8 @@
 #pragma once
 
 // One optimizer on one named problem, with what its result record needs beyond the Summary: for
-// quadrotor problems, the full gain vector and the generalisation scores. `quadtune tune` and the
-// campaign runner both run cells through here.
+// quadrotor problems, the full gain vector, the generalisation scores and the held-out test
+// (problems/held_out.h). `quadtune tune` and the campaign runner both run cells through here.
 
 #include <cstddef>
 #include <cstdint>

@@ -74,6 +74,12 @@ int run_tune(const TuneOptions& options, const OptimizerRegistry& registry) {
   for (const auto& [scenario, j] : extras.generalisation)
     fmt::print("  on {:<8} J = {:.6g}{}\n", scenario, j,
                j >= settings.divergence_penalty ? " (diverged)" : "");
+  if (!extras.held_out.is_null()) {
+    const auto& h = extras.held_out;
+    fmt::print("  held out: {} of {} test flights diverged, survivors' mean J = {}\n",
+               h["failures"].get<std::size_t>(), h["flights"].get<std::size_t>(),
+               h["mean_J"].is_null() ? "none" : fmt::format("{:.6g}", h["mean_J"].get<double>()));
+  }
   return 0;
 }
 

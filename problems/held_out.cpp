@@ -110,6 +110,19 @@ HeldOut held_out_test(std::span<const ModelSettings> variants, const LoopGains<d
   return h;
 }
 
+HeldOut held_out_test(const ModelSettings& base, const VariantSet& set,
+                      const LoopGains<double>& gains,
+                      const std::vector<std::string>& trajectories) {
+  const auto started = std::chrono::steady_clock::now();
+  std::vector<ModelSettings> variants;
+  for (const Variant& v : set.variants) variants.push_back(apply_variant(base, v));
+  HeldOut h = held_out_test(variants, gains, trajectories);
+  h.distribution = set.distribution;
+  h.set_seed = set.set_seed;
+  h.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return h;
+}
+
 nlohmann::ordered_json to_json(const HeldOut& h) {
   nlohmann::ordered_json trajectories = nlohmann::ordered_json::object();
   for (const TrajectoryStatistics& t : h.trajectories)

@@ -21,6 +21,7 @@
 
 #include "controllers/gains.h"
 #include "problems/model_settings.h"
+#include "problems/variants.h"
 
 namespace quadtune {
 
@@ -68,6 +69,12 @@ HeldOut combine_trajectories(std::vector<TrajectoryStatistics> trajectories);
 // top of the run's own) on each trajectory; distribution and set_seed are left to the caller.
 // The variants must share the first one's dt and prefilter (the reference tables').
 HeldOut held_out_test(std::span<const ModelSettings> variants, const LoopGains<double>& gains,
+                      const std::vector<std::string>& trajectories = kHeldOutTrajectories);
+
+// The held-out test of `gains` on a variant set (the record's: test_set(), problems/variants.h),
+// each variant applied on top of `base`.
+HeldOut held_out_test(const ModelSettings& base, const VariantSet& set,
+                      const LoopGains<double>& gains,
                       const std::vector<std::string>& trajectories = kHeldOutTrajectories);
 
 // The record's `held_out` object (INTERFACES.md section 2): none-valued statistics are null.

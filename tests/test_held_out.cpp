@@ -6,16 +6,26 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
 #include <numeric>
+#include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
+#include "campaign/campaign.h"
+#include "campaign/campaign_config.h"
+#include "optimizers/registry.h"
 #include "plant/reference_table_cache.h"
 #include "problems/fitness.h"
 #include "problems/flight_conditions.h"
 #include "problems/held_out.h"
 #include "problems/quadrotor_simulation.h"
 #include "problems/variant_batch.h"
+#include "problems/variants.h"
+#include "tests/cli_runner.h"
 
 namespace quadtune {
 namespace {
@@ -126,6 +136,186 @@ TEST(VariantLanes, EachLaneIsTheScalarFlightOfItsVariant) {
     EXPECT_GE(diverged, 1) << scenario;
     EXPECT_LT(diverged, 6) << scenario;
   }
+}
+
+// The statistics by their definitions (MODEL.md section 10) on a hand-made trajectory: 7
+// survivors, so the CVaR is the mean of the worst ceil(1.4) = 2.
+TEST(HeldOut, TrajectoryStatisticsByDefinition) {
+  std::vector<HeldOutFlight> flights;
+  for (double j : {3.0, 7.0, 1.0, 5.0, 2.0, 6.0, 4.0})
+    flights.push_back({false, j, j / 10.0, j / 100.0});
+  flights.insert(flights.begin() + 2, HeldOutFlight{true, 0.0, 0.0, 0.0});
+  flights.push_back(HeldOutFlight{true, 0.0, 0.0, 0.0});
+  const TrajectoryStatistics t = trajectory_statistics("helix", flights);
+  EXPECT_EQ(t.trajectory, "helix");
+  EXPECT_EQ(t.flights, 9u);
+  EXPECT_EQ(t.failures, 2u);
+  EXPECT_DOUBLE_EQ(t.failure_rate, 2.0 / 9.0);
+  EXPECT_DOUBLE_EQ(*t.mean_j, 4.0);
+  EXPECT_DOUBLE_EQ(*t.worst_j, 7.0);
+  EXPECT_DOUBLE_EQ(*t.cvar_j, 6.5);
+  EXPECT_DOUBLE_EQ(*t.mean_effort, 0.4);
+  EXPECT_DOUBLE_EQ(*t.mean_saturation, 0.04);
+  // One survivor of five: ceil(0.2) = 1.
+  const std::vector<HeldOutFlight> one = {{true, 0, 0, 0}, {false, 2.5, 1, 0}, {true, 0, 0, 0}};
+  EXPECT_DOUBLE_EQ(*trajectory_statistics("step", one).cvar_j, 2.5);
+}
+
+// held_out_test against the same statistics computed directly from each variant's scalar flight,
+// on two trajectories, with one variant that diverges on `step`.
+TEST(HeldOut, StatisticsFromTheScalarFlights) {
+  std::vector<ModelSettings> variants;
+  for (int i = 0; i < 6; ++i) variants.push_back(flight_variant(i));
+  variants.insert(variants.begin() + 3, diverging_variant());
+  const LoopGains<double> gains = paper_loop_gains();
+  const std::vector<std::string> trajectories = {"step", "helix"};
+  const HeldOut h = held_out_test(variants, gains, trajectories);
+  EXPECT_EQ(h.variants, variants.size());
+  EXPECT_EQ(h.flights, 2 * variants.size());
+  ASSERT_EQ(h.trajectories.size(), 2u);
+  std::size_t failures = 0;
+  double sum_of_means = 0.0;
+  for (std::size_t k = 0; k < trajectories.size(); ++k) {
+    const TrajectoryStatistics& t = h.trajectories[k];
+    EXPECT_EQ(t.trajectory, trajectories[k]);
+    const auto table =
+        shared_reference_table(trajectories[k], ModelSettings{}.plant.prefilter, 1e-3);
+    std::vector<double> j;
+    double effort = 0.0, saturation = 0.0;
+    std::size_t failed = 0;
+    for (const ModelSettings& v : variants) {
+      const SimulationResult<double> run = simulate_flight(v, *table, gains);
+      if (run.diverged) {
+        ++failed;
+        continue;
+      }
+      j.push_back(plain_j(run));
+      effort += run.effort;
+      saturation += run.saturation;
+    }
+    const double n = static_cast<double>(j.size());
+    ASSERT_GT(j.size(), 1u);
+    EXPECT_EQ(t.flights, variants.size());
+    EXPECT_EQ(t.failures, failed);
+    EXPECT_EQ(t.failure_rate, static_cast<double>(failed) / static_cast<double>(variants.size()));
+    std::sort(j.begin(), j.end());
+    const double mean = std::accumulate(j.begin(), j.end(), 0.0) / n;
+    const std::size_t tail = static_cast<std::size_t>(std::ceil(0.2 * n));
+    const double cvar = std::accumulate(j.end() - static_cast<long>(tail), j.end(), 0.0) /
+                        static_cast<double>(tail);
+    EXPECT_NEAR(*t.mean_j, mean, 1e-12 * mean);
+    EXPECT_NEAR(*t.worst_j, j.back(), 1e-12 * j.back());
+    EXPECT_NEAR(*t.cvar_j, cvar, 1e-12 * cvar);
+    EXPECT_NEAR(*t.mean_effort, effort / n, 1e-12 * effort / n);
+    EXPECT_NEAR(*t.mean_saturation, saturation / n, 1e-12);
+    failures += failed;
+    sum_of_means += mean;
+  }
+  EXPECT_GE(h.trajectories[0].failures, 1u);  // the diverging variant
+  EXPECT_EQ(h.failures, failures);
+  EXPECT_DOUBLE_EQ(h.failure_rate, static_cast<double>(failures) / (2.0 * variants.size()));
+  EXPECT_NEAR(*h.mean_j, sum_of_means / 2.0, 1e-12 * sum_of_means);
+  EXPECT_GE(h.seconds, 0.0);
+}
+
+// With no survivor on a trajectory its five survivor statistics, and the overall mean J, are null.
+TEST(HeldOut, NullsWithoutSurvivors) {
+  LoopGains<double> gains = paper_loop_gains();
+  gains[kLoopPhi].kp = -5.0;  // a negative attitude Kp diverges under any variant
+  gains[kLoopTheta].kp = -5.0;
+  const std::vector<ModelSettings> variants = {flight_variant(0), flight_variant(1)};
+  const nlohmann::ordered_json j = to_json(held_out_test(variants, gains, {"step"}));
+  EXPECT_EQ(j["failures"], 2);
+  EXPECT_EQ(j["failure_rate"], 1.0);
+  EXPECT_TRUE(j["mean_J"].is_null());
+  const auto& step = j["trajectories"]["step"];
+  EXPECT_EQ(step["flights"], 2);
+  for (const char* field : {"mean_J", "worst_J", "cvar_J", "mean_effort", "mean_saturation"})
+    EXPECT_TRUE(step[field].is_null()) << field;
+}
+
+// The record's held_out without its wall time.
+nlohmann::json without_seconds(nlohmann::json held_out) {
+  held_out.erase("seconds");
+  return held_out;
+}
+
+// What held_out_test gives for a record's best gains, the test set applied on top of `base`.
+nlohmann::json expected_held_out(const nlohmann::json& record, const ModelSettings& base) {
+  const std::vector<double> k = record["best_gains"].get<std::vector<double>>();
+  const LoopGains<double> gains = expand_gains(GainLayout::kShared12, std::span<const double>(k));
+  return without_seconds(
+      nlohmann::json::parse(to_json(held_out_test(base, test_set(), gains)).dump()));
+}
+
+// `tune` writes the schema of INTERFACES.md section 2, computed from the run's best point on the
+// test set on top of the run's own --set settings.
+TEST(HeldOut, InTheTuneRecord) {
+  const testing::CliRun r = testing::run_quadtune_cli(
+      "tune --optimizer random --problem loop:yaw --budget 4 --seed 3 --set prefilter_pole=8 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json record = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(record.contains("held_out"));
+  const nlohmann::json& h = record["held_out"];
+  EXPECT_EQ(h["distribution"], "flight");
+  EXPECT_EQ(h["set_seed"], 2);
+  EXPECT_EQ(h["variants"], 32);
+  EXPECT_EQ(h["flights"], 128);
+  EXPECT_TRUE(h["seconds"].is_number());
+  std::vector<std::string> names;
+  for (const auto& [name, t] : h["trajectories"].items()) {
+    names.push_back(name);
+    EXPECT_EQ(t["flights"], 32) << name;
+    for (const char* field : {"failures", "failure_rate", "mean_J", "worst_J", "cvar_J",
+                              "mean_effort", "mean_saturation"})
+      EXPECT_TRUE(t.contains(field)) << name << " " << field;
+  }
+  // Written in the order of the record: ordered_json keeps it, the parser here sorts.
+  EXPECT_LT(r.out.find("\"step\":{"), r.out.find("\"figure8\":{"));
+  EXPECT_LT(r.out.find("\"helix\":{"), r.out.find("\"square\":{"));
+  std::sort(names.begin(), names.end());
+  EXPECT_EQ(names, (std::vector<std::string>{"figure8", "helix", "square", "step"}));
+  ModelSettings base;
+  apply_setting_assignment(base, "prefilter_pole=8");
+  const nlohmann::json expected = expected_held_out(record, base);
+  EXPECT_EQ(without_seconds(h), expected);
+  EXPECT_NE(without_seconds(h), expected_held_out(record, ModelSettings{}));
+}
+
+// A campaign writes it for the quadrotor problem only, the same at one and two threads (MPI:
+// tests/mpi/run_test.cmake).
+TEST(HeldOut, InCampaignRecordsAtAnyThreadCount) {
+  const OptimizerRegistry& registry = builtin_optimizers();
+  const CampaignConfig config = parse_campaign_config(
+      R"({"optimizers": [{"name": "random", "options": {"batch_size": 4}}],
+          "problems": ["sphere:2", "loop:yaw"], "seeds": 2, "budget": 8, "seed": 5})",
+      registry);
+  std::vector<std::vector<nlohmann::json>> runs;
+  for (std::size_t jobs : {1, 2}) {
+    const std::filesystem::path dir = testing::own_folder("held-out-" + std::to_string(jobs));
+    std::ostringstream log;
+    run_campaign(config, registry, {dir.string(), jobs, false, 0}, log);
+    std::vector<nlohmann::json> records;
+    std::ifstream in(dir / "results.jsonl");
+    for (std::string line; std::getline(in, line);) {
+      nlohmann::json record = nlohmann::json::parse(line);
+      record.erase("wall_s");
+      if (record["problem"] == "loop:yaw") {
+        EXPECT_EQ(record["held_out"]["flights"], 128);
+        record["held_out"].erase("seconds");
+      } else {
+        EXPECT_FALSE(record.contains("held_out"));
+      }
+      records.push_back(record);
+    }
+    std::sort(records.begin(), records.end(), [](const auto& a, const auto& b) {
+      return std::tie(a["problem"], a["seed"]) < std::tie(b["problem"], b["seed"]);
+    });
+    ASSERT_EQ(records.size(), 4u);
+    runs.push_back(records);
+    std::filesystem::remove_all(dir);
+  }
+  EXPECT_EQ(runs[0], runs[1]);
 }
 
 }  // namespace
