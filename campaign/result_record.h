@@ -19,7 +19,7 @@ namespace quadtune {
 using ScenarioScores = std::vector<std::pair<std::string, double>>;
 
 struct RecordExtras {
-  ScenarioScores generalisation;   // empty for test functions: the field is then omitted
+  ScenarioScores generalisation;  // empty for test functions: the field is then omitted
   // The held-out test of the best point (problems/held_out.h, INTERFACES.md section 2); null for
   // test functions: the field is then omitted.
   nlohmann::ordered_json held_out;

@@ -252,7 +252,8 @@ nlohmann::json expected_held_out(const nlohmann::json& record, const ModelSettin
 // test set on top of the run's own --set settings.
 TEST(HeldOut, InTheTuneRecord) {
   const testing::CliRun r = testing::run_quadtune_cli(
-      "tune --optimizer random --problem loop:yaw --budget 4 --seed 3 --set prefilter_pole=8 --json");
+      "tune --optimizer random --problem loop:yaw --budget 4 --seed 3 --set prefilter_pole=8 "
+      "--json");
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json record = nlohmann::json::parse(r.out);
   ASSERT_TRUE(record.contains("held_out"));
