@@ -23,8 +23,11 @@ TuningRun run_tuning(const Optimizer& optimizer, std::string_view problem_name,
   TuningRun run{minimize(optimizer, problem, {budget, seed, std::move(observers)}), {}};
   if (quadrotor && !run.summary.best_x.empty()) {
     run.extras.generalisation = generalisation(*quadrotor, run.summary.best_x);
-    run.extras.held_out = to_json(held_out_test(quadrotor->settings(), test_set(),
-                                                quadrotor->loop_gains(run.summary.best_x)));
+    // A run stopped by an observer is abandoned (an interrupted campaign cell, run again on
+    // resume): its test would only delay the stop.
+    if (run.summary.termination != Termination::kStoppedByObserver)
+      run.extras.held_out = to_json(held_out_test(quadrotor->settings(), test_set(),
+                                                  quadrotor->loop_gains(run.summary.best_x)));
     run.extras.best_gains = quadrotor->full_gains(run.summary.best_x);
   }
   return run;

@@ -55,9 +55,11 @@ std::vector<std::string> lines_of(const fs::path& path) {
   return lines;
 }
 
+// Without the run's wall time and its held-out test's.
 std::string without_wall_time(const std::string& line) {
   nlohmann::json record = nlohmann::json::parse(line);
   record.erase("wall_s");
+  if (record.contains("held_out")) record["held_out"].erase("seconds");
   return record.dump();
 }
 
