@@ -121,6 +121,7 @@ add_library(quadtune
   ${QUADTUNE_OPTIMIZER_SOURCES}
   problems/model_settings.cpp
   problems/variants.cpp
+  problems/robust_problem.cpp
   problems/tuning_problem.cpp
   problems/quadrotor_batch.cpp
   problems/problem_registry.cpp
@@ -245,6 +246,7 @@ add_library(quadtune_cli_library
   cli/report_command.cpp
   cli/stop_signals.cpp
   cli/export_command.cpp
+  cli/variants_command.cpp
   cli/report_flights.cpp)
 add_library(quadtune::cli ALIAS quadtune_cli_library)
 set_target_properties(quadtune_cli_library PROPERTIES OUTPUT_NAME quadtune_cli EXPORT_NAME cli)

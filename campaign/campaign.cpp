@@ -319,7 +319,7 @@ std::exception_ptr run_cells(const CampaignConfig& config, const OptimizerRegist
         const CampaignOptimizer& o = config.optimizers[cell.optimizer];
         StopObserver stopper(stop);
         const TuningRun run = run_tuning(registry.make(o.name, o.options), cell.problem, settings,
-                                         config.budget, cell.seed, {&stopper});
+                                         cell.budget, cell.seed, {&stopper});
         // Stopped in the middle: abandoned, to run again on resume.
         if (run.summary.termination == Termination::kStoppedByObserver) continue;
         nlohmann::ordered_json record = result_record(run.summary, run.extras);

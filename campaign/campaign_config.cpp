@@ -65,7 +65,72 @@ std::uint64_t hash_text(std::uint64_t h, const std::string& text) {
   return mix(h ^ text.size());
 }
 
+// `seeds`: a count in [1, 100000] or a non-empty list of distinct run seeds.
+void parse_seeds(const nlohmann::json& seeds, const std::string& key, std::size_t& count,
+                 std::vector<std::uint64_t>& list) {
+  if (seeds.is_array()) {
+    if (seeds.empty()) fail(key, "must not be an empty list");
+    std::set<std::uint64_t> unique;
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+      const std::string item = key + "[" + std::to_string(i) + "]";
+      const std::uint64_t s = unsigned_integer(seeds[i], item, 0);
+      if (!unique.insert(s).second) fail(item, "duplicates seed " + std::to_string(s));
+      list.push_back(s);
+    }
+  } else {
+    count = unsigned_integer(seeds, key, 1);
+    if (count > 100000) fail(key, "must be at most 100000, got " + shown(seeds));
+  }
+}
+
+std::size_t parse_budget(const nlohmann::json& budget, const std::string& key) {
+  const std::uint64_t v = unsigned_integer(budget, key, 1);
+  if (v > kMaxBudget)
+    fail(key, "must be at most " + std::to_string(kMaxBudget) + ", got " + shown(budget));
+  return v;
+}
+
+// A `problems` entry: a name, or {"name", "budget", "seeds"} with the last two optional.
+std::string parse_problem(const nlohmann::json& entry, const std::string& key,
+                          CampaignConfig& config) {
+  if (entry.is_string()) return entry.get<std::string>();
+  if (!entry.is_object())
+    fail(key, "must be a string (a name) or an object {\"name\", \"budget\", \"seeds\"}, got " +
+                  shown(entry));
+  only_keys(entry, key + ".", {"name", "budget", "seeds"});
+  if (!entry.contains("name") || !entry["name"].is_string())
+    fail(key + ".name", "must be a string");
+  const std::string name = entry["name"].get<std::string>();
+  ProblemOverrides overrides;
+  if (entry.contains("budget")) overrides.budget = parse_budget(entry["budget"], key + ".budget");
+  if (entry.contains("seeds")) {
+    std::size_t count = 0;
+    parse_seeds(entry["seeds"], key + ".seeds", count, overrides.seed_list);
+    if (overrides.seed_list.empty()) overrides.seed_count = count;
+  }
+  if (overrides.budget || overrides.seed_count || !overrides.seed_list.empty())
+    config.problem_overrides[name] = std::move(overrides);
+  return name;
+}
+
+const ProblemOverrides* overrides_of(const CampaignConfig& config, const std::string& problem) {
+  const auto found = config.problem_overrides.find(problem);
+  return found == config.problem_overrides.end() ? nullptr : &found->second;
+}
+
 }  // namespace
+
+std::size_t problem_budget(const CampaignConfig& config, const std::string& problem) {
+  const ProblemOverrides* o = overrides_of(config, problem);
+  return o && o->budget ? *o->budget : config.budget;
+}
+
+std::size_t problem_repetitions(const CampaignConfig& config, const std::string& problem) {
+  const ProblemOverrides* o = overrides_of(config, problem);
+  if (o && !o->seed_list.empty()) return o->seed_list.size();
+  if (o && o->seed_count) return *o->seed_count;
+  return config.seed_list.empty() ? config.seed_count : config.seed_list.size();
+}
 
 CampaignConfig parse_campaign_config(const std::string& text, const OptimizerRegistry& registry,
                                      const ProblemCheck& check_problem) {
@@ -112,8 +177,7 @@ CampaignConfig parse_campaign_config(const std::string& text, const OptimizerReg
     fail("problems", "must be a non-empty list of names, got " + shown(problems));
   for (std::size_t i = 0; i < problems.size(); ++i) {
     const std::string key = "problems[" + std::to_string(i) + "]";
-    if (!problems[i].is_string()) fail(key, "must be a string, got " + shown(problems[i]));
-    const std::string name = problems[i];
+    const std::string name = parse_problem(problems[i], key, config);
     try {
       check_problem(name);
     } catch (const std::invalid_argument& e) {
@@ -124,35 +188,15 @@ CampaignConfig parse_campaign_config(const std::string& text, const OptimizerReg
     config.problems.push_back(name);
   }
 
-  if (doc.contains("seeds")) {
-    const nlohmann::json& seeds = doc["seeds"];
-    if (seeds.is_array()) {
-      if (seeds.empty()) fail("seeds", "must not be an empty list");
-      std::set<std::uint64_t> unique;
-      for (std::size_t i = 0; i < seeds.size(); ++i) {
-        const std::string key = "seeds[" + std::to_string(i) + "]";
-        const std::uint64_t s = unsigned_integer(seeds[i], key, 0);
-        if (!unique.insert(s).second) fail(key, "duplicates seed " + std::to_string(s));
-        config.seed_list.push_back(s);
-      }
-    } else {
-      config.seed_count = unsigned_integer(seeds, "seeds", 1);
-      if (config.seed_count > 100000) fail("seeds", "must be at most 100000, got " + shown(seeds));
-    }
-  }
-  if (doc.contains("budget")) {
-    config.budget = unsigned_integer(doc["budget"], "budget", 1);
-    if (config.budget > kMaxBudget)
-      fail("budget",
-           "must be at most " + std::to_string(kMaxBudget) + ", got " + shown(doc["budget"]));
-  }
+  if (doc.contains("seeds"))
+    parse_seeds(doc["seeds"], "seeds", config.seed_count, config.seed_list);
+  if (doc.contains("budget")) config.budget = parse_budget(doc["budget"], "budget");
   if (doc.contains("seed")) config.seed = unsigned_integer(doc["seed"], "seed", 0);
   // Checked before campaign_cells allocates them.
-  const std::size_t repetitions =
-      config.seed_list.empty() ? config.seed_count : config.seed_list.size();
-  const double cells = static_cast<double>(config.optimizers.size()) *
-                       static_cast<double>(config.problems.size()) *
-                       static_cast<double>(repetitions);
+  double cells = 0.0;
+  for (const std::string& problem : config.problems)
+    cells += static_cast<double>(config.optimizers.size()) *
+             static_cast<double>(problem_repetitions(config, problem));
   if (cells > static_cast<double>(kMaxCells))
     throw std::invalid_argument("campaign config: optimizers x problems x seeds is " +
                                 std::to_string(static_cast<unsigned long long>(cells)) +
@@ -171,7 +215,10 @@ CampaignConfig default_campaign_config(const OptimizerRegistry& registry) {
       // Not in this build (QUADTUNE_WITH_NLOPT, QUADTUNE_WITH_CERES or QUADTUNE_WITH_PAGMO off).
     }
   }
-  config.problems = {"step"};
+  config.problems = {"step", "robust:step"};
+  // robust:step flies 16 variants per evaluation: fewer seeds and evaluations keep the main job
+  // (README) within its few minutes.
+  config.problem_overrides["robust:step"] = {kDefaultRobustBudget, kDefaultRobustSeeds, {}};
   return config;
 }
 
@@ -182,8 +229,23 @@ nlohmann::ordered_json to_json(const CampaignConfig& config) {
   nlohmann::ordered_json seeds = config.seed_list.empty()
                                      ? nlohmann::ordered_json(config.seed_count)
                                      : nlohmann::ordered_json(config.seed_list);
+  nlohmann::ordered_json problems = nlohmann::ordered_json::array();
+  for (const std::string& name : config.problems) {
+    const ProblemOverrides* o = overrides_of(config, name);
+    if (!o) {
+      problems.push_back(name);
+      continue;
+    }
+    nlohmann::ordered_json entry = {{"name", name}};
+    if (o->budget) entry["budget"] = *o->budget;
+    if (!o->seed_list.empty())
+      entry["seeds"] = o->seed_list;
+    else if (o->seed_count)
+      entry["seeds"] = *o->seed_count;
+    problems.push_back(entry);
+  }
   return {{"optimizers", optimizers},
-          {"problems", config.problems},
+          {"problems", problems},
           {"seeds", seeds},
           {"budget", config.budget},
           {"seed", config.seed}};
@@ -191,17 +253,20 @@ nlohmann::ordered_json to_json(const CampaignConfig& config) {
 
 std::vector<CampaignCell> campaign_cells(const CampaignConfig& config) {
   std::vector<CampaignCell> cells;
-  const std::size_t repetitions =
-      config.seed_list.empty() ? config.seed_count : config.seed_list.size();
   for (std::size_t o = 0; o < config.optimizers.size(); ++o) {
     const std::string identity =
         config.optimizers[o].name + config.optimizers[o].resolved_options.dump();
     for (const std::string& problem : config.problems) {
+      const ProblemOverrides* overrides = overrides_of(config, problem);
+      // The problem's own seeds if it has any, else the campaign's.
+      const bool own_seeds = overrides && (overrides->seed_count || !overrides->seed_list.empty());
+      const std::vector<std::uint64_t>& list = own_seeds ? overrides->seed_list : config.seed_list;
+      const std::size_t repetitions = problem_repetitions(config, problem);
+      const std::size_t budget = problem_budget(config, problem);
       for (std::size_t r = 0; r < repetitions; ++r) {
         const std::uint64_t seed =
-            config.seed_list.empty() ? hash_text(hash_text(mix(config.seed) ^ r, identity), problem)
-                                     : config.seed_list[r];
-        cells.push_back({o, problem, r, seed});
+            list.empty() ? hash_text(hash_text(mix(config.seed) ^ r, identity), problem) : list[r];
+        cells.push_back({o, problem, r, seed, budget});
       }
     }
   }

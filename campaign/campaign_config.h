@@ -9,10 +9,16 @@
 // campaign seed and the cell (optimizer, options, problem, repetition), so no two cells share a
 // stream; a list gives the run seeds themselves, so any cell can be rerun with `quadtune tune
 // --seed S`.
+//
+// A problem may also be an object, {"name": "robust:step", "budget": 300, "seeds": 5}, whose
+// `budget` and `seeds` (each optional, `seeds` a count or a list as above) replace the campaign's
+// for that problem's cells.
 
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +34,13 @@ struct CampaignOptimizer {
   nlohmann::ordered_json resolved_options;  // every option's value, defaults included
 };
 
+// What a problem's entry sets for its own cells instead of the campaign's values.
+struct ProblemOverrides {
+  std::optional<std::size_t> budget;
+  std::optional<std::size_t> seed_count;  // a count of repetitions, or
+  std::vector<std::uint64_t> seed_list;   // explicit run seeds
+};
+
 struct CampaignConfig {
   std::vector<CampaignOptimizer> optimizers;
   std::vector<std::string> problems;
@@ -35,7 +48,13 @@ struct CampaignConfig {
   std::vector<std::uint64_t> seed_list;  // explicit run seeds
   std::size_t budget = 1000;
   std::uint64_t seed = 1;  // the campaign seed
+  // Keyed by problem name; only the problems given as objects with a budget or seeds.
+  std::map<std::string, ProblemOverrides> problem_overrides;
 };
+
+// The budget and the number of repetitions of a problem's cells: its own, or the campaign's.
+std::size_t problem_budget(const CampaignConfig& config, const std::string& problem);
+std::size_t problem_repetitions(const CampaignConfig& config, const std::string& problem);
 
 // One run of the grid.
 struct CampaignCell {
@@ -43,11 +62,13 @@ struct CampaignCell {
   std::string problem;
   std::size_t repetition = 0;
   std::uint64_t seed = 0;  // the run's seed
+  std::size_t budget = 0;  // the run's budget (problem_budget)
 };
 
 // Parses and fully validates a config. Throws std::invalid_argument naming the offending key and
 // value (malformed JSON, unknown keys, wrong types, a budget below 1 or above 10^12, an empty list,
-// unknown optimizers, options or problems, duplicate cells, more than 10^6 cells). Each problem
+// unknown optimizers, options or problems, duplicate cells, more than 10^6 cells), a problem's own
+// budget and seeds included. Each problem
 // is checked by making it once (problems/problem_registry.h).
 CampaignConfig parse_campaign_config(const std::string& text, const OptimizerRegistry& registry);
 
@@ -63,11 +84,15 @@ inline constexpr std::uint64_t kMaxBudget = 1'000'000'000'000;
 inline constexpr std::size_t kMaxCells = 1'000'000;
 
 // The built-in default campaign (fpa, fpa-yang, ga, pso, bat, random, nlopt:LN_BOBYQA,
-// nlopt:LN_SBPLX, nlopt:GN_CRS2_LM and ceres on `step`, 10 seeds, budget 1000), less the
+// nlopt:LN_SBPLX, nlopt:GN_CRS2_LM, ceres, cmaes, lshade, pagmo:de and pagmo:sade on `step`, 10
+// seeds, budget 1000, and on `robust:step` with its own seeds and budget below), less the
 // optimizers this build lacks.
+inline constexpr std::size_t kDefaultRobustBudget = 200;
+inline constexpr std::size_t kDefaultRobustSeeds = 3;
 CampaignConfig default_campaign_config(const OptimizerRegistry& registry);
 
-// The resolved config, as written to campaign.json and compared on resume.
+// The resolved config, as written to campaign.json and compared on resume. A problem without
+// overrides is written as its name alone, as before there were any.
 nlohmann::ordered_json to_json(const CampaignConfig& config);
 
 // Every cell, optimizers outermost, then problems, then repetitions.

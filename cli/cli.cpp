@@ -68,6 +68,7 @@ int run_cli(int argc, char** argv, const OptimizerRegistry& registry) {
   add_campaign_command(app, action, registry);
   add_report_command(app, action);
   add_export_command(app, action);
+  add_variants_command(app, action);
 
   if (argc > 1 && argv[1][0] != '-') {
     const auto subcommands = app.get_subcommands([](const CLI::App*) { return true; });

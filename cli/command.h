@@ -39,5 +39,6 @@ void add_tune_command(CLI::App& app, CommandAction& action, const OptimizerRegis
 void add_campaign_command(CLI::App& app, CommandAction& action, const OptimizerRegistry& registry);
 void add_report_command(CLI::App& app, CommandAction& action);
 void add_export_command(CLI::App& app, CommandAction& action);
+void add_variants_command(CLI::App& app, CommandAction& action);
 
 }  // namespace quadtune::cli

@@ -8,6 +8,7 @@
 #include "problems/quadrotor_derivatives.h"
 #endif
 #include "problems/quadrotor_simulation.h"
+#include "problems/robust_problem.h"
 #include "optimizers/test_functions.h"
 #include "plant/reference_table_cache.h"
 #include "util/join.h"
@@ -19,7 +20,7 @@ const std::vector<TuningProblemDefinition>& quadrotor_problem_definitions() {
   // The per-loop problems tune one triple of the shared layout on `step`, the other gains held at
   // the paper's values ("the evolution of the optimization algorithm was for each controller
   // separate").
-  static const std::vector<TuningProblemDefinition> definitions = {
+  static const std::vector<TuningProblemDefinition> nominal = {
       {"step",
        "12 shared gains on the step scenario, J = J_x + J_y + J_z + J_psi (the default)",
        GainLayout::kShared12,
@@ -57,6 +58,12 @@ const std::vector<TuningProblemDefinition>& quadrotor_problem_definitions() {
        {kLoopPsi},
        "step"},
   };
+  // Then the robust problems of MODEL.md section 10 (problems/robust_problem.h).
+  static const std::vector<TuningProblemDefinition> definitions = [] {
+    std::vector<TuningProblemDefinition> all = nominal;
+    for (const TuningProblemDefinition& d : robust_problem_definitions()) all.push_back(d);
+    return all;
+  }();
   return definitions;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 
 // The named quadrotor tuning problems: `step`, `step18` and the per-loop problems of MODEL.md
-// section 7.
+// section 7, and the robust problem `robust:step` of section 10.
 
 #include <memory>
 #include <span>

@@ -12,6 +12,7 @@
 
 #include "problems/fitness.h"
 #include "problems/quadrotor_residuals.h"
+#include "problems/robust_problem.h"
 #include "problems/tuning_problem.h"
 
 namespace quadtune {
@@ -48,38 +49,62 @@ SimulationResult<double> values_of(const SimulationResult<ceres::Jet<double, N>>
   return values;
 }
 
+// Each flight's residuals and Jacobian rows, one flight after another, scaled as
+// QuadrotorTuningProblem::residuals scales them.
 template <int N>
 bool residual_jacobian_n(const QuadrotorTuningProblem& problem, std::span<const double> x,
                          std::span<double> residuals, std::span<double> jacobian,
                          double& objective) {
   using Jet = ceres::Jet<double, N>;
-  std::vector<Jet> r(problem.residual_count(), Jet(0.0));
-  const auto run =
-      simulate_residuals(problem.settings(), problem.reference_table(), jet_gains<N>(problem, x),
-                         problem.definition().fitness_loops, std::span<Jet>(r));
-  for (std::size_t i = 0; i < r.size(); ++i) {
-    residuals[i] = r[i].a;
-    for (int j = 0; j < N; ++j) jacobian[i * N + static_cast<std::size_t>(j)] = r[i].v[j];
+  const LoopGains<Jet> gains = jet_gains<N>(problem, x);
+  const std::vector<ModelSettings>& flights = problem.flights();
+  const std::size_t count = problem.flight_residual_count();
+  const double scale = flights.size() > 1 ? problem.flight_residual_scale() : 1.0;
+  std::vector<double> j(flights.size());
+  bool valid = true;
+  std::vector<Jet> r(count);
+  for (std::size_t f = 0; f < flights.size(); ++f) {
+    std::fill(r.begin(), r.end(), Jet(0.0));
+    const auto run = simulate_residuals(flights[f], problem.reference_table(), gains,
+                                        problem.definition().fitness_loops, std::span<Jet>(r));
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::size_t row = f * count + i;
+      residuals[row] = scale * r[i].a;
+      for (int k = 0; k < N; ++k)
+        jacobian[row * N + static_cast<std::size_t>(k)] = scale * r[i].v[k];
+    }
+    j[f] = problem.fitness_of(values_of<N>(run));
+    valid = valid && !run.diverged;
   }
-  objective = problem.fitness_of(values_of<N>(run));
-  return !run.diverged;
+  objective = mean_fitness(j);
+  return valid;
 }
 
+// The gradient of the mean of the flights' J: the mean of their gradients, each summed over the
+// fitness loops (a diverged flight's penalty is flat), plus the effort term's.
 template <int N>
 double gradient_n(const QuadrotorTuningProblem& problem, std::span<const double> x,
                   std::span<double> gradient) {
-  const auto run =
-      simulate_quadrotor(problem.settings(), problem.reference_table(), jet_gains<N>(problem, x));
-  std::fill(gradient.begin(), gradient.end(), 0.0);
-  if (!run.diverged)
-    for (int loop : problem.definition().fitness_loops)
-      for (int j = 0; j < N; ++j) gradient[static_cast<std::size_t>(j)] += run.rmse[loop].v[j];
-  // MODEL.md 9.6: the effort term, diverged runs included.
+  const auto gains = jet_gains<N>(problem, x);
+  const std::vector<ModelSettings>& flights = problem.flights();
   const double effort_weight = problem.settings().effort_weight;
-  if (effort_weight > 0.0)
-    for (int j = 0; j < N; ++j)
-      gradient[static_cast<std::size_t>(j)] += effort_weight * run.effort.v[j];
-  return problem.fitness_of(values_of<N>(run));
+  std::vector<double> j(flights.size());
+  std::vector<double> sum(N, 0.0);
+  for (std::size_t f = 0; f < flights.size(); ++f) {
+    const auto run = simulate_quadrotor(flights[f], problem.reference_table(), gains);
+    if (!run.diverged)
+      for (int loop : problem.definition().fitness_loops)
+        for (int k = 0; k < N; ++k) sum[static_cast<std::size_t>(k)] += run.rmse[loop].v[k];
+    // MODEL.md 9.6: the effort term, diverged runs included.
+    if (effort_weight > 0.0)
+      for (int k = 0; k < N; ++k)
+        sum[static_cast<std::size_t>(k)] += effort_weight * run.effort.v[k];
+    j[f] = problem.fitness_of(values_of<N>(run));
+  }
+  const double flight_count = static_cast<double>(flights.size());
+  for (int k = 0; k < N; ++k)
+    gradient[static_cast<std::size_t>(k)] = sum[static_cast<std::size_t>(k)] / flight_count;
+  return mean_fitness(j);
 }
 
 }  // namespace derivatives_detail

@@ -1,7 +1,9 @@
 #pragma once
 
 // A tuning problem: gains in, J out (MODEL.md section 7). It owns the scenario's shared reference
-// table, so evaluations cost only the 18-state closed loop.
+// table, so evaluations cost only the 18-state closed loop. A robust problem (MODEL.md section 10,
+// problems/robust_problem.h) flies one flight per variant of its variant set, and its J is their
+// mean; every other problem flies one flight, under its settings.
 
 #include <memory>
 #include <span>
@@ -9,6 +11,7 @@
 #include <vector>
 
 #include "problems/model_settings.h"
+#include "problems/variants.h"
 #include "plant/reference_table.h"
 #include "plant/simulator.h"
 #include "plant/trajectory.h"
@@ -24,6 +27,9 @@ struct TuningProblemDefinition {
   std::vector<int> tuned_gains;
   std::vector<int> fitness_loops;  // J = sum of J_i over these loops
   std::string scenario = "step";
+  // MODEL.md section 10: with a variant set, the fitness is the mean J over its variants, each
+  // flown with its assignments applied on top of the problem's settings.
+  const VariantSet* variants = nullptr;
 };
 
 class QuadrotorTuningProblem {
@@ -33,21 +39,35 @@ class QuadrotorTuningProblem {
 
   const std::string& name() const { return definition_.name; }
   const TuningProblemDefinition& definition() const { return definition_; }
+  // The problem's own settings (for a robust problem, the base its variants are applied to).
   const ModelSettings& settings() const { return settings_; }
+  // The settings of each flight whose J the fitness averages: the settings themselves, or for a
+  // robust problem one per variant, in the variant set's order.
+  const std::vector<ModelSettings>& flights() const { return flights_; }
   std::size_t dimension() const { return lower_.size(); }
   const std::vector<double>& lower_bounds() const { return lower_; }
   const std::vector<double>& upper_bounds() const { return upper_; }
 
-  // J at x (dimension() values); never NaN, a diverged run gets the finite penalty. Throws
-  // std::invalid_argument for a wrong dimension or a non-finite gain.
+  // J at x (dimension() values): the mean of flight_fitness(x). Never NaN, a diverged run gets the
+  // finite penalty. Throws std::invalid_argument for a wrong dimension or a non-finite gain.
   double operator()(std::span<const double> x) const;
 
-  // The closed-loop run behind J at x.
-  SimulationResult<double> simulate(std::span<const double> x) const;
+  // The J of each flight at x (one value unless the problem is robust: then one per variant).
+  std::vector<double> flight_fitness(std::span<const double> x) const;
 
-  // The residual form (problems/quadrotor_residuals.h): residual_count() values whose groups'
-  // norms add up to J. Returns false for a diverged run; `objective` is J (the penalty) either way.
+  // The closed-loop run of flight `flight` at x; without one, the run under settings(), which for
+  // a robust problem is its nominal flight (not part of its fitness).
+  SimulationResult<double> simulate(std::span<const double> x) const;
+  SimulationResult<double> simulate(std::span<const double> x, std::size_t flight) const;
+
+  // The residual form (problems/quadrotor_residuals.h): residual_count() values. Each flight's
+  // residuals, one after another, scaled by 1/sqrt(flights().size()): so their sum of squares is
+  // the flights' mean of sum_loops J_loop^2, and the groups' norms add up to
+  // sqrt(flights().size()) J, which is J for a single flight. Returns false when a flight
+  // diverged; `objective` is J (the penalty in it) either way.
   std::size_t residual_count() const;
+  std::size_t flight_residual_count() const;  // of one flight
+  double flight_residual_scale() const;       // 1/sqrt(flights().size())
   std::vector<std::size_t> residual_groups() const;
   bool residuals(std::span<const double> x, std::span<double> r, double& objective) const;
 
@@ -67,6 +87,7 @@ class QuadrotorTuningProblem {
  private:
   TuningProblemDefinition definition_;
   ModelSettings settings_;
+  std::vector<ModelSettings> flights_;
   std::shared_ptr<const ReferenceTable> table_;
   std::vector<double> base_gains_;
   std::vector<double> lower_, upper_;

@@ -13,6 +13,7 @@
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <thread>
 
@@ -71,12 +72,16 @@ CampaignOutcome run(const std::string& config, const fs::path& dir, std::size_t 
 
 TEST(CampaignConfig, DefaultCampaign) {
   const CampaignConfig c = default_campaign_config(registry());
-  EXPECT_EQ(c.problems, std::vector<std::string>{"step"});
+  EXPECT_EQ(c.problems, (std::vector<std::string>{"step", "robust:step"}));
   EXPECT_EQ(c.seed_count, 10u);
   EXPECT_EQ(c.budget, 1000u);
+  EXPECT_EQ(problem_budget(c, "robust:step"), kDefaultRobustBudget);
+  EXPECT_EQ(problem_repetitions(c, "robust:step"), kDefaultRobustSeeds);
   ASSERT_GE(c.optimizers.size(), 6u);
   EXPECT_EQ(c.optimizers[0].name, "fpa");
-  EXPECT_EQ(campaign_cells(c).size(), c.optimizers.size() * 10);
+  EXPECT_EQ(campaign_cells(c).size(), c.optimizers.size() * (10 + kDefaultRobustSeeds));
+  // It writes and reads back as itself (campaign.json, resume).
+  EXPECT_EQ(to_json(parse_campaign_config(to_json(c).dump(), registry())), to_json(c));
   // The strongest baselines are in every build.
   for (const char* name : {"cmaes", "lshade"})
     EXPECT_TRUE(std::any_of(c.optimizers.begin(), c.optimizers.end(),
@@ -101,6 +106,78 @@ TEST(CampaignConfig, PaperConfigIsValid) {
   EXPECT_EQ(c.problems.size(), 5u);
 }
 #endif
+
+#if defined(QUADTUNE_HAVE_NLOPT) && defined(QUADTUNE_HAVE_CERES) && defined(QUADTUNE_HAVE_PAGMO)
+TEST(CampaignConfig, RobustConfigIsValid) {
+  std::ifstream in(std::string(QUADTUNE_SOURCE_DIR) + "/configs/robust.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  const CampaignConfig c = parse_campaign_config(text.str(), registry());
+  EXPECT_EQ(c.seed_count, 30u);
+  EXPECT_EQ(c.budget, 5000u);
+  EXPECT_EQ(c.problems, (std::vector<std::string>{"step", "robust:step"}));
+  EXPECT_EQ(c.optimizers.size(), default_campaign_config(registry()).optimizers.size());
+}
+#endif
+
+// A problem given as an object has its own budget and seeds; the others keep the campaign's.
+TEST(CampaignConfig, ProblemsMayHaveTheirOwnBudgetAndSeeds) {
+  const char* text = R"({"optimizers": [{"name": "random"}],
+    "problems": ["sphere:2", {"name": "sphere:3", "budget": 30, "seeds": 2},
+                 {"name": "sphere:4", "seeds": [7, 8, 9]}, {"name": "sphere:5"}],
+    "seeds": 4, "budget": 50, "seed": 3})";
+  const CampaignConfig c = parse_campaign_config(text, registry());
+  EXPECT_EQ(c.problems.size(), 4u);
+  EXPECT_EQ(problem_budget(c, "sphere:2"), 50u);
+  EXPECT_EQ(problem_budget(c, "sphere:3"), 30u);
+  EXPECT_EQ(problem_budget(c, "sphere:4"), 50u);
+  EXPECT_EQ(problem_repetitions(c, "sphere:3"), 2u);
+  EXPECT_EQ(problem_repetitions(c, "sphere:4"), 3u);
+  EXPECT_EQ(problem_repetitions(c, "sphere:5"), 4u);
+  const std::vector<CampaignCell> cells = campaign_cells(c);
+  ASSERT_EQ(cells.size(), 4u + 2u + 3u + 4u);
+  EXPECT_EQ(cells[4].problem, "sphere:3");
+  EXPECT_EQ(cells[4].budget, 30u);
+  EXPECT_EQ(cells[0].budget, 50u);
+  EXPECT_EQ(cells[6].seed, 7u);
+  EXPECT_EQ(cells[8].seed, 9u);
+  // A count's derived seeds are those the campaign's count gives the same repetition.
+  const CampaignConfig plain = parse_campaign_config(
+      R"({"optimizers": [{"name": "random"}], "problems": ["sphere:3"], "seeds": 4, "seed": 3})",
+      registry());
+  EXPECT_EQ(cells[5].seed, campaign_cells(plain)[1].seed);
+  // Written back: a plain name without overrides ({"name"} alone included), else the object.
+  const nlohmann::ordered_json json = to_json(c);
+  EXPECT_EQ(json["problems"][0], "sphere:2");
+  EXPECT_EQ(json["problems"][1].dump(), R"({"name":"sphere:3","budget":30,"seeds":2})");
+  EXPECT_EQ(json["problems"][2].dump(), R"({"name":"sphere:4","seeds":[7,8,9]})");
+  EXPECT_EQ(json["problems"][3], "sphere:5");
+  EXPECT_EQ(to_json(parse_campaign_config(json.dump(), registry())), json);
+}
+
+// A campaign runs each problem's cells at its own budget.
+TEST(Campaign, ProblemOverridesReachTheRecords) {
+  const fs::path dir = fresh_dir("overrides");
+  const CampaignOutcome outcome = run(R"({"optimizers": [{"name": "random"}],
+    "problems": ["sphere:2", {"name": "sphere:3", "budget": 7, "seeds": 1}], "seeds": 2,
+    "budget": 11})",
+                                      dir, 1);
+  EXPECT_EQ(outcome.total_cells, 3u);
+  std::map<std::string, std::vector<std::size_t>> budgets;
+  for (const std::string& line : lines_of(dir / "results.jsonl")) {
+    const nlohmann::json record = nlohmann::json::parse(line);
+    budgets[record["problem"]].push_back(record["evaluations"]);
+  }
+  EXPECT_EQ(budgets["sphere:2"], (std::vector<std::size_t>{11, 11}));
+  EXPECT_EQ(budgets["sphere:3"], (std::vector<std::size_t>{7}));
+  // Resumed, the same config has nothing left to do.
+  EXPECT_EQ(run(R"({"optimizers": [{"name": "random"}],
+    "problems": ["sphere:2", {"name": "sphere:3", "budget": 7, "seeds": 1}], "seeds": 2,
+    "budget": 11})",
+                dir, 1)
+                .ran,
+            0u);
+}
 
 TEST(CampaignConfig, SeedsAreDerivedPerCellOrGivenExplicitly) {
   const CampaignConfig derived = parse_campaign_config(kSmallConfig, registry());
@@ -186,6 +263,39 @@ const BadConfig kBadConfigs[] = {
      "problems[1] duplicates"},
     {"duplicate_seed", R"({"optimizers": [{"name": "ga"}], "problems": ["step"], "seeds": [3, 3]})",
      "seeds[1] duplicates"},
+    // A problem's own budget and seeds.
+    {"problem_unknown_key",
+     R"({"optimizers": [{"name": "ga"}], "problems": [{"name": "step", "budgt": 5}]})",
+     "problems[0].budgt is not a known key"},
+    {"problem_without_name", R"({"optimizers": [{"name": "ga"}], "problems": [{"budget": 5}]})",
+     "problems[0].name must be a string"},
+    {"problem_name_wrong_type",
+     R"({"optimizers": [{"name": "ga"}], "problems": [{"name": ["step"]}]})",
+     "problems[0].name must be a string"},
+    {"problem_unknown_name",
+     R"({"optimizers": [{"name": "ga"}], "problems": [{"name": "hover", "budget": 5}]})",
+     "unknown problem 'hover'"},
+    {"problem_zero_budget",
+     R"({"optimizers": [{"name": "ga"}], "problems": [{"name": "step", "budget": 0}]})",
+     "problems[0].budget must be at least 1"},
+    {"problem_huge_budget",
+     R"({"optimizers": [{"name": "ga"}], "problems": [{"name": "step", "budget": 1e15}]})",
+     "problems[0].budget"},
+    {"problem_fractional_seeds",
+     R"({"optimizers": [{"name": "ga"}], "problems": [{"name": "step", "seeds": 1.5}]})",
+     "problems[0].seeds"},
+    {"problem_empty_seed_list",
+     R"({"optimizers": [{"name": "ga"}], "problems": [{"name": "step", "seeds": []}]})",
+     "problems[0].seeds must not be an empty list"},
+    {"problem_duplicate_seed",
+     R"({"optimizers": [{"name": "ga"}], "problems": [{"name": "step", "seeds": [1, 1]}]})",
+     "problems[0].seeds[1] duplicates"},
+    {"problem_duplicate_as_object",
+     R"({"optimizers": [{"name": "ga"}], "problems": ["step", {"name": "step", "budget": 9}]})",
+     "problems[1] duplicates"},
+    {"problem_too_many_cells",
+     R"({"optimizers": [{"name": "ga"}], "problems": [{"name": "sphere:2", "seeds": 100000}, {"name": "sphere:3", "seeds": 100000}, {"name": "sphere:4", "seeds": 100000}, {"name": "sphere:5", "seeds": 100000}, {"name": "sphere:6", "seeds": 100000}, {"name": "sphere:7", "seeds": 100000}, {"name": "sphere:8", "seeds": 100000}, {"name": "sphere:9", "seeds": 100000}, {"name": "sphere:10", "seeds": 100000}, {"name": "sphere:11", "seeds": 100000}, {"name": "sphere:12", "seeds": 100000}]})",
+     "cells, more than"},
 };
 
 INSTANTIATE_TEST_SUITE_P(All, CampaignBadConfig, ::testing::ValuesIn(kBadConfigs),

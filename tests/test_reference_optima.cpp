@@ -33,8 +33,8 @@ TEST(ReferenceOptima, EveryQuadrotorProblemsPointReproducesItsFref) {
     const std::optional<ReferenceOptimum> r = ReferenceOptima::builtin().find(d.name);
     ASSERT_TRUE(r) << d.name << " has no reference optimum";
     EXPECT_FALSE(r->analytic);
-    EXPECT_NE(r->found_by.find("quadtune campaign configs/reference_optima_search.json"),
-              std::string::npos)
+    // configs/reference_optima_search.json, or for robust:step its own search's config.
+    EXPECT_NE(r->found_by.find("quadtune campaign configs/reference_optima_"), std::string::npos)
         << r->found_by;
     const Problem p = make_problem(d.name);
     ASSERT_EQ(r->x.size(), p.dimension()) << d.name;
@@ -61,7 +61,7 @@ TEST(ReferenceOptima, TestFunctionsHaveTheirAnalyticMinimumInEveryDimension) {
     }
   EXPECT_FALSE(ReferenceOptima::builtin().find("sphere"));
   EXPECT_FALSE(ReferenceOptima::builtin().find("sphere:x"));
-  EXPECT_FALSE(ReferenceOptima::builtin().find("robust:step"));
+  EXPECT_FALSE(ReferenceOptima::builtin().find("robust:helix"));
 }
 
 TEST(ReferenceOptima, AMalformedFileIsRefusedWithOneLine) {

@@ -31,4 +31,8 @@ QUADTUNE_FUZZ_TARGET(campaign_config) {
   const std::vector<CampaignCell> cells = campaign_cells(config);
   fuzz::require(cells.size() <= kMaxCells, "at most kMaxCells cells");
   fuzz::require(config.budget >= 1 && config.budget <= kMaxBudget, "a budget in [1, kMaxBudget]");
+  for (const CampaignCell& cell : cells)
+    fuzz::require(cell.budget >= 1 && cell.budget <= kMaxBudget &&
+                      cell.budget == problem_budget(config, cell.problem),
+                  "every cell's budget is its problem's, in [1, kMaxBudget]");
 }
