@@ -4,11 +4,12 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "plant/reference_table_cache.h"
 #include "problems/fitness.h"
 #include "problems/quadrotor_residuals.h"
 #include "problems/quadrotor_simulation.h"
 #include "problems/robust_problem.h"
-#include "plant/reference_table_cache.h"
+#include "problems/variant_batch.h"
 
 namespace quadtune {
 
@@ -121,6 +122,13 @@ std::vector<double> QuadrotorTuningProblem::flight_fitness(std::span<const doubl
   const LoopGains<double> gains = loop_gains(x);
   std::vector<double> j;
   j.reserve(flights_.size());
+  if (flights_.size() > 1) {
+    // A robust problem's variants side by side in SIMD lanes (problems/variant_batch.h): 16
+    // training variants are 2 passes of 8 lanes instead of 16 flights.
+    for (const SimulationResult<double>& run : simulate_variants_batch(flights_, *table_, gains))
+      j.push_back(fitness_of(run));
+    return j;
+  }
   for (const ModelSettings& flight : flights_)
     j.push_back(fitness_of(simulate_quadrotor(flight, *table_, gains)));
   return j;

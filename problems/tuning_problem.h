@@ -52,7 +52,8 @@ class QuadrotorTuningProblem {
   // finite penalty. Throws std::invalid_argument for a wrong dimension or a non-finite gain.
   double operator()(std::span<const double> x) const;
 
-  // The J of each flight at x (one value unless the problem is robust: then one per variant).
+  // The J of each flight at x (one value unless the problem is robust: then one per variant,
+  // the variants side by side in SIMD lanes, each its scalar flight's J to about 1e-13).
   std::vector<double> flight_fitness(std::span<const double> x) const;
 
   // The closed-loop run of flight `flight` at x; without one, the run under settings(), which for

@@ -67,8 +67,12 @@ TEST(RobustStep, FitnessIsTheMeanOverTheTrainingVariants) {
   const std::vector<double> x = robust.paper_point();
   const std::vector<double> j = robust.flight_fitness(x);
   ASSERT_EQ(j.size(), 16u);
-  for (std::size_t i = 0; i < j.size(); ++i) EXPECT_EQ(j[i], variant_problem(training_set(), i)(x));
-  EXPECT_EQ(robust(x), mean_over_training_variants(x));
+  // The variants fly side by side in lanes (problems/variant_batch.h): each its scalar flight's J
+  // to the lanes' tolerance (their sin and cos, plant/simd.h).
+  for (std::size_t i = 0; i < j.size(); ++i)
+    EXPECT_NEAR(j[i], variant_problem(training_set(), i)(x), 1e-12 * j[i]);
+  EXPECT_EQ(robust(x), mean_fitness(j));
+  EXPECT_NEAR(robust(x), mean_over_training_variants(x), 1e-12 * robust(x));
   // Not the nominal J: the variants fly another loop.
   EXPECT_GT(std::abs(robust(x) - make_quadrotor_problem("step")(x)), 1e-3);
   // A stiffer, less damped attitude loop diverges on some variants (measured: 1 of 16), which
@@ -87,7 +91,7 @@ TEST(RobustStep, FitnessIsTheMeanOverTheTrainingVariants) {
   }
   EXPECT_GE(diverged, 1u);
   EXPECT_LT(diverged, 16u);
-  EXPECT_EQ(robust(stiff), mean_over_training_variants(stiff));
+  EXPECT_NEAR(robust(stiff), mean_over_training_variants(stiff), 1e-12 * robust(stiff));
   EXPECT_GT(robust(stiff), 1e3 * static_cast<double>(diverged) / 16.0);
 }
 
@@ -123,7 +127,7 @@ TEST(RobustStep, ResidualsStackTheVariantsScaledByOneOverSqrt16) {
   std::vector<double> r(robust.residual_count());
   double objective = 0.0;
   ASSERT_TRUE(robust.residuals(x, r, objective));
-  EXPECT_EQ(objective, robust(x));
+  EXPECT_NEAR(objective, robust(x), 1e-12 * objective);  // scalar flights against the lanes
   std::vector<double> r0(first.residual_count());
   double j0 = 0.0;
   ASSERT_TRUE(first.residuals(x, r0, j0));
@@ -230,7 +234,7 @@ TEST(VariantsCommand, EachVariantFlownAloneGivesTheProblemsPerVariantJ) {
   const std::vector<double> j = robust_step().flight_fitness(robust_step().paper_point());
   for (std::size_t i : {0u, 6u, 15u}) {
     EXPECT_EQ(training["variants"][i]["index"], i);
-    EXPECT_EQ(simulated_j(training["variants"][i]), j[i]) << "variant " << i;
+    EXPECT_NEAR(simulated_j(training["variants"][i]), j[i], 1e-12 * j[i]) << "variant " << i;
   }
   // A test-set variant flies as the held-out check flies it.
   const nlohmann::ordered_json test = variants_json("robust:step --test");
