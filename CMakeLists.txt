@@ -127,6 +127,7 @@ add_library(quadtune
   campaign/tuning_run.cpp
   campaign/campaign_config.cpp
   campaign/campaign.cpp
+  campaign/shared_evaluator.cpp
   campaign/campaign_lock.cpp
   campaign/results_file.cpp
   problems/flight_recording.cpp

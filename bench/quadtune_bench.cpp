@@ -10,8 +10,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <memory>
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -19,11 +22,12 @@
 #ifdef QUADTUNE_HAVE_CERES
 #include "problems/quadrotor_derivatives.h"
 #endif
-#include "problems/quadrotor_simulation.h"
+#include "campaign/campaign.h"
 #include "campaign/version.h"
 #include "optimizers/minimize.h"
 #include "optimizers/registry.h"
 #include "optimizers/test_functions.h"
+#include "problems/quadrotor_simulation.h"
 
 namespace quadtune {
 namespace {
@@ -255,6 +259,54 @@ BENCHMARK_CAPTURE(BM_CellThreadScaling, scalar_bobyqa, "nlopt:LN_BOBYQA")
     ->Unit(benchmark::kMillisecond);
 #endif
 
+// Lane sharing (campaign/shared_evaluator.h): a campaign of sequential cells, nlopt:LN_BOBYQA and
+// nlopt:LN_SBPLX over `seeds` seeds on `problem`, run as `quadtune campaign --jobs 1` runs its
+// cells (records and their generalisation flights included), with --lane-sharing on or off.
+// Items per second are evaluations per second of the whole campaign; on/off of the same problem
+// in one run is the speed-up.
+void lane_sharing_campaign(benchmark::State& state, const std::string& problem, std::size_t seeds,
+                           std::size_t budget, bool sharing) {
+  const OptimizerRegistry registry = builtin_optimizers();
+  const CampaignConfig config = parse_campaign_config(
+      R"({"optimizers": [{"name": "nlopt:LN_BOBYQA"}, {"name": "nlopt:LN_SBPLX"}], "problems": [")" +
+          problem + R"("], "seeds": )" + std::to_string(seeds) +
+          ", \"budget\": " + std::to_string(budget) + ", \"seed\": 1}",
+      registry);
+  const std::vector<CampaignCell> cells = campaign_cells(config);
+  std::size_t evaluations = 0;
+  for (auto _ : state) {
+    const std::exception_ptr error = run_cells(
+        config, registry, cells, 1,
+        [&](const std::string&, std::size_t count) { evaluations += count; }, {}, sharing);
+    if (error) state.SkipWithError("a cell failed");
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(evaluations));
+  state.counters["cells"] = static_cast<double>(cells.size());
+}
+
+void register_lane_sharing_benchmarks() {
+  if (!builtin_optimizers().contains("nlopt:LN_BOBYQA")) return;  // a build without NLopt
+  struct Size {
+    const char* problem;
+    std::size_t seeds, budget;
+  };
+  for (const Size& size : {Size{"step", 32, 60}, Size{"robust:step", 16, 30}}) {
+    try {
+      make_problem(size.problem);
+    } catch (const std::invalid_argument&) {
+      continue;  // robust:step is not in this build yet
+    }
+    for (const bool sharing : {false, true})
+      benchmark::RegisterBenchmark(
+          ("BM_LaneSharingCampaign/" + std::string(size.problem) + (sharing ? "/on" : "/off"))
+              .c_str(),
+          lane_sharing_campaign, std::string(size.problem), size.seeds, size.budget, sharing)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime()
+          ->Iterations(1);
+  }
+}
+
 void register_optimizer_benchmarks() {
   const OptimizerRegistry registry = builtin_optimizers();
   for (const OptimizerInfo& info : registry.list()) {
@@ -287,6 +339,7 @@ void register_optimizer_benchmarks() {
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   quadtune::register_optimizer_benchmarks();
+  quadtune::register_lane_sharing_benchmarks();
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
   benchmark::AddCustomContext("git_revision", quadtune::git_revision());
   benchmark::AddCustomContext("model_settings",

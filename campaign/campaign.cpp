@@ -24,12 +24,14 @@
 #include <vector>
 
 #include "campaign/campaign_lock.h"
-#include "problems/problem_registry.h"
 #include "campaign/result_record.h"
 #include "campaign/results_file.h"
+#include "campaign/shared_evaluator.h"
 #include "campaign/tuning_run.h"
 #include "campaign/version.h"
 #include "optimizers/observer.h"
+#include "problems/problem_registry.h"
+#include "problems/quadrotor_batch.h"
 #include "util/file_text.h"
 
 namespace quadtune {
@@ -115,6 +117,12 @@ std::set<std::string> finished_cells(const fs::path& results, std::ostream& log)
   return done;
 }
 
+// Cells in flight per core and lane with lane sharing. One sequential cell has one point pending
+// at most; with `lanes` points per batch, 4 lanes' worth of cells per core keeps a full batch
+// pending while the cells of the batches running ask for their next points.
+constexpr std::size_t kCellsPerCore = 4;
+constexpr std::size_t kMostCellsInFlight = 2048;  // threads, whatever --jobs says
+
 // Stops a cell's optimizer at its next evaluation once `stop` is set: the cell is abandoned.
 class StopObserver : public Observer {
  public:
@@ -124,6 +132,19 @@ class StopObserver : public Observer {
 
  private:
   const std::atomic<bool>& stop_;
+};
+
+// With lane sharing: once its run has ended, a cell holds a core for its record's extra flights
+// (the generalisation scores), simulation that does not go through the shared lanes.
+class HoldCoreAtEnd : public Observer {
+ public:
+  explicit HoldCoreAtEnd(SharedEvaluator::Cell* cell) : cell_(cell) {}
+  void on_end(const Summary&) override {
+    if (cell_) cell_->hold_core();
+  }
+
+ private:
+  SharedEvaluator::Cell* cell_;
 };
 
 // Progress on stderr: cells done of the total, evaluations per second and an ETA; a bar on a
@@ -295,19 +316,31 @@ std::vector<CampaignCell> share_of(const std::vector<CampaignCell>& cells,
 
 std::exception_ptr run_cells(const CampaignConfig& config, const OptimizerRegistry& registry,
                              const std::vector<CampaignCell>& cells, std::size_t jobs,
-                             const RecordHandler& on_record, const std::function<bool()>& poll) {
+                             const RecordHandler& on_record, const std::function<bool()>& poll,
+                             bool lane_sharing) {
   const ModelSettings settings;
+  jobs = std::max<std::size_t>(1, jobs);
+  // With lane sharing, `jobs` cores simulate and many more cells are in flight, so that enough
+  // points are pending to fill the lanes (campaign/shared_evaluator.h).
+  std::optional<SharedEvaluator> lanes;
+  if (lane_sharing) lanes.emplace(jobs, batch_lane_count());
   std::mutex mutex;  // guards everything below but `next` and `stop`
   std::condition_variable changed;
   std::deque<std::pair<std::string, std::size_t>> finished;  // records not yet handed over
-  const std::size_t thread_count = std::min(std::max<std::size_t>(1, jobs), cells.size());
+  const std::size_t thread_count = std::min(
+      lanes ? std::min(jobs * kCellsPerCore * batch_lane_count(), kMostCellsInFlight) : jobs,
+      cells.size());
   std::size_t running = thread_count;  // worker threads not yet finished
   std::exception_ptr first_error;
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stop{false};
+  auto stop_cells = [&] {
+    stop = true;
+    if (lanes) lanes->stop();  // the cells waiting for their points stop at once
+  };
   auto fail = [&](std::exception_ptr error) {  // with `mutex` held
     if (!first_error) first_error = error;
-    stop = true;
+    stop_cells();
   };
 
   auto worker = [&] {
@@ -316,10 +349,14 @@ std::exception_ptr run_cells(const CampaignConfig& config, const OptimizerRegist
       if (i >= cells.size()) break;
       const CampaignCell& cell = cells[i];
       try {
+        std::optional<SharedEvaluator::Cell> in_flight;  // with lane sharing
+        if (lanes) in_flight.emplace(*lanes);
         const CampaignOptimizer& o = config.optimizers[cell.optimizer];
         StopObserver stopper(stop);
-        const TuningRun run = run_tuning(registry.make(o.name, o.options), cell.problem, settings,
-                                         config.budget, cell.seed, {&stopper});
+        HoldCoreAtEnd extras(in_flight ? &*in_flight : nullptr);
+        const TuningRun run =
+            run_tuning(registry.make(o.name, o.options), cell.problem, settings, config.budget,
+                       cell.seed, {&stopper, &extras}, lanes ? &*lanes : nullptr);
         // Stopped in the middle: abandoned, to run again on resume.
         if (run.summary.termination == Termination::kStoppedByObserver) continue;
         nlohmann::ordered_json record = result_record(run.summary, run.extras);
@@ -376,7 +413,7 @@ std::exception_ptr run_cells(const CampaignConfig& config, const OptimizerRegist
       lock.unlock();
     }
     lock.lock();
-    if (stop_now) stop = true;
+    if (stop_now && !stop) stop_cells();
     changed.wait_for(lock, std::chrono::milliseconds(5), ready);
   }
   lock.unlock();
@@ -396,7 +433,7 @@ CampaignOutcome run_campaign(const CampaignConfig& config, const OptimizerRegist
       [&](const std::string& record, std::size_t evaluations) {
         writer.append(record, evaluations);
       },
-      [&] { return interrupt_signal(options) != 0; });
+      [&] { return interrupt_signal(options) != 0; }, options.lane_sharing);
   if (error) std::rethrow_exception(error);
   CampaignOutcome outcome = writer.finish();
   if (outcome.already_done + outcome.ran < outcome.total_cells)

@@ -38,6 +38,9 @@ struct CampaignRunOptions {
   // are abandoned at their next evaluation (their records are not written; they run again on
   // resume). Null: never.
   const std::atomic<int>* interrupt = nullptr;
+  // Cells that evaluate one point at a time share SIMD lanes (campaign/shared_evaluator.h); the
+  // records are the same either way, only faster (`--lane-sharing on|off`).
+  bool lane_sharing = true;
 };
 
 struct CampaignOutcome {
@@ -97,16 +100,18 @@ std::vector<CampaignCell> share_of(const std::vector<CampaignCell>& cells,
 // Called with each finished cell's record (one JSON line) and its evaluation count.
 using RecordHandler = std::function<void(const std::string& record, std::size_t evaluations)>;
 
-// Runs `cells` on `jobs` threads. The calling thread hands every finished cell's record to
-// `on_record`, and while it waits calls `poll` (if given) every few milliseconds; `poll`
-// returning true stops the threads: no new cell starts, and the cells in flight are abandoned at
-// their next evaluation (no record). The first error, from a cell or from on_record, also stops
-// them, and is returned (nullptr if none); after a cell's error, records of cells that finished
-// before they saw the stop are still handed over, after an error of on_record none is.
+// Runs `cells` on `jobs` threads; with `lane_sharing`, on many more threads (cells in flight)
+// that share SIMD lanes, with `jobs` cores simulating (campaign/shared_evaluator.h). The calling
+// thread hands every finished cell's record to `on_record`, and while it waits calls `poll` (if
+// given) every few milliseconds; `poll` returning true stops the threads: no new cell starts, and
+// the cells in flight are abandoned at their next evaluation (no record). The first error, from a
+// cell or from on_record, also stops them, and is returned (nullptr if none); after a cell's error,
+// records of cells that finished before they saw the stop are still handed over, after an error of
+// on_record none is.
 std::exception_ptr run_cells(const CampaignConfig& config, const OptimizerRegistry& registry,
                              const std::vector<CampaignCell>& cells, std::size_t jobs,
-                             const RecordHandler& on_record,
-                             const std::function<bool()>& poll = {});
+                             const RecordHandler& on_record, const std::function<bool()>& poll = {},
+                             bool lane_sharing = false);
 
 // The signal number in options.interrupt, or 0.
 int interrupt_signal(const CampaignRunOptions& options);

@@ -244,7 +244,7 @@ nlohmann::json lead(CampaignWriter& writer, const CampaignConfig& config,
       [&](const std::string& record, std::size_t evaluations) {
         writer.append(record, evaluations);
       },
-      serve);
+      serve, options.lane_sharing);
   if (error) note(failure_of(error));
   for (serve(); !all_reported(); serve()) std::this_thread::sleep_for(kPollInterval);
 
@@ -275,7 +275,8 @@ nlohmann::json follow(const CampaignConfig& config, const OptimizerRegistry& reg
           stop = true;
         }
         return stop || interrupt_signal(options) != 0;
-      });
+      },
+      options.lane_sharing);
   const int signal = interrupt_signal(options);
   const std::string done = error    ? failure_json(failure_of(error)).dump()
                            : signal ? nlohmann::json{{"interrupted", signal}}.dump()

@@ -2,14 +2,15 @@
 
 #include <memory>
 
-#include "problems/problem_registry.h"
+#include "campaign/shared_evaluator.h"
 #include "optimizers/test_functions.h"
+#include "problems/problem_registry.h"
 
 namespace quadtune {
 
 TuningRun run_tuning(const Optimizer& optimizer, std::string_view problem_name,
                      const ModelSettings& settings, std::size_t budget, std::uint64_t seed,
-                     std::vector<Observer*> observers) {
+                     std::vector<Observer*> observers, SharedEvaluator* lanes) {
   std::shared_ptr<const QuadrotorTuningProblem> quadrotor;
   Problem problem;
   if (is_test_function_name(problem_name)) {
@@ -19,6 +20,9 @@ TuningRun run_tuning(const Optimizer& optimizer, std::string_view problem_name,
         make_quadrotor_problem(problem_name, settings));
     problem = as_generic_problem(quadrotor);
   }
+  // The same problem with the same settings shares lanes.
+  if (lanes)
+    problem = lanes->share(std::string(problem_name) + " " + to_json(settings).dump(), problem);
   TuningRun run{minimize(optimizer, problem, {budget, seed, std::move(observers)}), {}};
   if (quadrotor && !run.summary.best_x.empty()) {
     run.extras.generalisation = generalisation(*quadrotor, run.summary.best_x);

@@ -9,9 +9,9 @@
 #include <string_view>
 #include <vector>
 
-#include "problems/model_settings.h"
 #include "campaign/result_record.h"
 #include "optimizers/minimize.h"
+#include "problems/model_settings.h"
 
 namespace quadtune {
 
@@ -20,9 +20,13 @@ struct TuningRun {
   RecordExtras extras;
 };
 
-// Throws std::invalid_argument for an unknown problem or one the optimizer cannot run on.
+class SharedEvaluator;
+
+// Throws std::invalid_argument for an unknown problem or one the optimizer cannot run on. With
+// `lanes`, the run's objective evaluations share SIMD lanes with other cells' (a campaign's
+// --lane-sharing, campaign/shared_evaluator.h); the run is the same either way.
 TuningRun run_tuning(const Optimizer& optimizer, std::string_view problem,
                      const ModelSettings& settings, std::size_t budget, std::uint64_t seed,
-                     std::vector<Observer*> observers = {});
+                     std::vector<Observer*> observers = {}, SharedEvaluator* lanes = nullptr);
 
 }  // namespace quadtune

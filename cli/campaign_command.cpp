@@ -1,7 +1,8 @@
-// `quadtune campaign [CONFIG.json] --out DIR [--jobs N]` (DESIGN.md section 5): the optimizer x
-// problem x seed grid, resumable; under mpirun, spread over the ranks (campaign/campaign_mpi.h).
-// SIGINT or SIGTERM stops it: no new cell starts, the cells in flight are abandoned at their next
-// evaluation, and it exits with 128 + the signal's number after saying how to resume.
+// `quadtune campaign [CONFIG.json] --out DIR [--jobs N] [--lane-sharing on|off]` (DESIGN.md
+// section 5): the optimizer x problem x seed grid, resumable; under mpirun, spread over the ranks
+// (campaign/campaign_mpi.h). SIGINT or SIGTERM stops it: no new cell starts, the cells in flight
+// are abandoned at their next evaluation, and it exits with 128 + the signal's number after saying
+// how to resume.
 
 #include <fmt/core.h>
 
@@ -29,8 +30,15 @@ struct CampaignOptions {
   std::string config_path;
   std::string out_dir;
   std::string jobs = "1";
+  std::string lane_sharing = "on";
   bool quiet = false;
 };
+
+bool parse_lane_sharing(const std::string& text) {
+  if (text == "on") return true;
+  if (text == "off") return false;
+  throw UsageError("--lane-sharing must be on or off, got '" + text + "'");
+}
 
 std::size_t parse_jobs(const std::string& text) {
   std::size_t jobs = 0;
@@ -69,10 +77,12 @@ int report_outcome(const CampaignOutcome& outcome, const CampaignOptions& option
 
 int run_campaign_command(const CampaignOptions& options, const OptimizerRegistry& registry) {
   const std::size_t jobs = parse_jobs(options.jobs);
+  const bool lane_sharing = parse_lane_sharing(options.lane_sharing);
   const CampaignConfig config = load_config(options.config_path, registry);
   const StopSignals signals;
   return report_outcome(
-      run_campaign(config, registry, {options.out_dir, jobs, !options.quiet, 0, &signals.caught()},
+      run_campaign(config, registry,
+                   {options.out_dir, jobs, !options.quiet, 0, &signals.caught(), lane_sharing},
                    std::cerr),
       options);
 }
@@ -96,9 +106,11 @@ int run_campaign_command_mpi(const CampaignOptions& options, const OptimizerRegi
 
   const StopSignals signals;
   std::size_t jobs = 0;
+  bool lane_sharing = true;
   CampaignConfig config;
   attempt([&] {
     jobs = parse_jobs(options.jobs);
+    lane_sharing = parse_lane_sharing(options.lane_sharing);
     config = load_config(options.config_path, registry);
   });
   failure = mpi::agree(failure);
@@ -106,7 +118,8 @@ int run_campaign_command_mpi(const CampaignOptions& options, const OptimizerRegi
   if (!failure)
     attempt([&] {
       outcome = run_campaign_mpi(
-          config, registry, {options.out_dir, jobs, !options.quiet && writer, 0, &signals.caught()},
+          config, registry,
+          {options.out_dir, jobs, !options.quiet && writer, 0, &signals.caught(), lane_sharing},
           std::cerr);
     });
   if (failure) {
@@ -134,7 +147,14 @@ void add_campaign_command(CLI::App& app, CommandAction& action, const OptimizerR
       ->required();
   campaign
       ->add_option("--jobs", options->jobs,
-                   "Cells run in parallel, one thread each (per rank under mpirun)")
+                   "Cores simulating (per rank under mpirun): cells run in parallel, one thread "
+                   "each, or with lane sharing many more cells share the cores")
+      ->capture_default_str();
+  campaign
+      ->add_option("--lane-sharing", options->lane_sharing,
+                   "on|off: cells that evaluate one point at a time (nlopt:*, small populations) "
+                   "run their points together in the SIMD lanes; the records are the same either "
+                   "way")
       ->capture_default_str();
   campaign->add_flag("--quiet", options->quiet, "No progress on stderr");
   campaign->callback([&action, &registry, options] {

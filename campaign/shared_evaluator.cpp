@@ -1,0 +1,337 @@
+#include "campaign/shared_evaluator.h"
+
+#include <algorithm>
+#include <utility>
+
+#include "optimizers/context.h"
+
+namespace quadtune {
+namespace {
+
+// The evaluator whose Cell lives on this thread, if any, and whether that cell holds a core.
+thread_local SharedEvaluator* current_evaluator = nullptr;
+thread_local bool current_holds_core = false;
+
+}  // namespace
+
+// A thread waiting for a core token.
+struct SharedEvaluator::Waiter {
+  std::condition_variable changed;
+  bool granted = false;
+};
+
+// One evaluate() call: its points, where their values go, and how many are not done yet.
+struct SharedEvaluator::Request {
+  std::condition_variable changed;
+  PointSet points;
+  std::span<double> values;
+  std::size_t remaining = 0;
+  bool done = false;
+  std::exception_ptr error;  // the first point's failure, or the stop
+};
+
+// A point waiting for a batch: request->points[index], submitted as the sequence-th point.
+struct SharedEvaluator::Pending {
+  Request* request = nullptr;
+  std::size_t index = 0;
+  std::uint64_t sequence = 0;
+  std::chrono::steady_clock::time_point since;
+};
+
+// The points of one key, and the problem that evaluates them.
+struct SharedEvaluator::Group {
+  Problem problem;
+  std::deque<Pending> pending;
+};
+
+// Points taken for one run of the batch objective.
+struct SharedEvaluator::Batch {
+  const Group* group = nullptr;
+  std::vector<Pending> points;
+  std::vector<double> coordinates;
+  std::vector<double> values;
+  std::vector<std::exception_ptr> errors;  // per point, when the batch failed
+};
+
+template <class Compute>
+auto SharedEvaluator::with_core(Compute&& compute) {
+  if (current_evaluator != this || current_holds_core) return compute();
+  {
+    std::unique_lock<std::mutex> lock(mutex_);
+    acquire_core(lock);
+  }
+  struct Release {
+    SharedEvaluator& evaluator;
+    ~Release() {
+      std::lock_guard<std::mutex> lock(evaluator.mutex_);
+      evaluator.release_core();
+    }
+  } release{*this};
+  return compute();
+}
+
+SharedEvaluator::SharedEvaluator(std::size_t cores, std::size_t lanes,
+                                 std::chrono::milliseconds patience)
+    : lanes_(std::max<std::size_t>(1, lanes)),
+      patience_(patience),
+      free_cores_(std::max<std::size_t>(1, cores)) {
+  for (std::size_t i = 0; i < free_cores_; ++i) workers_.emplace_back([this] { work(); });
+}
+
+SharedEvaluator::~SharedEvaluator() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    shutting_down_ = true;
+  }
+  work_changed_.notify_all();
+  for (std::thread& t : workers_) t.join();
+}
+
+SharedEvaluator::Cell::Cell(SharedEvaluator& evaluator)
+    : evaluator_(evaluator), previous_(current_evaluator) {
+  std::lock_guard<std::mutex> lock(evaluator_.mutex_);
+  ++evaluator_.active_cells_;
+  current_evaluator = &evaluator_;
+}
+
+SharedEvaluator::Cell::~Cell() {
+  current_evaluator = previous_;
+  current_holds_core = false;
+  {
+    std::lock_guard<std::mutex> lock(evaluator_.mutex_);
+    --evaluator_.active_cells_;
+    if (holds_core_) evaluator_.release_core();
+  }
+  // One cell fewer may leave every remaining one waiting: a partial batch may run now.
+  evaluator_.work_changed_.notify_all();
+}
+
+void SharedEvaluator::Cell::hold_core() {
+  if (holds_core_) return;
+  std::unique_lock<std::mutex> lock(evaluator_.mutex_);
+  evaluator_.acquire_core(lock);
+  holds_core_ = true;
+  current_holds_core = true;
+}
+
+Problem SharedEvaluator::share(const std::string& key, const Problem& problem) {
+  Group* group = nullptr;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::unique_ptr<Group>& slot = groups_[key];
+    if (!slot) slot = std::make_unique<Group>(Group{problem, {}});
+    group = slot.get();
+  }
+  Problem shared = problem;
+  shared.objective = [this, group](std::span<const double> x) {
+    double value = 0.0;
+    evaluate(*group, PointSet{x, x.size()}, std::span<double>(&value, 1));
+    return value;
+  };
+  shared.batch_objective = [this, group](const PointSet& points, std::span<double> values) {
+    evaluate(*group, points, values);
+  };
+  if (problem.residuals)
+    shared.residuals = [this, inner = problem.residuals](std::span<const double> x,
+                                                         std::span<double> r, double& f) {
+      return with_core([&] { return inner(x, r, f); });
+    };
+  if (problem.residual_jacobian)
+    shared.residual_jacobian = [this, inner = problem.residual_jacobian](
+                                   std::span<const double> x, std::span<double> r,
+                                   std::span<double> jacobian, double& f) {
+      return with_core([&] { return inner(x, r, jacobian, f); });
+    };
+  if (problem.gradient)
+    shared.gradient = [this, inner = problem.gradient](std::span<const double> x,
+                                                       std::span<double> gradient) {
+      return with_core([&] { return inner(x, gradient); });
+    };
+  return shared;
+}
+
+void SharedEvaluator::stop() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopped_ = true;
+    for (auto& [key, group] : groups_) {
+      for (const Pending& p : group->pending) {
+        if (!p.request->error) p.request->error = std::make_exception_ptr(StopRequested{});
+        if (--p.request->remaining == 0) complete(*p.request);
+      }
+      pending_points_ -= group->pending.size();
+      group->pending.clear();
+    }
+  }
+  work_changed_.notify_all();
+}
+
+SharedEvaluator::Statistics SharedEvaluator::statistics() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return statistics_;
+}
+
+void SharedEvaluator::evaluate(Group& group, const PointSet& points, std::span<double> values) {
+  if (current_evaluator != this) {  // not a cell's thread: nothing to share with
+    evaluate_batch(group.problem, points, values);
+    return;
+  }
+  if (points.size() == 0) return;
+  Request request;
+  request.points = points;
+  request.values = values;
+  request.remaining = points.size();
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (stopped_) throw StopRequested{};
+  const auto now = std::chrono::steady_clock::now();
+  for (std::size_t i = 0; i < points.size(); ++i)
+    group.pending.push_back({&request, i, next_sequence_++, now});
+  pending_points_ += points.size();
+  ++waiting_cells_;
+  work_changed_.notify_all();
+  request.changed.wait(lock, [&] { return request.done; });
+  lock.unlock();
+  if (request.error) std::rethrow_exception(request.error);
+}
+
+void SharedEvaluator::work() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    const auto now = std::chrono::steady_clock::now();
+    if (batches_ready(now) > seeking_workers_) {
+      ++seeking_workers_;
+      acquire_core(lock);
+      --seeking_workers_;
+      Batch batch;
+      if (!take_batch(batch, std::chrono::steady_clock::now())) {
+        release_core();  // another worker took it
+        continue;
+      }
+      lock.unlock();
+      run(batch);
+      lock.lock();
+      finish(batch);
+      continue;
+    }
+    if (shutting_down_ && pending_points_ == 0) return;
+    if (pending_points_ == 0) {
+      work_changed_.wait(lock);
+      continue;
+    }
+    // Points are pending but may not run yet: look again when the oldest runs out of patience.
+    auto oldest = std::chrono::steady_clock::time_point::max();
+    for (const auto& [key, group] : groups_)
+      if (!group->pending.empty()) oldest = std::min(oldest, group->pending.front().since);
+    work_changed_.wait_until(lock, oldest + patience_);
+  }
+}
+
+std::size_t SharedEvaluator::batches_ready(std::chrono::steady_clock::time_point now) const {
+  if (pending_points_ == 0) return 0;
+  const bool everyone_waits = waiting_cells_ == active_cells_;
+  std::size_t ready = 0;
+  for (const auto& [key, group] : groups_) {
+    if (group->pending.empty()) continue;
+    const bool partial_may_run = everyone_waits || now - group->pending.front().since >= patience_;
+    ready += partial_may_run ? (group->pending.size() + lanes_ - 1) / lanes_
+                             : group->pending.size() / lanes_;
+  }
+  return ready;
+}
+
+bool SharedEvaluator::take_batch(Batch& batch, std::chrono::steady_clock::time_point now) {
+  // Of the groups with a batch ready, the one whose oldest point came first, full ones first.
+  const bool everyone_waits = waiting_cells_ == active_cells_;
+  Group* chosen = nullptr;
+  bool chosen_full = false;
+  for (const auto& [key, group] : groups_) {
+    if (group->pending.empty()) continue;
+    const bool full = group->pending.size() >= lanes_;
+    if (!full && !everyone_waits && now - group->pending.front().since < patience_) continue;
+    const bool earlier =
+        !chosen || group->pending.front().sequence < chosen->pending.front().sequence;
+    if (!chosen || (full && !chosen_full) || (full == chosen_full && earlier)) {
+      chosen = group.get();
+      chosen_full = full;
+    }
+  }
+  if (!chosen) return false;
+
+  batch.group = chosen;
+  const std::size_t count = std::min(lanes_, chosen->pending.size());
+  for (std::size_t i = 0; i < count; ++i) {
+    const Pending p = chosen->pending.front();
+    chosen->pending.pop_front();
+    const std::span<const double> x = p.request->points[p.index];
+    batch.coordinates.insert(batch.coordinates.end(), x.begin(), x.end());
+    batch.points.push_back(p);
+  }
+  pending_points_ -= count;
+  batch.values.assign(count, 0.0);
+  statistics_.batches += 1;
+  statistics_.partial_batches += count < lanes_ ? 1 : 0;
+  statistics_.points += count;
+  return true;
+}
+
+void SharedEvaluator::run(Batch& batch) {
+  const Problem& problem = batch.group->problem;
+  const std::size_t dimension = problem.dimension();
+  try {
+    evaluate_batch(problem, PointSet{batch.coordinates, dimension}, batch.values);
+    return;
+  } catch (...) {
+    // Some point failed: one at a time below, so that each cell gets its own point's outcome.
+  }
+  batch.errors.resize(batch.points.size());
+  for (std::size_t i = 0; i < batch.points.size(); ++i) {
+    try {
+      const std::span<const double> x(batch.coordinates.data() + i * dimension, dimension);
+      evaluate_batch(problem, PointSet{x, dimension}, std::span<double>(&batch.values[i], 1));
+    } catch (...) {
+      batch.errors[i] = std::current_exception();
+    }
+  }
+}
+
+void SharedEvaluator::finish(Batch& batch) {
+  for (std::size_t i = 0; i < batch.points.size(); ++i) {
+    const Pending& p = batch.points[i];
+    Request& request = *p.request;
+    request.values[p.index] = batch.values[i];
+    if (!batch.errors.empty() && batch.errors[i] && !request.error) request.error = batch.errors[i];
+    if (--request.remaining == 0) complete(request);
+  }
+  release_core();
+  // A core is back, and cells may have gone on: another batch may be ready.
+  work_changed_.notify_all();
+}
+
+void SharedEvaluator::complete(Request& request) {
+  --waiting_cells_;
+  request.done = true;
+  request.changed.notify_one();
+}
+
+void SharedEvaluator::acquire_core(std::unique_lock<std::mutex>& lock) {
+  if (free_cores_ > 0) {  // then nobody is queued (release_core hands a core to the queue first)
+    --free_cores_;
+    return;
+  }
+  Waiter waiter;
+  core_waiters_.push_back(&waiter);
+  waiter.changed.wait(lock, [&] { return waiter.granted; });
+}
+
+void SharedEvaluator::release_core() {
+  if (core_waiters_.empty()) {
+    ++free_cores_;
+    return;
+  }
+  Waiter* next = core_waiters_.front();
+  core_waiters_.pop_front();
+  next->granted = true;
+  next->changed.notify_one();
+}
+
+}  // namespace quadtune
