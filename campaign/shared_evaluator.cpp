@@ -188,8 +188,11 @@ void SharedEvaluator::evaluate(Group& group, const PointSet& points, std::span<d
     group.pending.push_back({&request, i, next_sequence_++, now});
   pending_points_ += points.size();
   ++waiting_cells_;
+  // A cell that holds a core (hold_core()) lends it to the batches while it waits.
+  if (current_holds_core) release_core();
   work_changed_.notify_all();
   request.changed.wait(lock, [&] { return request.done; });
+  if (current_holds_core) acquire_core(lock);
   lock.unlock();
   if (request.error) std::rethrow_exception(request.error);
 }
@@ -240,19 +243,22 @@ std::size_t SharedEvaluator::batches_ready(std::chrono::steady_clock::time_point
 }
 
 bool SharedEvaluator::take_batch(Batch& batch, std::chrono::steady_clock::time_point now) {
-  // Of the groups with a batch ready, the one whose oldest point came first, full ones first.
+  // Of the groups with a batch ready, the one whose oldest point came first, among those out of
+  // patience first, then among full ones.
   const bool everyone_waits = waiting_cells_ == active_cells_;
   Group* chosen = nullptr;
-  bool chosen_full = false;
+  int chosen_rank = 0;
   for (const auto& [key, group] : groups_) {
     if (group->pending.empty()) continue;
+    const bool overdue = now - group->pending.front().since >= patience_;
     const bool full = group->pending.size() >= lanes_;
-    if (!full && !everyone_waits && now - group->pending.front().since < patience_) continue;
-    const bool earlier =
-        !chosen || group->pending.front().sequence < chosen->pending.front().sequence;
-    if (!chosen || (full && !chosen_full) || (full == chosen_full && earlier)) {
+    if (!overdue && !full && !everyone_waits) continue;
+    const int rank = overdue ? 2 : full ? 1 : 0;
+    if (!chosen || rank > chosen_rank ||
+        (rank == chosen_rank &&
+         group->pending.front().sequence < chosen->pending.front().sequence)) {
       chosen = group.get();
-      chosen_full = full;
+      chosen_rank = rank;
     }
   }
   if (!chosen) return false;

@@ -11,7 +11,8 @@
 // stays the number of cores simulating however many cells are in flight: the `cores` worker
 // threads take one for each batch they run, a cell takes one for each evaluation outside the
 // lanes (residuals, Jacobians, gradients) and, from hold_core() on, for its record's extra
-// flights. First come, first served. An optimizer's own arithmetic between evaluations needs no
+// flights (a cell that holds one lends it to the batches while it waits for its points). First
+// come, first served. An optimizer's own arithmetic between evaluations needs no
 // token (a token passed from cell to cell would make every cell wait for the one before it to be
 // scheduled).
 //
