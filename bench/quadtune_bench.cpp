@@ -15,15 +15,16 @@
 #include <thread>
 #include <vector>
 
+#include "bench/plain_loop.h"
 #include "problems/problem_registry.h"
 #ifdef QUADTUNE_HAVE_CERES
 #include "problems/quadrotor_derivatives.h"
 #endif
-#include "problems/quadrotor_simulation.h"
 #include "campaign/version.h"
 #include "optimizers/minimize.h"
 #include "optimizers/registry.h"
 #include "optimizers/test_functions.h"
+#include "problems/quadrotor_simulation.h"
 
 namespace quadtune {
 namespace {
@@ -170,6 +171,17 @@ void BM_StepEvaluationFullOde(benchmark::State& state) {
   set_step_counters(state, 10000);
 }
 BENCHMARK(BM_StepEvaluationFullOde)->Unit(benchmark::kMillisecond);
+
+// The plain loop the speed targets are measured against (bench/plain_loop.h): one `step` flight
+// as a plain 38-state RK4 loop with five right-hand sides per step, at the paper's gains.
+// BM_StepEvaluation and BM_StepBatch/<width> are measured against it in the same run.
+void BM_StepPlainLoop(benchmark::State& state) {
+  double j = 0.0;
+  for (auto _ : state) benchmark::DoNotOptimize(j = plain_loop::step_fitness(kPaperGains.data()));
+  if (std::abs(j - 0.436295) > 0.436295e-4) state.SkipWithError("not MODEL.md section 8's J");
+  set_step_counters(state, 10000);
+}
+BENCHMARK(BM_StepPlainLoop)->Unit(benchmark::kMillisecond);
 
 // Building a scenario's reference table, which every problem does once.
 void BM_StepReferenceTable(benchmark::State& state) {

@@ -5,10 +5,13 @@
 
 #include <cmath>
 
+#include "plant/sincos.h"
+
 namespace quadtune {
 
-// sin and cos of one angle. Specialise it for a scalar type with a cheaper joint sincos (a SIMD
-// batch, plant/simd.h); a specialisation is found at instantiation, wherever it lives.
+// sin and cos of one angle: the C library's, through argument-dependent lookup, for a scalar type
+// such as a dual number. Specialised for double here, and for a SIMD batch (plant/simd.h) and a
+// ceres::Jet (problems/quadrotor_derivative_kernels.h), wherever it lives: found at instantiation.
 template <class T>
 struct SinCos {
   static void of(const T& angle, T& sin_angle, T& cos_angle) {
@@ -16,6 +19,15 @@ struct SinCos {
     using std::sin;
     sin_angle = sin(angle);
     cos_angle = cos(angle);
+  }
+};
+
+// The scalar path runs the same operations as the SIMD lanes (plant/sincos.h), so that a
+// candidate's J does not depend on the path that evaluates it.
+template <>
+struct SinCos<double> {
+  static void of(double angle, double& sin_angle, double& cos_angle) {
+    quadtune::sincos(angle, sin_angle, cos_angle);
   }
 };
 

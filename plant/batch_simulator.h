@@ -8,8 +8,9 @@
 // frozen: its failing step is recorded, its later samples are not counted, and its state is put
 // back at rest after every step, so that it does not carry infinities or NaNs from step to step;
 // its result is already decided. The run stops early when every lane has diverged. Each lane's
-// result is the one run_simulation gives for that lane's candidate, with the same failing step,
-// up to the last bits that the batch's sin and cos (plant/simd.h) differ from the C library's.
+// result is the one run_simulation gives for that lane's candidate, bit for bit, with the same
+// failing step: the lanes run the scalar path's floating-point operations, sin and cos included
+// (plant/sincos.h), whatever the lane count.
 
 #include <array>
 #include <cstddef>

@@ -10,20 +10,20 @@
 // padding beats the scalar path even for a single leftover candidate. A candidate's result does
 // not depend on its lane, its group or the other candidates.
 //
-// Each lane's J equals the scalar path's (QuadrotorTuningProblem::operator()) to a relative 1e-14
-// (measured; tests/test_batch_fitness.cpp holds it to 1e-12), with the same failing step and so
-// exactly the same penalty for a diverged run. It is not always the same to the last bit: the
-// lanes' sin and cos (plant/simd.h) are within an ulp of the C library's, not equal to them.
+// Each lane's J is the scalar path's (QuadrotorTuningProblem::operator()) bit for bit, nominal and
+// under every realism setting, with the same failing step and so the same penalty for a diverged
+// run: the lanes and the scalar path run the same floating-point operations, one sin and cos
+// (plant/sincos.h) included, at any lane count (tests/test_one_arithmetic.cpp).
 
 #include <cstddef>
 #include <span>
 #include <vector>
 
-#include "problems/model_settings.h"
-#include "problems/tuning_problem.h"
 #include "optimizers/problem.h"
 #include "plant/reference_table.h"
 #include "plant/simulator.h"
+#include "problems/model_settings.h"
+#include "problems/tuning_problem.h"
 
 namespace quadtune {
 

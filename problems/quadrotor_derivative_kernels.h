@@ -10,6 +10,7 @@
 #include <span>
 #include <vector>
 
+#include "plant/attitude_trig.h"
 #include "problems/fitness.h"
 #include "problems/quadrotor_residuals.h"
 #include "problems/tuning_problem.h"
@@ -19,6 +20,23 @@ namespace quadtune {
 template <class T, int N>
 struct ScalarTraits<ceres::Jet<T, N>> {
   static double value(const ceres::Jet<T, N>& x) { return x.a; }
+};
+
+// One sincos per angle, on the Jet's value: the scalar path's (plant/sincos.h), with the
+// derivative parts from it (d sin = cos dx, d cos = -sin dx). ceres's sin and cos of a Jet would
+// call the C library's sin and cos twice each. (A Jet's value still differs from the double run's
+// in the last bits: ceres divides as f * (1 / g).)
+template <int N>
+struct SinCos<ceres::Jet<double, N>> {
+  using Jet = ceres::Jet<double, N>;
+  static void of(const Jet& angle, Jet& sin_angle, Jet& cos_angle) {
+    double s = 0.0, c = 0.0;
+    quadtune::sincos(angle.a, s, c);
+    sin_angle.a = s;
+    sin_angle.v = c * angle.v;
+    cos_angle.a = c;
+    cos_angle.v = -s * angle.v;
+  }
 };
 
 // The problem's gains at x as Jets: tuned gain i carries the unit dual part e_i.

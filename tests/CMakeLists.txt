@@ -18,6 +18,7 @@ add_executable(quadtune-tests
   test_campaign.cpp
   test_fpa.cpp
   test_batch_fitness.cpp
+  test_one_arithmetic.cpp
   test_reference_table_cache.cpp
   test_statistics.cpp
   test_runtime_profiles.cpp

@@ -1,6 +1,8 @@
 // The batched fitness (problems/quadrotor_batch.h): candidates side by side in SIMD lanes run
-// the same closed loop as the scalar path, so every lane's J is the scalar J to a relative 1e-12,
-// and a diverging lane fails at the same step, with the same penalty, as it does alone.
+// the same closed loop, with the same arithmetic (plant/sincos.h), as the scalar path, so every
+// lane's J_i and J are the scalar ones bit for bit, and a diverging lane fails at the same step,
+// with the same penalty, as it does alone (tests/test_one_arithmetic.cpp covers every problem and
+// every realism setting).
 
 #include <gtest/gtest.h>
 
@@ -14,15 +16,13 @@
 #include <tuple>
 #include <vector>
 
+#include "plant/simd.h"
 #include "problems/problem_registry.h"
 #include "problems/quadrotor_batch.h"
 #include "problems/quadrotor_simulation.h"
-#include "plant/simd.h"
 
 namespace quadtune {
 namespace {
-
-constexpr double kRelative = 1e-12;
 
 // Points of `problem` that diverge: a negative attitude Kp (measured, Kp = -5 fails at 0.632 s,
 // -0.5 at 8.268 s) and gains so large that the first step overflows.
@@ -63,11 +63,6 @@ std::vector<double> test_points(const QuadrotorTuningProblem& problem, std::size
   return points;
 }
 
-void expect_relative(double batch, double scalar, const std::string& what) {
-  EXPECT_LE(std::abs(batch - scalar), kRelative * std::abs(scalar))
-      << what << ": batch " << batch << ", scalar " << scalar;
-}
-
 class BatchMatchesScalar : public ::testing::TestWithParam<std::tuple<const char*, std::size_t>> {};
 
 TEST_P(BatchMatchesScalar, EveryLaneIsTheScalarRun) {
@@ -97,7 +92,7 @@ TEST_P(BatchMatchesScalar, EveryLaneIsTheScalarRun) {
     EXPECT_EQ(runs[i].duration, scalar.duration) << what;
     ASSERT_EQ(runs[i].rmse.size(), scalar.rmse.size()) << what;
     for (std::size_t loop = 0; loop < scalar.rmse.size(); ++loop)
-      expect_relative(runs[i].rmse[loop], scalar.rmse[loop], what + " J_" + loop_name(loop));
+      EXPECT_EQ(runs[i].rmse[loop], scalar.rmse[loop]) << what << " J_" << loop_name(loop);
     if (scalar.diverged) {
       ++diverged;
       // The same failing step gives exactly the same penalty.
@@ -105,7 +100,7 @@ TEST_P(BatchMatchesScalar, EveryLaneIsTheScalarRun) {
       EXPECT_EQ(values[i], j) << what;
       EXPECT_GT(values[i], 1000.0) << what;
     } else {
-      expect_relative(values[i], j, what);
+      EXPECT_EQ(values[i], j) << what;
       EXPECT_LT(values[i], 1000.0) << what;
     }
   }
@@ -189,9 +184,9 @@ TEST(BatchFitness, GenericProblemUsesTheBatchPath) {
   EXPECT_EQ(through_helper, direct);
 }
 
-// The lanes' sin and cos (plant/simd.h) are within an ulp or two of the C library's: the fdlibm
-// polynomials within pi/4, the same after one step of reduction within 3 pi/4, xsimd's sincos
-// beyond.
+// The one sin and cos of every path (plant/sincos.h, on the lanes here) is within an ulp of the C
+// library's within pi/4 (the fdlibm polynomials), and within two after the reduction by pi/2 up to
+// sincos_library_beyond, where the C library's own takes over.
 TEST(BatchTrig, WithinAnUlpOrTwoOfTheCLibrary) {
   using Batch = xsimd::batch<double>;
   constexpr std::size_t kLanes = Batch::size;
@@ -201,7 +196,8 @@ TEST(BatchTrig, WithinAnUlpOrTwoOfTheCLibrary) {
     return std::abs(a - b) / ulp;
   };
   std::mt19937_64 random(7);
-  for (double range : {std::numbers::pi / 4, 0.75 * std::numbers::pi, 3.0, 100.0}) {
+  for (double range :
+       {std::numbers::pi / 4, 0.75 * std::numbers::pi, 3.0, 100.0, 2.0 * sincos_library_beyond}) {
     const double allowed = range <= std::numbers::pi / 4 ? 1.0 : 2.0;
     std::uniform_real_distribution<double> angle(-range, range);
     double worst = 0.0;

@@ -16,15 +16,15 @@
 #include <utility>
 #include <vector>
 
+#include "campaign/tuning_run.h"
+#include "optimizers/registry.h"
+#include "plant/turbulence.h"
 #include "problems/fitness.h"
 #include "problems/flight_conditions.h"
 #include "problems/flight_recording.h"
 #include "problems/problem_registry.h"
 #include "problems/quadrotor_batch.h"
 #include "problems/quadrotor_simulation.h"
-#include "campaign/tuning_run.h"
-#include "optimizers/registry.h"
-#include "plant/turbulence.h"
 #ifdef QUADTUNE_HAVE_CERES
 #include "problems/quadrotor_derivatives.h"
 #endif
@@ -295,10 +295,10 @@ TEST(Realism, SameSeedSameJOnEveryPathAndThread) {
   EXPECT_NE(make_quadrotor_problem("step", full_realism(2))(x), scalar);
 }
 
-// Batch equals scalar under realism, across random gains, some diverging: to 1e-12 around the
-// paper's gains (each scaled by U[0.5, 1.5]), and across the whole box, where many flights are
-// wild enough to amplify the last-bit differences of the lanes' sin and cos (plant/simd.h)
-// through the saturation's clamps, with the same divergences at the same steps.
+// Batch equals scalar under realism, bit for bit, across random gains, some diverging: around the
+// paper's gains (each scaled by U[0.5, 1.5]) and across the whole box, where many flights are
+// wild, with the same divergences at the same steps (the lanes and the scalar path share one
+// arithmetic, plant/sincos.h).
 TEST(Realism, BatchEqualsScalarAcrossRandomGains) {
   for (const ModelSettings& s : {full_realism(), with({"noise_angle=2e-3", "drag=0.15",
                                                        "turbulence=moderate", "motor_tau=0.02"})}) {
@@ -324,12 +324,8 @@ TEST(Realism, BatchEqualsScalarAcrossRandomGains) {
         const SimulationResult<double> run = problem.simulate(points[i]);
         const double j = problem(points[i]);
         ASSERT_EQ(values[i] >= s.divergence_penalty, run.diverged) << i;
-        if (run.diverged) {
-          ++diverged;
-          EXPECT_EQ(values[i], j) << i;  // the same failing step
-        } else if (!whole_box) {
-          EXPECT_NEAR(values[i], j, 1e-12 * j) << i;
-        }
+        diverged += run.diverged;
+        EXPECT_EQ(values[i], j) << i;
       }
       EXPECT_GE(diverged, 4);
     }

@@ -4,6 +4,7 @@
 
 #include <span>
 
+#include "bench/plain_loop.h"
 #include "problems/fitness.h"
 #include "problems/quadrotor_simulation.h"
 
@@ -44,6 +45,17 @@ TEST_P(SpecReference, PaperGainsMatchSectionEight) {
 
 INSTANTIATE_TEST_SUITE_P(AllScenarios, SpecReference, ::testing::ValuesIn(kRows),
                          [](const auto& info) { return std::string(info.param.scenario); });
+
+// quadtune-bench's plain loop (bench/plain_loop.h), the yardstick of the speed targets, is the
+// same model: it reproduces section 8's J for `step` and scores a diverged run as section 7 says.
+TEST(PlainLoop, ReproducesSectionEight) {
+  EXPECT_NEAR(plain_loop::step_fitness(kPaperGains.data()), 0.436295, 0.436295e-4);
+  std::array<double, 12> unstable = kPaperGains;
+  unstable[6] = -5.0;  // a negative attitude Kp diverges
+  const double j = plain_loop::step_fitness(unstable.data());
+  EXPECT_GT(j, 1000.0);
+  EXPECT_LT(j, 1001.0);
+}
 
 }  // namespace
 }  // namespace quadtune
