@@ -345,8 +345,11 @@ TEST(Campaign, SurvivesSigkillAndResumes) {
   ASSERT_GE(child, 0);
   if (child == 0) {
     ::freopen("/dev/null", "w", stdout);
+    // Without lane sharing, so that its cells finish one by one and the kill comes between two
+    // (with it, cells in flight share lanes and finish together); the resume shares lanes, and
+    // the records must be the same anyway.
     ::execl(cli.c_str(), cli.c_str(), "campaign", config.c_str(), "--quiet", "--out",
-            killed.c_str(), static_cast<char*>(nullptr));
+            killed.c_str(), "--lane-sharing", "off", static_cast<char*>(nullptr));
     ::_exit(127);
   }
   // Wait for a few cells, then kill it mid-campaign.

@@ -395,6 +395,23 @@ TEST(LaneSharing, RecordsAreTheSameOnAndOffAtOneAndTwoJobs) {
   EXPECT_EQ(campaign_records(config, "off-2", 2, false), off);
 }
 
+// The quadrotor's lanes are bit-identical to its scalar path (tests/test_one_arithmetic.cpp), so
+// sharing changes no record there either: not J, not the history, not the generalisation flights
+// (which share lanes too).
+TEST(LaneSharing, QuadrotorRecordsAreTheSameOnAndOffAtOneAndTwoJobs) {
+  std::string optimizers = R"({"name": "random", "options": {"batch_size": 3}}, {"name": "cmaes",
+      "options": {"population": 4}})";
+  if (registry().contains("nlopt:LN_BOBYQA")) optimizers += R"(, {"name": "nlopt:LN_BOBYQA"})";
+  const std::string config = R"({"optimizers": [)" + optimizers +
+                             R"(], "problems": ["step", "loop:yaw"], "seeds": 2, "budget": 14,
+                                 "seed": 8})";
+  const std::vector<std::string> off = campaign_records(config, "step-off", 1, false);
+  ASSERT_FALSE(off.empty());
+  EXPECT_NE(off.front().find("\"generalisation\""), std::string::npos);
+  EXPECT_EQ(campaign_records(config, "step-on-1", 1, true), off);
+  EXPECT_EQ(campaign_records(config, "step-on-2", 2, true), off);
+}
+
 TEST(LaneSharing, ACampaignOfOneCellCompletes) {
   const char* config = R"({"optimizers": [{"name": "random", "options": {"batch_size": 1}}],
     "problems": ["rosenbrock:2"], "seeds": 1, "budget": 40, "seed": 2})";
