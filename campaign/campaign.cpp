@@ -29,6 +29,7 @@
 #include "campaign/shared_evaluator.h"
 #include "campaign/tuning_run.h"
 #include "campaign/version.h"
+#include "optimizers/context.h"
 #include "optimizers/observer.h"
 #include "problems/problem_registry.h"
 #include "problems/quadrotor_batch.h"
@@ -364,6 +365,9 @@ std::exception_ptr run_cells(const CampaignConfig& config, const OptimizerRegist
         record["campaign_seed"] = config.seed;
         std::lock_guard<std::mutex> lock(mutex);
         finished.emplace_back(record.dump(), run.summary.evaluations);
+      } catch (const StopRequested&) {
+        // The shared lanes stopped with the campaign while the cell flew its record's flights:
+        // abandoned as well.
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
         fail(std::current_exception());

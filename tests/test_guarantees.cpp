@@ -340,7 +340,11 @@ TEST(Guarantees, ACampaignStoppedBySigtermResumesToTheSameRecords) {
                {(root / "whole").string(), 1, false, 0}, log);
   const std::vector<std::string> args = {"campaign", config.string(), "--out", dir.string(),
                                          "--quiet"};
-  const pid_t child = start_quadtune(args, root / "out", root / "err");
+  // Without lane sharing, whose cells in flight finish together, so that the signal comes
+  // between two; the resume shares lanes, to the same records.
+  std::vector<std::string> unshared = args;
+  unshared.insert(unshared.end(), {"--lane-sharing", "off"});
+  const pid_t child = start_quadtune(unshared, root / "out", root / "err");
   ASSERT_TRUE(eventually([&] { return lines_of(dir / "results.jsonl").size() >= 2; }));
   ::kill(child, SIGTERM);
   const int status = wait_for_exit(child);

@@ -480,6 +480,23 @@ TEST(LaneSharing, APollThatAsksStopsTheCells) {
   });
 }
 
+// A stopped quadrotor cell still flies its generalisation flights (run_tuning does), in lanes
+// that have stopped: it is abandoned like the others, and the stop is no error.
+TEST(LaneSharing, APollThatAsksStopsQuadrotorCellsWithoutAnError) {
+  const CampaignConfig config = parse_campaign_config(
+      R"({"optimizers": [{"name": "random", "options": {"batch_size": 1}}],
+          "problems": ["loop:yaw"], "seeds": 12, "budget": 1000000})",
+      registry());
+  finishes_within(std::chrono::seconds(120), [&] {
+    std::size_t records = 0, polls = 0;
+    const std::exception_ptr error = run_cells(
+        config, registry(), campaign_cells(config), 2,
+        [&](const std::string&, std::size_t) { ++records; }, [&] { return ++polls > 20; }, true);
+    EXPECT_FALSE(error);
+    EXPECT_EQ(records, 0u);
+  });
+}
+
 TEST(LaneSharing, TheCommandLineRefusesABadValueAndDocumentsTheOption) {
   const fs::path root = fresh_dir("cli");
   const ChildResult bad = run_quadtune_child(
