@@ -84,12 +84,14 @@ fs::path write_config(const fs::path& dir, const std::string& text) {
   return path;
 }
 
-// A finished campaign of kQuickConfig, run in this process.
+// A finished campaign of kQuickConfig, run in this process, one cell after the other (without
+// lane sharing), so that its records are in the order of the cells.
 fs::path quick_campaign(const fs::path& root) {
   const fs::path dir = root / "whole";
   std::ostringstream log;
-  run_campaign(parse_campaign_config(kQuickConfig, registry()), registry(),
-               {dir.string(), 1, false, 0}, log);
+  CampaignRunOptions options{dir.string(), 1, false, 0};
+  options.lane_sharing = false;
+  run_campaign(parse_campaign_config(kQuickConfig, registry()), registry(), options, log);
   return dir;
 }
 
@@ -221,7 +223,10 @@ TEST(Guarantees, AFullDiskStopsTheCampaignAtItsLastCompleteRecordAndItResumes) {
   const fs::path config = write_config(root, kQuickConfig), dir = root / "campaign";
   const std::vector<std::string> args = {"campaign", config.string(), "--out", dir.string(),
                                          "--quiet"};
-  const ChildResult full = run_quadtune_child(args, root / "full", limit);
+  // One cell after the other, as quick_campaign's, so that the first three records are its.
+  std::vector<std::string> in_order = args;
+  in_order.insert(in_order.end(), {"--lane-sharing", "off"});
+  const ChildResult full = run_quadtune_child(in_order, root / "full", limit);
   EXPECT_EQ(full.status, 1);
   EXPECT_EQ(line_count(full.err), 1) << full.err;
   EXPECT_NE(full.err.find("cannot append a record to " + (dir / "results.jsonl").string() +
