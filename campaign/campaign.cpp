@@ -356,7 +356,7 @@ std::exception_ptr run_cells(const CampaignConfig& config, const OptimizerRegist
         StopObserver stopper(stop);
         HoldCoreAtEnd extras(in_flight ? &*in_flight : nullptr);
         const TuningRun run =
-            run_tuning(registry.make(o.name, o.options), cell.problem, settings, config.budget,
+            run_tuning(registry.make(o.name, o.options), cell.problem, settings, cell.budget,
                        cell.seed, {&stopper, &extras}, lanes ? &*lanes : nullptr);
         // Stopped in the middle: abandoned, to run again on resume.
         if (run.summary.termination == Termination::kStoppedByObserver) continue;
