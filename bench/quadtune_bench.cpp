@@ -302,7 +302,7 @@ void register_lane_sharing_benchmarks() {
     const char* problem;
     std::size_t seeds, budget;
   };
-  for (const Size& size : {Size{"step", 32, 60}, Size{"robust:step", 16, 30}}) {
+  for (const Size& size : {Size{"step", 32, 60}, Size{"robust:step", 16, 16}}) {
     try {
       make_problem(size.problem);
     } catch (const std::invalid_argument&) {

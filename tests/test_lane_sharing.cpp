@@ -396,14 +396,15 @@ TEST(LaneSharing, RecordsAreTheSameOnAndOffAtOneAndTwoJobs) {
 }
 
 // The quadrotor's lanes are bit-identical to its scalar path (tests/test_one_arithmetic.cpp), so
-// sharing changes no record there either: not J, not the history, not the generalisation flights
-// (which share lanes too).
+// sharing changes no record there either (robust:step's mean over its variants included): not J,
+// not the history, not the generalisation flights (which share lanes too).
 TEST(LaneSharing, QuadrotorRecordsAreTheSameOnAndOffAtOneAndTwoJobs) {
   std::string optimizers = R"({"name": "random", "options": {"batch_size": 3}}, {"name": "cmaes",
       "options": {"population": 4}})";
   if (registry().contains("nlopt:LN_BOBYQA")) optimizers += R"(, {"name": "nlopt:LN_BOBYQA"})";
   const std::string config = R"({"optimizers": [)" + optimizers +
-                             R"(], "problems": ["step", "loop:yaw"], "seeds": 2, "budget": 14,
+                             R"(], "problems": ["step", "loop:yaw", {"name": "robust:step",
+                                 "budget": 5, "seeds": 1}], "seeds": 2, "budget": 14,
                                  "seed": 8})";
   const std::vector<std::string> off = campaign_records(config, "step-off", 1, false);
   ASSERT_FALSE(off.empty());
