@@ -10,17 +10,22 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <memory>
 #include <span>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
 #include "problems/held_out.h"
+#include "bench/plain_loop.h"
 #include "problems/problem_registry.h"
 #include "util/large_allocations.h"
 #ifdef QUADTUNE_HAVE_CERES
 #include "problems/quadrotor_derivatives.h"
 #endif
+#include "campaign/campaign.h"
 #include "campaign/version.h"
 #include "optimizers/minimize.h"
 #include "optimizers/registry.h"
@@ -231,6 +236,17 @@ void BM_HeldOutTables(benchmark::State& state) {
 }
 BENCHMARK(BM_HeldOutTables)->Unit(benchmark::kMillisecond)->Iterations(2);
 
+// The plain loop the speed targets are measured against (bench/plain_loop.h): one `step` flight
+// as a plain 38-state RK4 loop with five right-hand sides per step, at the paper's gains.
+// BM_StepEvaluation and BM_StepBatch/<width> are measured against it in the same run.
+void BM_StepPlainLoop(benchmark::State& state) {
+  double j = 0.0;
+  for (auto _ : state) benchmark::DoNotOptimize(j = plain_loop::step_fitness(kPaperGains.data()));
+  if (std::abs(j - 0.436295) > 0.436295e-4) state.SkipWithError("not MODEL.md section 8's J");
+  set_step_counters(state, 10000);
+}
+BENCHMARK(BM_StepPlainLoop)->Unit(benchmark::kMillisecond);
+
 // Building a scenario's reference table, which every problem does once.
 void BM_StepReferenceTable(benchmark::State& state) {
   const ModelSettings settings;
@@ -315,6 +331,54 @@ BENCHMARK_CAPTURE(BM_CellThreadScaling, scalar_bobyqa, "nlopt:LN_BOBYQA")
     ->Unit(benchmark::kMillisecond);
 #endif
 
+// Lane sharing (campaign/shared_evaluator.h): a campaign of sequential cells, nlopt:LN_BOBYQA and
+// nlopt:LN_SBPLX over `seeds` seeds on `problem`, run as `quadtune campaign --jobs 1` runs its
+// cells (records and their generalisation flights included), with --lane-sharing on or off.
+// Items per second are evaluations per second of the whole campaign; on/off of the same problem
+// in one run is the speed-up.
+void lane_sharing_campaign(benchmark::State& state, const std::string& problem, std::size_t seeds,
+                           std::size_t budget, bool sharing) {
+  const OptimizerRegistry registry = builtin_optimizers();
+  const CampaignConfig config = parse_campaign_config(
+      R"({"optimizers": [{"name": "nlopt:LN_BOBYQA"}, {"name": "nlopt:LN_SBPLX"}], "problems": [")" +
+          problem + R"("], "seeds": )" + std::to_string(seeds) +
+          ", \"budget\": " + std::to_string(budget) + ", \"seed\": 1}",
+      registry);
+  const std::vector<CampaignCell> cells = campaign_cells(config);
+  std::size_t evaluations = 0;
+  for (auto _ : state) {
+    const std::exception_ptr error = run_cells(
+        config, registry, cells, 1,
+        [&](const std::string&, std::size_t count) { evaluations += count; }, {}, sharing);
+    if (error) state.SkipWithError("a cell failed");
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(evaluations));
+  state.counters["cells"] = static_cast<double>(cells.size());
+}
+
+void register_lane_sharing_benchmarks() {
+  if (!builtin_optimizers().contains("nlopt:LN_BOBYQA")) return;  // a build without NLopt
+  struct Size {
+    const char* problem;
+    std::size_t seeds, budget;
+  };
+  for (const Size& size : {Size{"step", 32, 60}, Size{"robust:step", 16, 16}}) {
+    try {
+      make_problem(size.problem);
+    } catch (const std::invalid_argument&) {
+      continue;  // robust:step is not in this build yet
+    }
+    for (const bool sharing : {false, true})
+      benchmark::RegisterBenchmark(
+          ("BM_LaneSharingCampaign/" + std::string(size.problem) + (sharing ? "/on" : "/off"))
+              .c_str(),
+          lane_sharing_campaign, std::string(size.problem), size.seeds, size.budget, sharing)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime()
+          ->Iterations(1);
+  }
+}
+
 void register_optimizer_benchmarks() {
   const OptimizerRegistry registry = builtin_optimizers();
   for (const OptimizerInfo& info : registry.list()) {
@@ -349,6 +413,7 @@ int main(int argc, char** argv) {
   quadtune::keep_large_allocations_in_the_heap();
   benchmark::Initialize(&argc, argv);
   quadtune::register_optimizer_benchmarks();
+  quadtune::register_lane_sharing_benchmarks();
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
   benchmark::AddCustomContext("git_revision", quadtune::git_revision());
   benchmark::AddCustomContext("model_settings",

@@ -18,6 +18,7 @@ add_executable(quadtune-tests
   test_campaign.cpp
   test_fpa.cpp
   test_batch_fitness.cpp
+  test_one_arithmetic.cpp
   test_reference_table_cache.cpp
   test_statistics.cpp
   test_runtime_profiles.cpp
@@ -35,6 +36,7 @@ add_executable(quadtune-tests
   test_export.cpp
   test_dfo_profiles.cpp
   test_reference_optima.cpp
+  test_lane_sharing.cpp
   test_variants.cpp
   test_robust_problem.cpp
   test_held_out.cpp)
