@@ -115,7 +115,9 @@ list(TRANSFORM QUADTUNE_OPTIMIZER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
 
 add_library(quadtune
   plant/trajectory.cpp
+  plant/prefilter_integration.cpp
   plant/reference_table.cpp
+  plant/reference_stream.cpp
   plant/reference_table_cache.cpp
   controllers/gains.cpp
   ${QUADTUNE_OPTIMIZER_SOURCES}
@@ -258,6 +260,10 @@ if(QUADTUNE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(quadtune-bench bench/quadtune_bench.cpp)
   target_link_libraries(quadtune-bench PRIVATE quadtune quadtune_flags benchmark::benchmark)
+  # The steering reference loop as a whole process, against `quadtune simulate` (bench/plain_loop.h).
+  add_executable(quadtune-plain-flight bench/plain_flight.cpp)
+  target_include_directories(quadtune-plain-flight PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(quadtune-plain-flight PRIVATE quadtune_flags)
 endif()
 
 if(QUADTUNE_BUILD_TESTS)

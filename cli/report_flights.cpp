@@ -30,12 +30,13 @@ reports::FlightTrace QuadrotorFlights::fly_layout(GainLayout layout, std::span<c
                                 std::to_string(gain_count(layout)));
   for (double g : gains)
     if (!std::isfinite(g)) throw std::invalid_argument("a gain that is not finite");
-  const ReferenceTable table(make_scenario(scenario), settings_.plant.prefilter,
-                             settings_.plant.dt);
+  // One flight flown once: no table (plant/reference_stream.h).
+  const ReferenceStream references(make_scenario(scenario), settings_.plant.prefilter,
+                                   settings_.plant.dt);
   reports::FlightTrace trace;
   trace.scenario = scenario;
   const SimulationResult<double> run = simulate_recorded(
-      settings_, table, expand_gains(layout, gains), [&trace](const FlightSample& s) {
+      settings_, references, expand_gains(layout, gains), [&trace](const FlightSample& s) {
         trace.t.push_back(s.t);
         trace.u1.push_back(s.body.u1);
         trace.u2.push_back(s.body.u2);

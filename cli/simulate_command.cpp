@@ -17,12 +17,12 @@
 #include <system_error>
 #include <vector>
 
+#include "campaign/version.h"
 #include "cli/command.h"
 #include "problems/fitness.h"
 #include "problems/flight_metrics.h"
 #include "problems/flight_recording.h"
 #include "problems/model_settings.h"
-#include "campaign/version.h"
 
 namespace quadtune::cli {
 namespace {
@@ -150,7 +150,9 @@ int run_simulate(const SimulateOptions& options) {
 
   const Trajectory trajectory = make_scenario(options.scenario);
   const std::vector<double> gains = parse_gains(options.gains, GainLayout::kShared12);
-  const ReferenceTable table(trajectory, settings.plant.prefilter, settings.plant.dt);
+  // One flight flown once: the prefilter integrated as it goes, no table
+  // (plant/reference_stream.h).
+  const ReferenceStream references(trajectory, settings.plant.prefilter, settings.plant.dt);
   const LoopGains<double> loop_gains =
       expand_gains(GainLayout::kShared12, std::span<const double>(gains));
 
@@ -160,7 +162,7 @@ int run_simulate(const SimulateOptions& options) {
   std::unique_ptr<ChannelSeries> step;
   if (options.json && options.scenario == "step") step = std::make_unique<ChannelSeries>();
   const SimulationResult<double> run =
-      simulate_recorded(settings, table, loop_gains, [&](const FlightSample& sample) {
+      simulate_recorded(settings, references, loop_gains, [&](const FlightSample& sample) {
         if (csv) csv->write_row(sample);
         if (step) step->add(sample);
       });

@@ -91,14 +91,16 @@ class ClosedLoop {
   const Controller& controller_;
 };
 
-// Advances the closed loop along a shared ReferenceTable: 18 states per step.
-template <class Controller>
+// Advances the closed loop along the filtered references of a shared ReferenceTable, or of a
+// single flight's ReferenceStream (plant/reference_stream.h), which reads alike: 18 states per
+// step.
+template <class Controller, class References = ReferenceTable>
 class TableIntegrator {
  public:
   using Loop = ClosedLoop<Controller>;
   using State = typename Loop::State;
 
-  TableIntegrator(const Loop& loop, const ReferenceTable& table) : loop_(loop), table_(table) {}
+  TableIntegrator(const Loop& loop, const References& table) : loop_(loop), table_(table) {}
 
   long steps() const { return table_.steps(); }
   double dt() const { return table_.dt(); }
@@ -117,7 +119,7 @@ class TableIntegrator {
 
  private:
   const Loop& loop_;
-  const ReferenceTable& table_;
+  const References& table_;
 };
 
 // The literal 38-state ODE of MODEL.md section 5: closed loop + the 20 prefilter states, with the

@@ -181,7 +181,9 @@ struct FlightNode {
   std::array<double, 3> wind;               // the air's velocity over the next step
 };
 
-template <class Controller, bool kLagged, bool kSampled>
+// `References` is the shared ReferenceTable, or a single flight's ReferenceStream
+// (plant/reference_stream.h), which reads alike.
+template <class Controller, bool kLagged, bool kSampled, class References = ReferenceTable>
 class FlightStepper {
  public:
   using Scalar = typename Controller::Scalar;
@@ -196,8 +198,7 @@ class FlightStepper {
   using Sample = FlightNode<T, kTrackedCount>;
 
   FlightStepper(const PlantSettings& settings, const Controller& controller,
-                const ReferenceTable& table, FlightDisturbances disturbances,
-                ControlSchedule schedule)
+                const References& table, FlightDisturbances disturbances, ControlSchedule schedule)
       : plant_(settings),
         controller_(controller),
         table_(table),
@@ -412,7 +413,7 @@ class FlightStepper {
 
   Plant plant_;
   const Controller& controller_;
-  const ReferenceTable& table_;
+  const References& table_;
   const double* noise_;
   const double* wind_;
   ControlSchedule schedule_;

@@ -1,6 +1,5 @@
 #include "plant/reference_table.h"
 
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -8,32 +7,8 @@
 
 #include <unistd.h>
 
-#include "plant/rk4.h"
-
 namespace quadtune {
 namespace {
-
-using FilterState = std::array<double, kPrefilterStateSize>;
-
-double channel(const RawReference& r, int c) {
-  switch (c) {
-    case 0:
-      return r.x;
-    case 1:
-      return r.y;
-    case 2:
-      return r.z;
-    default:
-      return r.psi;
-  }
-}
-
-void filter_derivative(const PrefilterSettings& filter, const RawReference& raw,
-                       const FilterState& q, FilterState& dq) {
-  for (int c = 0; c < kReferenceChannels; ++c)
-    prefilter_derivative(filter, q.data() + c * kPrefilterOrder, channel(raw, c),
-                         dq.data() + c * kPrefilterOrder);
-}
 
 std::string short_number(double v) {
   char text[32];
@@ -42,16 +17,6 @@ std::string short_number(double v) {
 }
 
 }  // namespace
-
-FilteredReference filtered_reference_of(const PrefilterSettings& filter, const double* q) {
-  FilteredReference out;
-  for (int c = 0; c < kReferenceChannels; ++c) {
-    const double* qc = q + c * kPrefilterOrder;
-    out.value[c] = prefilter_output(qc);
-    out.rate[c] = prefilter_output_rate(filter, qc);
-  }
-  return out;
-}
 
 long step_count(double duration, double dt) {
   if (!(dt > 0.0) || !std::isfinite(dt))
@@ -85,23 +50,14 @@ ReferenceTable::ReferenceTable(const Trajectory& trajectory, const PrefilterSett
   require_memory(static_cast<double>(4 * steps_ + 1) * sizeof(FilteredReference) +
                      static_cast<double>(steps_ + 1) * sizeof(RawReference),
                  ("the reference table of " + std::to_string(steps_) + " steps").c_str());
-  entries_.reserve(static_cast<std::size_t>(4 * steps_ + 1));
-  raw_nodes_.reserve(static_cast<std::size_t>(steps_ + 1));
-  FilterState q{};  // all filter states start at 0
-  FilterState k1;
-  auto record_node = [&](long n) {
-    const RawReference raw = trajectory.at(rk4_stage_time(n, kStageStart, dt));
-    filter_derivative(filter, raw, q, k1);
-    entries_.push_back(filtered_reference_of(filter, q.data()));
-    raw_nodes_.push_back(raw);
-  };
-  record_node(0);
+  PrefilterIntegration filter_run(trajectory, filter, dt);
+  entries_.resize(static_cast<std::size_t>(4 * steps_ + 1));
+  raw_nodes_.resize(static_cast<std::size_t>(steps_ + 1));
+  filter_run.node(0, entries_[0], raw_nodes_[0]);
   for (long n = 0; n < steps_; ++n) {
-    rk4_advance(q, k1, dt, [&](int stage, const FilterState& y, FilterState& k) {
-      entries_.push_back(filtered_reference_of(filter, y.data()));
-      filter_derivative(filter, trajectory.at(rk4_stage_time(n, stage, dt)), y, k);
-    });
-    record_node(n + 1);
+    FilteredReference* step = &entries_[static_cast<std::size_t>(4 * n)];
+    filter_run.step(n, step + 1);
+    filter_run.node(n + 1, step[4], raw_nodes_[static_cast<std::size_t>(n + 1)]);
   }
 }
 

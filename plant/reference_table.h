@@ -6,25 +6,17 @@
 // raw references, never the plant. So RK4 on the filter alone yields exactly the filtered
 // references that the 38-state integration would feed the controller, and every candidate and
 // every evaluation can share them (DESIGN.md section 8). Each evaluation then integrates 18
-// states, not 38.
+// states, not 38. A single flight flown once needs no table: plant/reference_stream.h computes
+// the same values a window at a time.
 
 #include <cstddef>
 #include <vector>
 
 #include "plant/prefilter.h"
+#include "plant/prefilter_integration.h"
 #include "plant/trajectory.h"
 
 namespace quadtune {
-
-// What the controller sees of one channel set: the filtered x, y, z, psi references (q_5) and
-// their derivatives (q_5').
-struct FilteredReference {
-  double value[kReferenceChannels];
-  double rate[kReferenceChannels];
-};
-
-// The prefilter's state at one instant: its filtered output and the raw reference feeding it.
-FilteredReference filtered_reference_of(const PrefilterSettings& filter, const double* q);
 
 class ReferenceTable {
  public:

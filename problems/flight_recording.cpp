@@ -4,10 +4,12 @@
 
 namespace quadtune {
 
-SimulationResult<double> simulate_recorded(const ModelSettings& settings,
-                                           const ReferenceTable& table,
-                                           const LoopGains<double>& gains,
-                                           const FlightSampleSink& sink) {
+namespace {
+
+template <class References>
+SimulationResult<double> record_flight(const ModelSettings& settings, const References& table,
+                                       const LoopGains<double>& gains,
+                                       const FlightSampleSink& sink) {
   FlightSample sample;
   return simulate_flight(
       settings, table, gains,
@@ -24,6 +26,22 @@ SimulationResult<double> simulate_recorded(const ModelSettings& settings,
         sample.measured = node.measured;
         sink(sample);
       });
+}
+
+}  // namespace
+
+SimulationResult<double> simulate_recorded(const ModelSettings& settings,
+                                           const ReferenceTable& table,
+                                           const LoopGains<double>& gains,
+                                           const FlightSampleSink& sink) {
+  return record_flight(settings, table, gains, sink);
+}
+
+SimulationResult<double> simulate_recorded(const ModelSettings& settings,
+                                           const ReferenceStream& stream,
+                                           const LoopGains<double>& gains,
+                                           const FlightSampleSink& sink) {
+  return record_flight(settings, stream, gains, sink);
 }
 
 }  // namespace quadtune

@@ -6,12 +6,13 @@
 #include <array>
 #include <functional>
 
-#include "problems/model_settings.h"
 #include "controllers/gains.h"
 #include "plant/plant_state.h"
+#include "plant/reference_stream.h"
 #include "plant/reference_table.h"
 #include "plant/simulator.h"
 #include "plant/trajectory.h"
+#include "problems/model_settings.h"
 
 namespace quadtune {
 
@@ -37,6 +38,12 @@ using FlightSampleSink = std::function<void(const FlightSample&)>;
 // at the default settings its J is the idealised loop's, bit for bit.
 SimulationResult<double> simulate_recorded(const ModelSettings& settings,
                                            const ReferenceTable& table,
+                                           const LoopGains<double>& gains,
+                                           const FlightSampleSink& sink);
+// The same flight, sample for sample and bit for bit, on a single flight's ReferenceStream
+// (plant/reference_stream.h): no table is built.
+SimulationResult<double> simulate_recorded(const ModelSettings& settings,
+                                           const ReferenceStream& stream,
                                            const LoopGains<double>& gains,
                                            const FlightSampleSink& sink);
 

@@ -7,9 +7,8 @@
 #ifdef QUADTUNE_HAVE_CERES
 #include "problems/quadrotor_derivatives.h"
 #endif
-#include "problems/quadrotor_simulation.h"
 #include "optimizers/test_functions.h"
-#include "plant/reference_table_cache.h"
+#include "problems/quadrotor_simulation.h"
 #include "util/join.h"
 
 namespace quadtune {
@@ -112,10 +111,12 @@ std::vector<std::pair<std::string, double>> generalisation(
   const ModelSettings& settings = problem.settings();
   std::vector<std::pair<std::string, double>> out;
   for (const std::string& scenario : scenarios) {
-    const auto table =
-        shared_reference_table(scenario, settings.plant.prefilter, settings.plant.dt);
+    // One flight per scenario and run: a stream, not a shared table that every process would
+    // hold (60 MB for the three scenarios) for a few flights (plant/reference_stream.h).
+    const ReferenceStream references(make_scenario(scenario), settings.plant.prefilter,
+                                     settings.plant.dt);
     out.emplace_back(scenario,
-                     fitness(simulate_quadrotor(settings, *table, gains), kJointFitnessLoops,
+                     fitness(simulate_quadrotor(settings, references, gains), kJointFitnessLoops,
                              settings.divergence_penalty, settings.effort_weight));
   }
   return out;

@@ -7,11 +7,12 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include "problems/flight_conditions.h"
-#include "problems/model_settings.h"
 #include "controllers/decentralized_pid.h"
 #include "plant/flight_simulator.h"
+#include "plant/reference_stream.h"
 #include "plant/simulator.h"
+#include "problems/flight_conditions.h"
+#include "problems/model_settings.h"
 
 namespace quadtune {
 
@@ -26,17 +27,18 @@ inline bool needs_flight_loop(const ModelSettings& settings) {
 }
 
 // Runs `run(stepper)` on the FlightStepper that the settings call for: lagged rotors or not, a
-// sampled or a continuous controller.
-template <class Controller, class Run>
+// sampled or a continuous controller. `table` is a ReferenceTable, or a ReferenceStream for a
+// single flight (plant/reference_stream.h); either gives the same flight, bit for bit.
+template <class Controller, class References, class Run>
 auto with_flight_stepper(const ModelSettings& settings, const Controller& controller,
-                         const ReferenceTable& table, Run&& run) {
+                         const References& table, Run&& run) {
   const PlantSettings& plant = settings.plant;
   const std::shared_ptr<const DisturbanceTable> disturbances =
       shared_disturbance_table(plant, table.steps());
   const ControlSchedule schedule = control_schedule(plant);
   auto fly = [&](auto lagged, auto sampled) {
-    FlightStepper<Controller, decltype(lagged)::value, decltype(sampled)::value> stepper(
-        plant, controller, table, disturbances->view(), schedule);
+    FlightStepper<Controller, decltype(lagged)::value, decltype(sampled)::value, References>
+        stepper(plant, controller, table, disturbances->view(), schedule);
     return run(stepper);
   };
   using Yes = std::true_type;
@@ -46,8 +48,8 @@ auto with_flight_stepper(const ModelSettings& settings, const Controller& contro
 }
 
 // The flight loop, whatever the settings: `record(n, t, state, sample, reference)` at every node.
-template <class T, class Recorder = NoRecorder>
-SimulationResult<T> simulate_flight(const ModelSettings& settings, const ReferenceTable& table,
+template <class T, class References, class Recorder = NoRecorder>
+SimulationResult<T> simulate_flight(const ModelSettings& settings, const References& table,
                                     const LoopGains<T>& gains, Recorder&& record = Recorder{}) {
   const QuadrotorParameters& p = settings.plant.parameters;
   const DecentralizedPid<T> pid(gains, settings.pid, p.mass, p.gravity);
@@ -59,14 +61,15 @@ SimulationResult<T> simulate_flight(const ModelSettings& settings, const Referen
 // The closed loop under `gains`: the flight loop where the settings need it, else ClosedLoop.
 // `record(n, t, state, node, reference)` gets a ClosedLoop::Evaluation or a FlightNode, whose
 // `control` (commanded u1..u4, tracked errors, attitude commands) and `body` read alike.
-template <class T, class Recorder = NoRecorder>
-SimulationResult<T> simulate_quadrotor(const ModelSettings& settings, const ReferenceTable& table,
+// `table` is the shared ReferenceTable, or a ReferenceStream for a flight flown once.
+template <class T, class References, class Recorder = NoRecorder>
+SimulationResult<T> simulate_quadrotor(const ModelSettings& settings, const References& table,
                                        const LoopGains<T>& gains, Recorder&& record = Recorder{}) {
   if (needs_flight_loop(settings)) return simulate_flight(settings, table, gains, record);
   const QuadrotorParameters& p = settings.plant.parameters;
   const DecentralizedPid<T> pid(gains, settings.pid, p.mass, p.gravity);
   const QuadrotorLoop<T> loop(settings.plant, pid);
-  return run_simulation(TableIntegrator<DecentralizedPid<T>>(loop, table),
+  return run_simulation(TableIntegrator<DecentralizedPid<T>, References>(loop, table),
                         settings.plant.divergence_angle, std::forward<Recorder>(record));
 }
 

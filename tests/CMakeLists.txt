@@ -19,6 +19,7 @@ add_executable(quadtune-tests
   test_fpa.cpp
   test_batch_fitness.cpp
   test_reference_table_cache.cpp
+  test_single_flight.cpp
   test_statistics.cpp
   test_runtime_profiles.cpp
   test_report.cpp

@@ -12,6 +12,7 @@ add_library(quadtune_fuzz_parsers STATIC
   ${PROJECT_SOURCE_DIR}/controllers/gains.cpp
   ${PROJECT_SOURCE_DIR}/problems/model_settings.cpp
   ${PROJECT_SOURCE_DIR}/problems/flight_conditions.cpp
+  ${PROJECT_SOURCE_DIR}/plant/prefilter_integration.cpp
   ${PROJECT_SOURCE_DIR}/plant/reference_table.cpp
   ${PROJECT_SOURCE_DIR}/plant/trajectory.cpp
   ${PROJECT_SOURCE_DIR}/campaign/campaign_config.cpp
