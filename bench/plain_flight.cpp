@@ -12,7 +12,7 @@
 
 int main(int argc, char** argv) {
   const char* name = argc > 1 ? argv[1] : "square";
-  quadtune::plain::Scenario scenario;
+  quadtune::plain::Scenario scenario = quadtune::plain::Scenario::kSquare;
   if (argc > 2 || !quadtune::plain::scenario_named(name, scenario)) {
     std::fprintf(stderr, "usage: quadtune-plain-flight [step|figure8|helix|square]\n");
     return 2;

@@ -15,15 +15,18 @@
 #include <thread>
 #include <vector>
 
+#include "bench/plain_loop.h"
+#include "plant/reference_table_cache.h"
+#include "problems/flight_recording.h"
 #include "problems/problem_registry.h"
 #ifdef QUADTUNE_HAVE_CERES
 #include "problems/quadrotor_derivatives.h"
 #endif
-#include "problems/quadrotor_simulation.h"
 #include "campaign/version.h"
 #include "optimizers/minimize.h"
 #include "optimizers/registry.h"
 #include "optimizers/test_functions.h"
+#include "problems/quadrotor_simulation.h"
 
 namespace quadtune {
 namespace {
@@ -180,6 +183,84 @@ void BM_StepReferenceTable(benchmark::State& state) {
         ReferenceTable(trajectory, settings.plant.prefilter, settings.plant.dt).steps());
 }
 BENCHMARK(BM_StepReferenceTable)->Unit(benchmark::kMillisecond);
+
+// Single flights (`quadtune simulate`, the report's figures, the generalisation scores) at the
+// paper's gains, against the steering reference loop in the same run. Arg: the scenario's index
+// in scenario_names() (0 step, 1 figure8, 2 helix, 3 square); s_per_rk4_step per step of T/dt.
+const std::string& scenario_arg(benchmark::State& state) {
+  const std::string& name = scenario_names().at(static_cast<std::size_t>(state.range(0)));
+  state.SetLabel(name);
+  return name;
+}
+void set_flight_counters(benchmark::State& state, long steps) {
+  state.counters["s_per_flight"] = seconds_per(1.0);
+  state.counters["s_per_rk4_step"] = seconds_per(static_cast<double>(steps));
+}
+
+// The steering reference loop (bench/plain_loop.h): a plain 38-state RK4 loop with five
+// right-hand sides per step, the cost that a single flight must not exceed.
+void BM_PlainLoopFlight(benchmark::State& state) {
+  const std::string& name = scenario_arg(state);
+  plain::Scenario scenario = plain::Scenario::kStep;
+  if (!plain::scenario_named(name.c_str(), scenario)) state.SkipWithError("no such scenario");
+  plain::Result r;
+  for (auto _ : state) benchmark::DoNotOptimize(r = plain::fly(scenario, kPaperGains.data()));
+  set_flight_counters(state, std::lround(plain::duration(scenario) / 1e-3));
+}
+BENCHMARK(BM_PlainLoopFlight)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+
+// What `quadtune simulate --scenario S` computes: a recorded flight (the flight loop, its
+// metrics), its filtered references built for it: a References of the scenario, then the flight.
+template <class References>
+void recorded_flight(benchmark::State& state) {
+  const ModelSettings settings;
+  const Trajectory trajectory = make_scenario(scenario_arg(state));
+  const LoopGains<double> gains =
+      expand_gains(GainLayout::kShared12, std::span<const double>(kPaperGains));
+  long steps = 0;
+  for (auto _ : state) {
+    const References references(trajectory, settings.plant.prefilter, settings.plant.dt);
+    const SimulationResult<double> run =
+        simulate_recorded(settings, references, gains, [](const FlightSample&) {});
+    benchmark::DoNotOptimize(run.rmse.data());
+    steps = run.planned_steps;
+  }
+  set_flight_counters(state, steps);
+}
+// On the scenario's ReferenceStream (plant/reference_stream.h), as `simulate` flies it now.
+void BM_SingleFlight(benchmark::State& state) {
+  recorded_flight<ReferenceStream>(state);
+}
+BENCHMARK(BM_SingleFlight)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+// On a ReferenceTable built for the flight, as it flew before the stream.
+void BM_SingleFlightOnATable(benchmark::State& state) {
+  recorded_flight<ReferenceTable>(state);
+}
+BENCHMARK(BM_SingleFlightOnATable)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+
+// A result record's generalisation scores (figure8, helix, square at the best gains): one stream
+// per scenario, as campaign cells fly them; against the same flights on the process-wide shared
+// tables, as they were flown before (warm: built once, outside the timing).
+void BM_Generalisation(benchmark::State& state) {
+  const QuadrotorTuningProblem problem = make_quadrotor_problem("step");
+  const std::vector<double> x = problem.paper_point();
+  for (auto _ : state) benchmark::DoNotOptimize(generalisation(problem, x).data());
+  state.counters["s_per_cell"] = seconds_per(1.0);
+}
+BENCHMARK(BM_Generalisation)->Unit(benchmark::kMillisecond);
+void BM_GeneralisationOnSharedTables(benchmark::State& state) {
+  const QuadrotorTuningProblem problem = make_quadrotor_problem("step");
+  const LoopGains<double> gains = problem.loop_gains(problem.paper_point());
+  const ModelSettings& s = problem.settings();
+  for (auto _ : state)
+    for (const char* scenario : {"figure8", "helix", "square"})
+      benchmark::DoNotOptimize(
+          simulate_quadrotor(s, *shared_reference_table(scenario, s.plant.prefilter, s.plant.dt),
+                             gains)
+              .rmse.data());
+  state.counters["s_per_cell"] = seconds_per(1.0);
+}
+BENCHMARK(BM_GeneralisationOnSharedTables)->Unit(benchmark::kMillisecond);
 
 // The objective alone: sphere:12, the cheap function of the overhead benchmarks.
 void BM_Sphere12Objective(benchmark::State& state) {

@@ -180,7 +180,7 @@ TEST(PlainLoop, ReproducesSectionEight) {
   const LoopGains<double> gains =
       expand_gains(GainLayout::kShared12, std::span<const double>(kPaperGains));
   for (const auto& [name, expected] : section8) {
-    plain::Scenario scenario;
+    plain::Scenario scenario = plain::Scenario::kStep;
     ASSERT_TRUE(plain::scenario_named(name.c_str(), scenario));
     const plain::Result plain = plain::fly(scenario, kPaperGains.data());
     ASSERT_FALSE(plain.diverged) << name;
@@ -190,7 +190,7 @@ TEST(PlainLoop, ReproducesSectionEight) {
                              settings.divergence_penalty, settings.effort_weight);
     EXPECT_NEAR(plain.j, j, 1e-9 * j) << name;
   }
-  plain::Scenario unknown;
+  plain::Scenario unknown = plain::Scenario::kStep;
   EXPECT_FALSE(plain::scenario_named("loop", unknown));
 }
 
