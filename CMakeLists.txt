@@ -46,6 +46,18 @@ if(QUADTUNE_WITH_CERES)
 endif()
 if(QUADTUNE_WITH_PAGMO)
   find_package(pagmo 2.18 REQUIRED)
+  # Linked from Debian's static archive beside the shared library, where there is one: the shared
+  # library's static initialisers build pagmo's CEC 2013/2014 benchmark data (14 MB, 4,100 page
+  # faults), about 90 ms of every `quadtune` process here, `simulate` and `--help` included, which
+  # quadtune never reads; from the archive the linker takes only the objects that quadtune calls.
+  # The installed package still names Pagmo::pagmo, so its users get their own pagmo.
+  get_target_property(QUADTUNE_PAGMO_SHARED Pagmo::pagmo IMPORTED_LOCATION_NONE)
+  string(REGEX REPLACE "\\.so[.0-9]*$" ".a" QUADTUNE_PAGMO_ARCHIVE "${QUADTUNE_PAGMO_SHARED}")
+  if(QUADTUNE_PAGMO_SHARED AND EXISTS "${QUADTUNE_PAGMO_ARCHIVE}" AND TARGET TBB::tbb)
+    set_target_properties(Pagmo::pagmo PROPERTIES IMPORTED_LOCATION_NONE "${QUADTUNE_PAGMO_ARCHIVE}")
+    set_property(TARGET Pagmo::pagmo APPEND PROPERTY INTERFACE_LINK_LIBRARIES TBB::tbb)
+    message(STATUS "pagmo: linking ${QUADTUNE_PAGMO_ARCHIVE}")
+  endif()
 endif()
 if(QUADTUNE_WITH_MPI)
   # Only MPI's C API is used; FindMPI needs the C compiler to find it.
