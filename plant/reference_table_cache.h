@@ -1,9 +1,10 @@
 #pragma once
 
 // Building a scenario's ReferenceTable (the prefilter integrated at every RK4 stage) costs more
-// than one closed-loop simulation on it, and a campaign needs the same few tables in every cell:
-// the training scenario, and figure8, helix and square for the generalisation scores. Tables
-// depend only on (scenario, prefilter, dt), so one process-wide cache serves them all.
+// than one closed-loop simulation on it, and a campaign needs the same table in every cell that
+// tunes on its scenario. Tables depend only on (scenario, prefilter, dt), so one process-wide
+// cache serves them all. Flights flown once (the generalisation scores, `simulate`, the report's
+// figures) build none: they read a ReferenceStream (plant/reference_stream.h).
 
 #include <memory>
 #include <string_view>
