@@ -12,6 +12,7 @@ ReferenceStream::ReferenceStream(const Trajectory& trajectory, const PrefilterSe
       dt_(dt),
       duration_(trajectory.duration()),
       integration_(trajectory, filter, dt) {
+  require_table_memory(steps_);  // the dt's that a table refuses (plant/reference_table.h)
   integration_.node(0, window_[0], raw_nodes_[0]);
   fill_window();
 }

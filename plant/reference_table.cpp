@@ -44,12 +44,16 @@ void require_memory(double bytes, const char* what) {
                                 " GiB of this machine's memory: choose a larger dt");
 }
 
+void require_table_memory(long steps) {
+  require_memory(static_cast<double>(4 * steps + 1) * sizeof(FilteredReference) +
+                     static_cast<double>(steps + 1) * sizeof(RawReference),
+                 ("the reference table of " + std::to_string(steps) + " steps").c_str());
+}
+
 ReferenceTable::ReferenceTable(const Trajectory& trajectory, const PrefilterSettings& filter,
                                double dt)
     : steps_(step_count(trajectory.duration(), dt)), dt_(dt), duration_(trajectory.duration()) {
-  require_memory(static_cast<double>(4 * steps_ + 1) * sizeof(FilteredReference) +
-                     static_cast<double>(steps_ + 1) * sizeof(RawReference),
-                 ("the reference table of " + std::to_string(steps_) + " steps").c_str());
+  require_table_memory(steps_);
   PrefilterIntegration filter_run(trajectory, filter, dt);
   entries_.resize(static_cast<std::size_t>(4 * steps_ + 1));
   raw_nodes_.resize(static_cast<std::size_t>(steps_ + 1));

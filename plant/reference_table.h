@@ -53,4 +53,8 @@ long step_count(double duration, double dt);
 // memory: a dt so small that a run's tables cannot fit is bad input, refused before allocating.
 void require_memory(double bytes, const char* what);
 
+// require_memory for the table of a scenario of `steps` steps. ReferenceStream refuses the same
+// steps, although it holds one window: a flight that long would take days (DESIGN.md section 9).
+void require_table_memory(long steps);
+
 }  // namespace quadtune
