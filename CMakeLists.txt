@@ -46,6 +46,18 @@ if(QUADTUNE_WITH_CERES)
 endif()
 if(QUADTUNE_WITH_PAGMO)
   find_package(pagmo 2.18 REQUIRED)
+  # Linked from Debian's static archive beside the shared library, where there is one: the shared
+  # library's static initialisers build pagmo's CEC 2013/2014 benchmark data (14 MB, 4,100 page
+  # faults), about 90 ms of every `quadtune` process here, `simulate` and `--help` included, which
+  # quadtune never reads; from the archive the linker takes only the objects that quadtune calls.
+  # The installed package still names Pagmo::pagmo, so its users get their own pagmo.
+  get_target_property(QUADTUNE_PAGMO_SHARED Pagmo::pagmo IMPORTED_LOCATION_NONE)
+  string(REGEX REPLACE "\\.so[.0-9]*$" ".a" QUADTUNE_PAGMO_ARCHIVE "${QUADTUNE_PAGMO_SHARED}")
+  if(QUADTUNE_PAGMO_SHARED AND EXISTS "${QUADTUNE_PAGMO_ARCHIVE}" AND TARGET TBB::tbb)
+    set_target_properties(Pagmo::pagmo PROPERTIES IMPORTED_LOCATION_NONE "${QUADTUNE_PAGMO_ARCHIVE}")
+    set_property(TARGET Pagmo::pagmo APPEND PROPERTY INTERFACE_LINK_LIBRARIES TBB::tbb)
+    message(STATUS "pagmo: linking ${QUADTUNE_PAGMO_ARCHIVE}")
+  endif()
 endif()
 if(QUADTUNE_WITH_MPI)
   # Only MPI's C API is used; FindMPI needs the C compiler to find it.
@@ -115,7 +127,9 @@ list(TRANSFORM QUADTUNE_OPTIMIZER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
 
 add_library(quadtune
   plant/trajectory.cpp
+  plant/prefilter_integration.cpp
   plant/reference_table.cpp
+  plant/reference_stream.cpp
   plant/reference_table_cache.cpp
   controllers/gains.cpp
   ${QUADTUNE_OPTIMIZER_SOURCES}
@@ -264,6 +278,10 @@ if(QUADTUNE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(quadtune-bench bench/quadtune_bench.cpp)
   target_link_libraries(quadtune-bench PRIVATE quadtune quadtune_flags benchmark::benchmark)
+  # The steering reference loop as a whole process, against `quadtune simulate` (bench/plain_loop.h).
+  add_executable(quadtune-plain-flight bench/plain_flight.cpp)
+  target_include_directories(quadtune-plain-flight PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(quadtune-plain-flight PRIVATE quadtune_flags)
 endif()
 
 if(QUADTUNE_BUILD_TESTS)

@@ -222,7 +222,11 @@ struct FlightNode {
   std::array<P, 3> wind;                    // the air's velocity over the next step
 };
 
-template <class Controller, bool kLagged, bool kSampled, class P = double>
+// `P` is the lane type of the plant's parameters (plant/lanes.h). `References` is the shared
+// ReferenceTable, or a single flight's ReferenceStream (plant/reference_stream.h), which reads
+// alike.
+template <class Controller, bool kLagged, bool kSampled, class P = double,
+          class References = ReferenceTable>
 class FlightStepper {
  public:
   using Scalar = typename Controller::Scalar;
@@ -237,7 +241,7 @@ class FlightStepper {
   using Sample = FlightNode<T, kTrackedCount, P>;
 
   FlightStepper(const PlantSettings& settings, const Controller& controller,
-                const ReferenceTable& table, FlightDisturbances disturbances,
+                const References& table, FlightDisturbances disturbances,
                 ControlSchedule schedule)
       : FlightStepper(std::span<const PlantSettings>(&settings, 1), controller, table,
                       std::span<const FlightDisturbances>(&disturbances, 1),
@@ -247,7 +251,7 @@ class FlightStepper {
   // control period and every setting but the plant's per-lane ones are lanes[0]'s, and every lane
   // has noise, or wind, if lane 0 has.
   FlightStepper(std::span<const PlantSettings> lanes, const Controller& controller,
-                const ReferenceTable& table, std::span<const FlightDisturbances> disturbances,
+                const References& table, std::span<const FlightDisturbances> disturbances,
                 std::span<const ControlSchedule> schedules)
       : plant_(lanes),
         controller_(controller),
@@ -512,7 +516,7 @@ class FlightStepper {
 
   Plant plant_;
   const Controller& controller_;
-  const ReferenceTable& table_;
+  const References& table_;
   LaneTables<P> noise_;
   LaneTables<P> wind_;
   long period_;  // steps between control instants (9.2), shared by the lanes

@@ -20,6 +20,7 @@ add_executable(quadtune-tests
   test_batch_fitness.cpp
   test_one_arithmetic.cpp
   test_reference_table_cache.cpp
+  test_single_flight.cpp
   test_statistics.cpp
   test_runtime_profiles.cpp
   test_report.cpp
