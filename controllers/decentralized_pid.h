@@ -54,9 +54,13 @@ class DecentralizedPid {
         hover_acceleration_(settings.gravity_compensation ? gravity : 0.0) {}
 
   const LoopGains<T>& gains() const { return gains_; }
+  // New gains (a batched run puts the next candidate in a lane: plant/batch_simulator.h).
+  void set_gains(const LoopGains<T>& gains) { gains_ = gains; }
 
-  // `x` is the plant state, `integral` the controller's kStateSize integrator states.
-  PidOutput<T> evaluate(const FilteredReference& ref, const T* x, const T* integral,
+  // `x` is the plant state, `integral` the controller's kStateSize integrator states. `ref` is a
+  // FilteredReference, or one whose values are of type T (each SIMD lane its own step's).
+  template <class Reference>
+  PidOutput<T> evaluate(const Reference& ref, const T* x, const T* integral,
                         const AttitudeTrig<T>& a) const {
     PidOutput<T> out;
     const T ex = T(ref.value[0]) - x[kX];

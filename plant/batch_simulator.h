@@ -4,16 +4,19 @@
 // the same templated step as run_simulation (ClosedLoop::derivative, rk4_advance) with the scalar
 // an xsimd::batch<double>, whose lanes never mix.
 //
-// Every lane advances the same RK4 steps. A lane whose state diverges (MODEL.md section 5) is
-// frozen: its failing step is recorded, its later samples are not counted, and its state is put
-// back at rest after every step, so that it does not carry infinities or NaNs from step to step;
-// its result is already decided. The run stops early when every lane has diverged. Each lane's
-// result is the one run_simulation gives for that lane's candidate, bit for bit, with the same
-// failing step: the lanes run the scalar path's floating-point operations, sin and cos included
-// (plant/sincos.h), whatever the lane count.
+// A lane whose state diverges (MODEL.md section 5) has its failing step recorded and its later
+// samples not counted; it takes the next pending candidate, from rest, or, with none left, is
+// put back at rest after every step, so that it carries no infinity or NaN from step to step. A
+// lane whose candidate finishes takes the next one too (run_refilling_batch), so no lane idles
+// while candidates wait. The run ends when no lane has a candidate. Each candidate's result is
+// the one run_simulation gives it alone, bit for bit, with the same failing step, in whatever
+// lane and beside whatever companions: the lanes run the scalar path's floating-point operations,
+// sin and cos included (plant/sincos.h), whatever the lane count. (The flight loop's batched
+// driver, plant/flight_batch_simulator.h, runs groups of Batch::size, without refill.)
 
 #include <array>
 #include <cstddef>
+#include <vector>
 
 #include "plant/simd.h"
 #include "plant/simulator.h"
@@ -31,53 +34,165 @@ auto diverged_lanes(const State& y, double divergence_angle) {
   return diverged;
 }
 
-// run_simulation for Batch::size candidates at once: one result per lane. Nothing is recorded.
-template <class Integrator>
-auto run_batch_simulation(const Integrator& integrator, double divergence_angle) {
-  using State = typename Integrator::State;
+// The filtered references of each lane's own step (lanes of a refilled batch run at different
+// steps): what ClosedLoop::derivative reads of a FilteredReference, one value per lane.
+template <class Batch>
+struct LaneReference {
+  Batch value[kReferenceChannels];
+  Batch rate[kReferenceChannels];
+};
+
+// The references at stage `stage` of each lane's step.
+template <class Batch, std::size_t kLanes>
+LaneReference<Batch> lane_reference(const ReferenceTable& table,
+                                    const std::array<long, kLanes>& step, int stage) {
+  double value[kReferenceChannels][kLanes], rate[kReferenceChannels][kLanes];
+  for (std::size_t lane = 0; lane < kLanes; ++lane) {
+    const FilteredReference& r = table.at(step[lane], stage);
+    for (int c = 0; c < kReferenceChannels; ++c) {
+      value[c][lane] = r.value[c];
+      rate[c][lane] = r.rate[c];
+    }
+  }
+  LaneReference<Batch> out;
+  for (int c = 0; c < kReferenceChannels; ++c) {
+    out.value[c] = Batch::load_unaligned(value[c]);
+    out.rate[c] = Batch::load_unaligned(rate[c]);
+  }
+  return out;
+}
+
+// run_simulation (along the shared table) for `count` candidates through the Batch::size lanes of
+// `loop`, one result per candidate, each the one run_simulation gives that candidate alone, bit
+// for bit. `load(lane, candidate)` puts a candidate's gains into a lane of the loop's controller.
+// A lane whose candidate has diverged or finished takes the next pending candidate at once, from
+// rest, instead of idling (refill): lanes then run at different steps, each reading its own
+// step's references (lane_reference), until they meet again. Lanes with no candidate left stay
+// at rest.
+template <class Loop, class Load>
+std::vector<SimulationResult<double>> run_refilling_batch(const Loop& loop,
+                                                          const ReferenceTable& table,
+                                                          double divergence_angle,
+                                                          std::size_t count, Load&& load) {
+  using State = typename Loop::State;
   using Batch = typename State::value_type;
   using Mask = typename Batch::batch_bool_type;
   constexpr std::size_t kLanes = Batch::size;
-  constexpr int kTracked = Integrator::Loop::kTrackedCount;
+  constexpr int kTracked = Loop::kTrackedCount;
+  const long steps = table.steps();
+  const double dt = table.dt();
 
-  std::array<SimulationResult<double>, kLanes> results;
-  results.fill(planned_result<double>(integrator));
+  std::vector<SimulationResult<double>> results(count, planned_result<double>(table));
+  if (count == 0) return results;
+  double lane_numbers[kLanes];
+  for (std::size_t lane = 0; lane < kLanes; ++lane) lane_numbers[lane] = static_cast<double>(lane);
+  const Batch lane_number = Batch::load_unaligned(lane_numbers);
+  auto only = [&](std::size_t lane) { return lane_number == Batch(static_cast<double>(lane)); };
 
+  std::array<std::size_t, kLanes> candidate;  // each lane's candidate while it runs
+  std::array<long, kLanes> step{};            // each lane's node: t_step
+  std::size_t next = 0;                       // the next pending candidate
+  Mask running(false);
+  // Puts the next candidate, if any, into `lane`, at node 0; true if it did.
+  auto refill = [&](std::size_t lane) {
+    if (next == count) return false;
+    load(lane, next);
+    candidate[lane] = next++;
+    step[lane] = 0;
+    return true;
+  };
+  for (std::size_t lane = 0; lane < kLanes; ++lane)
+    if (refill(lane)) running = running | only(lane);
+
+  // While every running lane is at the same step, they share the table's broadcast references;
+  // the other lanes follow that step, so that every lane's step is one the table holds.
+  bool in_step = true;
+  auto align = [&](const Mask& active) {
+    long common = -1;
+    in_step = true;
+    for (std::size_t lane = 0; lane < kLanes; ++lane)
+      if (active.get(lane)) {
+        if (common < 0) common = step[lane];
+        in_step = in_step && step[lane] == common;
+      }
+    for (std::size_t lane = 0; lane < kLanes; ++lane)
+      if (!active.get(lane)) step[lane] = common < 0 ? 0 : common;
+  };
   State y;
   y.fill(Batch(0.0));  // every state starts at zero (MODEL.md section 5)
   State k1;
-  integrator.evaluate_node(0, y, k1);
-
+  auto evaluate_nodes = [&] {
+    return in_step ? loop.derivative(table.node(step[0]), y, k1)
+                   : loop.derivative(lane_reference<Batch>(table, step, kStageStart), y, k1);
+  };
+  auto advance = [&] {
+    rk4_advance(y, k1, dt, [&](int stage, const State& ys, State& k) {
+      if (in_step)
+        loop.rates(table.at(step[0], stage), ys, k);
+      else
+        loop.rates(lane_reference<Batch>(table, step, stage), ys, k);
+    });
+  };
   std::array<Batch, kTracked> sum_of_squares;
   sum_of_squares.fill(Batch(0.0));
-  Mask running(true);  // the lanes that have not diverged
-  for (long n = 0; n < integrator.steps(); ++n) {
-    integrator.advance(n, y, k1);
+  // The lane's candidate is done after `samples` samples: its RMS errors, and the lane is free.
+  auto finish = [&](std::size_t lane, long samples) {
+    std::array<double, kTracked> lane_sums;
+    for (int i = 0; i < kTracked; ++i) lane_sums[i] = sum_of_squares[i].get(lane);
+    set_rmse(results[candidate[lane]], lane_sums, samples);
+    running = running & !only(lane);
+  };
+  // Lanes not running restart from rest, with no sums: a diverged lane carries no infinity or
+  // NaN from step to step, and a refilled one starts as its candidate would alone.
+  auto rest_others = [&](const Mask& keep) {
+    for (Batch& v : y) v = select(keep, v, Batch(0.0));
+    for (Batch& v : sum_of_squares) v = select(keep, v, Batch(0.0));
+  };
+
+  evaluate_nodes();
+  while (any(running)) {
+    advance();  // step n = step[lane] of each lane, from t_n to t_{n+1}
     const Mask failed = running & diverged_lanes(y, divergence_angle);
-    if (any(failed)) {
+    Mask refilled(false);
+    if (any(failed))
       for (std::size_t lane = 0; lane < kLanes; ++lane)
-        if (failed.get(lane)) mark_diverged(results[lane], n, integrator.dt());
-      running = running & !failed;
-      if (none(running)) break;
+        if (failed.get(lane)) {
+          mark_diverged(results[candidate[lane]], step[lane], dt);
+          finish(lane, step[lane]);  // a diverged run counts the samples before its failing step
+          if (refill(lane)) refilled = refilled | only(lane);
+        }
+    for (std::size_t lane = 0; lane < kLanes; ++lane)
+      if (running.get(lane)) ++step[lane];
+    if (!all(running)) {
+      rest_others(running);
+      align(running | refilled);
     }
-    // Frozen lanes restart from rest.
-    if (!all(running))
-      for (Batch& v : y) v = select(running, v, Batch(0.0));
-    const auto evaluation = integrator.evaluate_node(n + 1, y, k1);
-    // The sample at t_{n+1}, as in run_simulation; a frozen lane adds zero.
+    // The sample at t_{n+1}, as in run_simulation; other lanes add nothing, and a refilled lane
+    // gets its first derivative (node 0).
+    const auto evaluation = evaluate_nodes();
     for (int i = 0; i < kTracked; ++i) {
       const Batch& e = evaluation.control.error[i];
       sum_of_squares[i] = sum_of_squares[i] + select(running, e * e, Batch(0.0));
     }
-  }
-
-  for (std::size_t lane = 0; lane < kLanes; ++lane) {
-    SimulationResult<double>& r = results[lane];
-    if (!r.diverged) r.steps = integrator.steps();
-    std::array<double, kTracked> lane_sums;
-    for (int i = 0; i < kTracked; ++i) lane_sums[i] = sum_of_squares[i].get(lane);
-    // A diverged run counts the samples before its failing step.
-    set_rmse(r, lane_sums, r.diverged ? r.steps - 1 : r.steps);
+    running = running | refilled;
+    // Candidates at their last node are done, and their lanes take the next ones at node 0.
+    Mask finished(false);
+    if (!in_step || step[0] == steps)
+      for (std::size_t lane = 0; lane < kLanes; ++lane)
+        if (running.get(lane) && step[lane] == steps) finished = finished | only(lane);
+    if (any(finished)) {
+      Mask restarted(false);
+      for (std::size_t lane = 0; lane < kLanes; ++lane)
+        if (finished.get(lane)) {
+          results[candidate[lane]].steps = steps;
+          finish(lane, steps);
+          if (refill(lane)) restarted = restarted | only(lane);
+        }
+      rest_others(running);
+      running = running | restarted;
+      align(running);
+      if (any(restarted)) evaluate_nodes();  // the others' derivatives come out the same
+    }
   }
   return results;
 }

@@ -60,8 +60,10 @@ class ClosedLoop {
         rotor_model_(settings.rotor_model),
         controller_(controller) {}
 
-  // d/dt of the closed-loop state under reference `ref`. Branch-free in the state.
-  Evaluation derivative(const FilteredReference& ref, const State& s, State& ds) const {
+  // d/dt of the closed-loop state under reference `ref` (a FilteredReference, or per-lane
+  // references for a SIMD batch: plant/batch_simulator.h). Branch-free in the state.
+  template <class Reference>
+  Evaluation derivative(const Reference& ref, const State& s, State& ds) const {
     const Scalar* x = s.data();
     const Scalar* integral = s.data() + kPlantStateSize;
     const AttitudeTrig<Scalar> trig =
@@ -80,7 +82,8 @@ class ClosedLoop {
   // The derivative alone, for the RK4 stages, which sample nothing. Flattened, so that the
   // stages store no Evaluation: for a SIMD batch that is 17 vectors per stage (12% of a batched
   // `step` evaluation).
-  [[gnu::flatten]] void rates(const FilteredReference& ref, const State& s, State& ds) const {
+  template <class Reference>
+  [[gnu::flatten]] void rates(const Reference& ref, const State& s, State& ds) const {
     derivative(ref, s, ds);
   }
 

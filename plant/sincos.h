@@ -63,28 +63,9 @@ void quarter_pi_polynomials(const T& x, T& sin_x, T& cos_x) {
   cos_x = one_minus_hz + (((T(1.0) - one_minus_hz) - hz) + z * rc);
 }
 
-// x = r + n pi/2 for n != 0 somewhere: the polynomials at r, then the quadrant.
-template <class T>
-void reduced(const T& x, const T& n, T& sin_x, T& cos_x) {
-  const double pio2_head = 1.57079632673412561417e+00;  // the first 33 bits of pi/2
-  const double pio2_tail = 6.07710050650619224932e-11;  // pi/2 - pio2_head
-  const T r = (x - n * pio2_head) - n * pio2_tail;
-  T sin_r, cos_r;
-  quarter_pi_polynomials(r, sin_r, cos_r);
-  using std::floor;
-  // q = n mod 4 in {0, 1, 2, 3}, exact for these n. sin(r + q pi/2): sin r, cos r, -sin r,
-  // -cos r; cos(r + q pi/2): cos r, -sin r, -cos r, sin r.
-  const T q = n - floor(n * 0.25) * 4.0;
-  const auto odd = (q == T(1.0)) | (q == T(3.0));
-  const T s = select(odd, cos_r, sin_r);
-  const T c = select(odd, sin_r, cos_r);
-  sin_x = select(q >= T(2.0), -s, s);
-  cos_x = select((q == T(1.0)) | (q == T(2.0)), -c, c);
-}
-
 // The C library's sin and cos where |x| is beyond sincos_library_beyond or x is not finite.
 template <class T>
-[[gnu::noinline]] void library_beyond(const T& x, T& sin_x, T& cos_x) {
+void library_beyond(const T& x, T& sin_x, T& cos_x) {
   if constexpr (std::is_floating_point_v<T>) {
     sin_x = std::sin(x);
     cos_x = std::cos(x);
@@ -104,23 +85,44 @@ template <class T>
   }
 }
 
+// x = r + n pi/2 for n != 0 somewhere: the polynomials at r, then the quadrant; beyond
+// sincos_library_beyond, and for infinities and NaN, the C library. Out of line, so that the
+// common case (sincos below) inlines into the right-hand side.
+template <class T>
+[[gnu::noinline]] void reduced(const T& x, const T& n, T& sin_x, T& cos_x) {
+  const double pio2_head = 1.57079632673412561417e+00;  // the first 33 bits of pi/2
+  const double pio2_tail = 6.07710050650619224932e-11;  // pi/2 - pio2_head
+  const T r = (x - n * pio2_head) - n * pio2_tail;
+  T sin_r, cos_r;
+  quarter_pi_polynomials(r, sin_r, cos_r);
+  using std::floor;
+  // q = n mod 4 in {0, 1, 2, 3}, exact for these n. sin(r + q pi/2): sin r, cos r, -sin r,
+  // -cos r; cos(r + q pi/2): cos r, -sin r, -cos r, sin r.
+  const T q = n - floor(n * 0.25) * 4.0;
+  const auto odd = (q == T(1.0)) | (q == T(3.0));
+  const T s = select(odd, cos_r, sin_r);
+  const T c = select(odd, sin_r, cos_r);
+  sin_x = select(q >= T(2.0), -s, s);
+  cos_x = select((q == T(1.0)) | (q == T(2.0)), -c, c);
+  using std::abs;
+  if (any(!(abs(x) <= T(sincos_library_beyond)))) library_beyond(x, sin_x, cos_x);
+}
+
 }  // namespace sincos_detail
 
 // sin and cos of x, lane by lane for a SIMD batch: the same bits for a double and for each lane.
 template <class T>
-void sincos(const T& x, T& sin_x, T& cos_x) {
+[[gnu::always_inline]] inline void sincos(const T& x, T& sin_x, T& cos_x) {
   using sincos_detail::all;
-  using sincos_detail::any;
-  using std::abs;
   using std::nearbyint;
   const T n = nearbyint(x * (2.0 / std::numbers::pi));
   // With n = 0 everywhere, r = x exactly and the quadrant is 0: the polynomials alone give what
-  // reduced() would, so skipping it changes no bit. It is the common case (|x| < pi/4).
+  // reduced() would, so skipping it changes no bit. It is the common case (|x| < pi/4), and it
+  // leaves no lane beyond sincos_library_beyond (a NaN has n = NaN).
   if (all(n == T(0.0)))
     sincos_detail::quarter_pi_polynomials(x, sin_x, cos_x);
   else
     sincos_detail::reduced(x, n, sin_x, cos_x);
-  if (any(!(abs(x) <= T(sincos_library_beyond)))) sincos_detail::library_beyond(x, sin_x, cos_x);
 }
 
 }  // namespace quadtune

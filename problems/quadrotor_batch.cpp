@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <array>
 
-#include "problems/quadrotor_simulation.h"
 #include "plant/batch_simulator.h"
 #include "plant/flight_batch_simulator.h"
+#include "problems/quadrotor_simulation.h"
 
 namespace quadtune {
 namespace {
@@ -13,40 +13,60 @@ namespace {
 using Batch = xsimd::batch<double>;
 constexpr std::size_t kLanes = Batch::size;
 
-// One gain set per lane: gains[lane] for lane < gains.size(), and the last one in the lanes after.
-LoopGains<Batch> lane_gains(std::span<const LoopGains<double>> gains) {
-  LoopGains<Batch> out;
-  for (int loop = 0; loop < kLoopCount; ++loop) {
-    std::array<double, kLanes> kp, ki, kd;
-    for (std::size_t lane = 0; lane < kLanes; ++lane) {
-      const PidGains<double>& g = gains[std::min(lane, gains.size() - 1)][loop];
-      kp[lane] = g.kp;
-      ki[lane] = g.ki;
-      kd[lane] = g.kd;
-    }
-    out[loop] = {Batch::load_unaligned(kp.data()), Batch::load_unaligned(ki.data()),
-                 Batch::load_unaligned(kd.data())};
+// The gain sets in a batch's lanes, lane by lane.
+class LaneGainSets {
+ public:
+  // gains[lane] in each lane; the last one in the lanes beyond gains.size().
+  explicit LaneGainSets(std::span<const LoopGains<double>> gains) {
+    for (std::size_t lane = 0; lane < kLanes; ++lane)
+      set(lane, gains[std::min(lane, gains.size() - 1)]);
   }
-  return out;
+  void set(std::size_t lane, const LoopGains<double>& g) {
+    for (int loop = 0; loop < kLoopCount; ++loop) {
+      kp_[loop][lane] = g[loop].kp;
+      ki_[loop][lane] = g[loop].ki;
+      kd_[loop][lane] = g[loop].kd;
+    }
+  }
+  LoopGains<Batch> batches() const {
+    LoopGains<Batch> out;
+    for (int loop = 0; loop < kLoopCount; ++loop)
+      out[loop] = {Batch::load_unaligned(kp_[loop].data()), Batch::load_unaligned(ki_[loop].data()),
+                   Batch::load_unaligned(kd_[loop].data())};
+    return out;
+  }
+
+ private:
+  std::array<std::array<double, kLanes>, kLoopCount> kp_, ki_, kd_;
+};
+
+// Runs up to kLanes gain sets through one batch of the flight loop and appends their results.
+void simulate_flight_group(const ModelSettings& settings, const ReferenceTable& table,
+                           std::span<const LoopGains<double>> gains,
+                           std::vector<SimulationResult<double>>& out) {
+  const QuadrotorParameters& p = settings.plant.parameters;
+  const DecentralizedPid<Batch> pid(LaneGainSets(gains).batches(), settings.pid, p.mass, p.gravity);
+  const std::array<SimulationResult<double>, kLanes> results =
+      with_flight_stepper(settings, pid, table, [&](auto& stepper) {
+        return run_flight_batch(stepper, settings.plant.divergence_angle, hover_rotor_speed(p));
+      });
+  for (std::size_t lane = 0; lane < gains.size(); ++lane) out.push_back(results[lane]);
 }
 
-// Runs up to kLanes gain sets through one batch and appends their results.
-void simulate_group(const ModelSettings& settings, const ReferenceTable& table,
-                    std::span<const LoopGains<double>> gains,
-                    std::vector<SimulationResult<double>>& out) {
+// The idealised loop: every gain set through the lanes, a lane taking the next set as soon as its
+// own has diverged or finished (run_refilling_batch).
+std::vector<SimulationResult<double>> simulate_refilling(const ModelSettings& settings,
+                                                         const ReferenceTable& table,
+                                                         std::span<const LoopGains<double>> gains) {
   const QuadrotorParameters& p = settings.plant.parameters;
-  const DecentralizedPid<Batch> pid(lane_gains(gains), settings.pid, p.mass, p.gravity);
-  std::array<SimulationResult<double>, kLanes> results;
-  if (needs_flight_loop(settings)) {
-    results = with_flight_stepper(settings, pid, table, [&](auto& stepper) {
-      return run_flight_batch(stepper, settings.plant.divergence_angle, hover_rotor_speed(p));
-    });
-  } else {
-    const QuadrotorLoop<Batch> loop(settings.plant, pid);
-    results = run_batch_simulation(TableIntegrator<DecentralizedPid<Batch>>(loop, table),
-                                   settings.plant.divergence_angle);
-  }
-  for (std::size_t lane = 0; lane < gains.size(); ++lane) out.push_back(std::move(results[lane]));
+  LaneGainSets lanes(gains);
+  DecentralizedPid<Batch> pid(lanes.batches(), settings.pid, p.mass, p.gravity);
+  const QuadrotorLoop<Batch> loop(settings.plant, pid);
+  return run_refilling_batch(loop, table, settings.plant.divergence_angle, gains.size(),
+                             [&](std::size_t lane, std::size_t candidate) {
+                               lanes.set(lane, gains[candidate]);
+                               pid.set_gains(lanes.batches());
+                             });
 }
 
 }  // namespace
@@ -58,11 +78,13 @@ std::size_t batch_lane_count() {
 std::vector<SimulationResult<double>> simulate_quadrotor_batch(
     const ModelSettings& settings, const ReferenceTable& table,
     std::span<const LoopGains<double>> gains) {
+  if (gains.empty()) return {};
+  if (!needs_flight_loop(settings)) return simulate_refilling(settings, table, gains);
   std::vector<SimulationResult<double>> out;
   out.reserve(gains.size());
   for (std::size_t first = 0; first < gains.size(); first += kLanes)
-    simulate_group(settings, table, gains.subspan(first, std::min(kLanes, gains.size() - first)),
-                   out);
+    simulate_flight_group(settings, table,
+                          gains.subspan(first, std::min(kLanes, gains.size() - first)), out);
   return out;
 }
 

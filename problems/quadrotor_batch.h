@@ -4,11 +4,13 @@
 // xsimd::batch<double>, one candidate per SIMD lane (plant/batch_simulator.h, DESIGN.md
 // section 8). The problems' Problem::batch_objective (problems/problem_registry.cpp).
 //
-// Any number of candidates: full groups of batch_lane_count() go through the lanes, and a last,
-// partial group is padded with copies of its last candidate. A padded group costs what a full one
-// does (8 lanes: about 1.9 ms for `step`), which is less than one scalar evaluation (2.5 ms), so
-// padding beats the scalar path even for a single leftover candidate. A candidate's result does
-// not depend on its lane, its group or the other candidates.
+// Any number of candidates. The idealised loop streams them through the batch_lane_count() lanes:
+// a lane whose candidate has diverged or finished takes the next one at once (refill,
+// run_refilling_batch). The flight loop (realism settings) runs full groups, and a last, partial
+// group is padded with copies of its last candidate. A batch of 8 lanes costs about 2 ms for
+// `step`, less than one scalar evaluation (2.6 ms), so the lanes beat the scalar path even for a
+// single candidate. A candidate's result does not depend on its lane, its group or the other
+// candidates.
 //
 // Each lane's J is the scalar path's (QuadrotorTuningProblem::operator()) bit for bit, nominal and
 // under every realism setting, with the same failing step and so the same penalty for a diverged

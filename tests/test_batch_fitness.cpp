@@ -16,6 +16,7 @@
 #include <tuple>
 #include <vector>
 
+#include "plant/batch_simulator.h"
 #include "plant/simd.h"
 #include "problems/problem_registry.h"
 #include "problems/quadrotor_batch.h"
@@ -147,6 +148,73 @@ TEST(BatchFitness, IndependentOfLaneAndNeighbours) {
     evaluate_quadrotor_batch(problem, PointSet{points[i], problem.dimension()},
                              std::span<double>(&alone, 1));
     EXPECT_EQ(alone, together[i]) << "point " << i;
+  }
+}
+
+// A lane whose candidate diverges takes the next pending candidate at once (refill): here the
+// candidates in lane 0 diverge at the first steps, so lane 0 flies candidates 0, kLanes and
+// kLanes + 1 while the other lanes are still in their first flights, and each refilled candidate
+// gets the J it gets alone, bit for bit, though it flies its steps beside other lanes' later ones.
+TEST(BatchFitness, ARefilledLaneGivesTheCandidatesJAlone) {
+  using Batch = xsimd::batch<double>;
+  constexpr std::size_t kLanes = Batch::size;
+  const QuadrotorTuningProblem problem = make_quadrotor_problem("step");
+  std::vector<std::vector<double>> points;
+  std::vector<double> overflowing = problem.paper_point(), tilting = problem.paper_point();
+  overflowing[3] = 1e300;  // Kp_z: the thrust overflows at once
+  tilting[6] = -5.0;       // a negative attitude Kp fails at 0.632 s
+  points.push_back(overflowing);
+  std::mt19937_64 random(5);
+  for (std::size_t i = 1; i < kLanes; ++i) {
+    std::vector<double> k = problem.paper_point();
+    for (double& g : k) g *= std::uniform_real_distribution<double>(0.7, 1.3)(random);
+    points.push_back(k);
+  }
+  points.push_back(overflowing);  // candidate kLanes, into lane 0, diverges at once too
+  points.push_back(tilting);      // candidate kLanes + 1, into lane 0 again
+  points.push_back(problem.paper_point());
+
+  std::vector<LoopGains<double>> gains;
+  for (const std::vector<double>& k : points) gains.push_back(problem.loop_gains(k));
+  std::array<LoopGains<double>, kLanes> in_lane;
+  in_lane.fill(gains[0]);
+  auto lane_batches = [&] {
+    LoopGains<Batch> out;
+    for (int loop = 0; loop < kLoopCount; ++loop) {
+      std::array<double, kLanes> kp, ki, kd;
+      for (std::size_t lane = 0; lane < kLanes; ++lane) {
+        kp[lane] = in_lane[lane][loop].kp;
+        ki[lane] = in_lane[lane][loop].ki;
+        kd[lane] = in_lane[lane][loop].kd;
+      }
+      out[loop] = {Batch::load_unaligned(kp.data()), Batch::load_unaligned(ki.data()),
+                   Batch::load_unaligned(kd.data())};
+    }
+    return out;
+  };
+  const ModelSettings& s = problem.settings();
+  const QuadrotorParameters& p = s.plant.parameters;
+  DecentralizedPid<Batch> pid(lane_batches(), s.pid, p.mass, p.gravity);
+  const QuadrotorLoop<Batch> loop(s.plant, pid);
+  std::vector<std::size_t> lane_of(points.size(), kLanes);
+  const std::vector<SimulationResult<double>> runs =
+      run_refilling_batch(loop, problem.reference_table(), s.plant.divergence_angle, points.size(),
+                          [&](std::size_t lane, std::size_t candidate) {
+                            lane_of[candidate] = lane;
+                            in_lane[lane] = gains[candidate];
+                            pid.set_gains(lane_batches());
+                          });
+  ASSERT_EQ(runs.size(), points.size());
+  EXPECT_EQ(lane_of[kLanes], 0u);
+  EXPECT_EQ(lane_of[kLanes + 1], 0u) << "lane 0 is refilled twice before any other lane is free";
+  EXPECT_TRUE(runs[kLanes].diverged);
+  EXPECT_TRUE(runs[kLanes + 1].diverged);
+  EXPECT_NEAR(runs[kLanes + 1].failure_time, 0.632, 0.05);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const SimulationResult<double> alone = problem.simulate(points[i]);
+    EXPECT_EQ(runs[i].steps, alone.steps) << i;
+    EXPECT_EQ(runs[i].rmse, alone.rmse) << i;
+    EXPECT_EQ(problem.fitness_of(runs[i]), problem(points[i])) << i;
   }
 }
 
