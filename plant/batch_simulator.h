@@ -122,8 +122,8 @@ std::vector<SimulationResult<double>> run_refilling_batch(const Loop& loop,
   y.fill(Batch(0.0));  // every state starts at zero (MODEL.md section 5)
   State k1;
   auto evaluate_nodes = [&] {
-    return in_step ? loop.derivative(table.node(step[0]), y, k1)
-                   : loop.derivative(lane_reference<Batch>(table, step, kStageStart), y, k1);
+    return in_step ? loop.flat_derivative(table.node(step[0]), y, k1)
+                   : loop.flat_derivative(lane_reference<Batch>(table, step, kStageStart), y, k1);
   };
   auto advance = [&] {
     rk4_advance(y, k1, dt, [&](int stage, const State& ys, State& k) {
@@ -161,9 +161,11 @@ std::vector<SimulationResult<double>> run_refilling_batch(const Loop& loop,
           finish(lane, step[lane]);  // a diverged run counts the samples before its failing step
           if (refill(lane)) refilled = refilled | only(lane);
         }
-    for (std::size_t lane = 0; lane < kLanes; ++lane)
-      if (running.get(lane)) ++step[lane];
-    if (!all(running)) {
+    if (all(running)) {
+      for (long& n : step) ++n;
+    } else {
+      for (std::size_t lane = 0; lane < kLanes; ++lane)
+        if (running.get(lane)) ++step[lane];
       rest_others(running);
       align(running | refilled);
     }

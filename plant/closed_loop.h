@@ -82,6 +82,14 @@ class ClosedLoop {
   // The derivative alone, for the RK4 stages, which sample nothing. Flattened, so that the
   // stages store no Evaluation: for a SIMD batch that is 17 vectors per stage (12% of a batched
   // `step` evaluation).
+  // derivative() flattened, for the batched driver, which inlines it: a call left inside would
+  // spill the whole state, since no SIMD register survives a call.
+  template <class Reference>
+  [[gnu::flatten]] Evaluation flat_derivative(const Reference& ref, const State& s,
+                                              State& ds) const {
+    return derivative(ref, s, ds);
+  }
+
   template <class Reference>
   [[gnu::flatten]] void rates(const Reference& ref, const State& s, State& ds) const {
     derivative(ref, s, ds);
