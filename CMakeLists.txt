@@ -203,6 +203,9 @@ add_library(quadtune_reports STATIC
   reports/statistics.cpp
   reports/runtime_profiles.cpp
   reports/campaign_data.cpp
+  reports/held_out.cpp
+  reports/robustness.cpp
+  reports/robustness_sections.cpp
   reports/benchmark_data.cpp
   reports/analysis.cpp
   reports/format.cpp

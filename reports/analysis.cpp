@@ -50,30 +50,37 @@ void compare_with_reference(ProblemAnalysis& analysis) {
   const OptimizerResults* reference = analysis.find(kReferenceOptimizer);
   analysis.has_reference = reference != nullptr;
   if (!reference) return;
-  const std::vector<double>& b = reference->final_j;
+  std::vector<PairedSamples> tests;
+  for (const OptimizerResults& o : analysis.optimizers)
+    if (o.optimizer != kReferenceOptimizer)
+      tests.push_back({o.optimizer, o.final_j, reference->final_j});
+  analysis.comparisons = rank_sum_comparisons(tests);
+}
+
+}  // namespace
+
+std::vector<Comparison> rank_sum_comparisons(const std::vector<PairedSamples>& tests) {
+  std::vector<Comparison> out;
   std::vector<double> p_values;
-  for (const OptimizerResults& o : analysis.optimizers) {
-    if (o.optimizer == kReferenceOptimizer) continue;
-    const RankSumResult test = rank_sum_test(o.final_j, b);
+  for (const PairedSamples& t : tests) {
+    const RankSumResult test = rank_sum_test(t.a, t.b);
     Comparison c;
-    c.optimizer = o.optimizer;
+    c.optimizer = t.name;
     c.u = test.u;
     c.p_value = test.p_value;
     c.verdict = test.direction < 0   ? Verdict::won
                 : test.direction > 0 ? Verdict::lost
                                      : Verdict::tie;
-    analysis.comparisons.push_back(c);
+    out.push_back(c);
     p_values.push_back(test.p_value);
   }
   const std::vector<double> adjusted = holm_adjust(p_values);
-  for (std::size_t i = 0; i < analysis.comparisons.size(); ++i) {
-    Comparison& c = analysis.comparisons[i];
-    c.p_holm = adjusted[i];
-    if (c.p_holm >= kSignificance) c.verdict = Verdict::tie;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i].p_holm = adjusted[i];
+    if (out[i].p_holm >= kSignificance) out[i].verdict = Verdict::tie;
   }
+  return out;
 }
-
-}  // namespace
 
 double rankable(double final_j) {
   return std::isfinite(final_j) ? final_j : kDivergencePenalty + 2.0;

@@ -43,6 +43,15 @@ struct Comparison {
   Verdict verdict = Verdict::tie;
 };
 
+// One rank-sum test to run: sample a (named) against sample b.
+struct PairedSamples {
+  std::string name;
+  std::vector<double> a, b;
+};
+// The two-sided rank-sum test of each a against its b, Holm-corrected over all of them; won (a
+// lower) or lost at kSignificance after the correction, otherwise tie. In the order given.
+std::vector<Comparison> rank_sum_comparisons(const std::vector<PairedSamples>& tests);
+
 struct CostSummary {
   double median_run_s = 0.0;         // wall time per run
   double median_evaluation_s = 0.0;  // wall time per evaluation, run by run

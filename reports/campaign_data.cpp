@@ -89,6 +89,7 @@ RunRecord parse_record(const nlohmann::json& j) {
     for (const auto& [scenario, value] : g->items())
       r.generalisation[scenario] =
           value.is_number() ? value.get<double>() : std::numeric_limits<double>::infinity();
+  r.held_out = parse_held_out(j);
   return r;
 }
 

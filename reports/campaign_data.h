@@ -13,6 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "reports/held_out.h"
+
 namespace quadtune::reports {
 
 // MODEL.md section 7: a diverged run scores this penalty plus (T - t_f) / T, so any J at or above
@@ -34,6 +36,7 @@ struct RunRecord {
   double wall_s = 0.0;
   std::string termination;
   std::map<std::string, double> generalisation;
+  std::optional<HeldOut> held_out;  // the test set (reports/held_out.h); absent in older records
 
   // The run's best point is diverged: no finite J, or J at the divergence penalty.
   bool diverged() const;

@@ -81,11 +81,19 @@ GnuplotFigure flight_figure_base(const std::vector<FlightSeries>& series) {
   return figure;
 }
 
-// One panel of a multiplot: each series' column, optionally with its command dashed.
+// The legend of a flight figure: in a strip of its own along the bottom of the canvas, which the
+// panels leave free (kKeyStrip), so that it never covers or squeezes a plot.
+constexpr double kKeyStrip = 0.1;
+std::string bottom_key() {
+  return "set key at screen 0.5, screen 0.01 center bottom horizontal samplen 3 width 1\n";
+}
+
+// One panel of a multiplot: each series' column, optionally with its command dashed (the
+// panel's title says so; the legend names each series once).
 std::string trace_panel(const std::vector<FlightSeries>& series, const std::string& ylabel,
                         int column, int command_column, bool key) {
-  std::string out = "set ylabel " + gnuplot_quote(ylabel) + "\n" +
-                    (key ? "set key outside right top\n" : "unset key\n");
+  std::string out =
+      "set ylabel " + gnuplot_quote(ylabel) + "\n" + (key ? bottom_key() : "unset key\n");
   std::vector<std::string> items;
   for (std::size_t i = 0; i < series.size(); ++i) {
     const std::string file = gnuplot_quote(data_name(i));
@@ -94,10 +102,19 @@ std::string trace_panel(const std::vector<FlightSeries>& series, const std::stri
                     gnuplot_quote(series[i].label));
     if (command_column > 0)
       items.push_back(file + " using 1:" + std::to_string(command_column) + " with lines " +
-                      line_style(series[i].colour, "lw 1 dt 2") + " title " +
-                      gnuplot_quote(series[i].label + " command"));
+                      line_style(series[i].colour, "lw 1 dt 2") + " notitle");
   }
   return out + plot_command("plot", items);
+}
+
+// A multiplot grid that leaves the bottom strip to the legend; row_spacing (a share of the
+// canvas) keeps a row's x label clear of the next row's title.
+std::string panel_grid(int rows, int columns, const std::string& title, double row_spacing) {
+  std::ostringstream s = numbers();
+  s << "set multiplot layout " << rows << "," << columns << " title " << gnuplot_quote(title)
+    << " margins 0.08, 0.98, " << kKeyStrip + 0.05 << ", 0.92 spacing 0.08, " << row_spacing
+    << "\n";
+  return s.str();
 }
 
 // Step curves from (x_min, 0) through every point to the end of the axis, one data file each.
@@ -250,22 +267,19 @@ FlightTrace thin_trace(const FlightTrace& trace, std::size_t max_points) {
 
 GnuplotFigure inputs_figure(const std::string& title, const std::vector<FlightSeries>& series) {
   GnuplotFigure figure = flight_figure_base(series);
-  std::string script =
-      gnuplot_preamble(1100, 760) + "set xlabel 'time t (s)'\n" +
-      "set multiplot layout 2,2 title " + gnuplot_quote(title) + "\n" +
-      "set title 'u1, total thrust'\n" + trace_panel(series, "u1 (N)", kU1, 0, false) +
-      "set title 'u2, roll input'\n" + trace_panel(series, "u2 (N)", kU2, 0, false) +
-      "set title 'u3, pitch input'\n" + trace_panel(series, "u3 (N)", kU3, 0, false) +
-      "set title 'u4, yaw moment'\n" + trace_panel(series, "u4 (N m)", kU4, 0, true) +
-      "unset multiplot\n";
-  figure.script = script;
+  figure.script = gnuplot_preamble(1100, 800) + "set xlabel 'time t (s)'\n" +
+                  panel_grid(2, 2, title, 0.13) + "set title 'u1, total thrust'\n" +
+                  trace_panel(series, "u1 (N)", kU1, 0, true) + "set title 'u2, roll input'\n" +
+                  trace_panel(series, "u2 (N)", kU2, 0, false) + "set title 'u3, pitch input'\n" +
+                  trace_panel(series, "u3 (N)", kU3, 0, false) + "set title 'u4, yaw moment'\n" +
+                  trace_panel(series, "u4 (N m)", kU4, 0, false) + "unset multiplot\n";
   return figure;
 }
 
 GnuplotFigure attitude_figure(const std::string& title, const std::vector<FlightSeries>& series) {
   GnuplotFigure figure = flight_figure_base(series);
-  figure.script = gnuplot_preamble(1100, 900) + "set xlabel 'time t (s)'\n" +
-                  "set multiplot layout 3,1 title " + gnuplot_quote(title) + "\n" +
+  figure.script = gnuplot_preamble(1100, 960) + "set xlabel 'time t (s)'\n" +
+                  panel_grid(3, 1, title, 0.1) +
                   "set title 'roll phi (solid) and its command phi_d (dashed)'\n" +
                   trace_panel(series, "phi (rad)", kPhi, kPhiC, true) +
                   "set title 'pitch theta (solid) and its command theta_d (dashed)'\n" +
@@ -277,22 +291,37 @@ GnuplotFigure attitude_figure(const std::string& title, const std::vector<Flight
 
 GnuplotFigure path_figure(const std::string& title, const std::vector<FlightSeries>& series) {
   GnuplotFigure figure = flight_figure_base(series);
-  std::string script =
-      gnuplot_preamble(1000, 760) + "set title " + gnuplot_quote(title) +
-      "\nset xlabel 'x (m)'\nset ylabel 'y (m)'\nset zlabel 'z (m)' rotate parallel\n"
-      "set view 60, 35\nset ticslevel 0\n";
+  std::ostringstream script = numbers();
+  // The 3D box above the legend's strip; a 3D plot clips a key placed outside its own area, so
+  // the legend is a key-only 2D plot in the strip (its series are NaN, drawn in the same styles).
+  script << gnuplot_preamble(1000, 820) << "set multiplot\nset origin 0, " << kKeyStrip
+         << "\nset size 1, " << 1.0 - kKeyStrip << "\nset title " << gnuplot_quote(title)
+         << "\nset xlabel 'x (m)'\nset ylabel 'y (m)'\nset zlabel 'z (m)' rotate parallel\n"
+         << "set view 60, 35\nset ticslevel 0\nunset key\n";
+  std::vector<std::pair<std::string, std::string>> lines;  // (style, title)
   std::vector<std::string> items;
-  if (!series.empty())
+  if (!series.empty()) {
+    lines.emplace_back(line_style(kReferenceColour, "lw 2.5 dt 2"), "reference (prefiltered)");
     items.push_back(gnuplot_quote(data_name(0)) + " using " + std::to_string(kXRef) + ":" +
                     std::to_string(kYRef) + ":" + std::to_string(kZRef) + " with lines " +
-                    line_style(kReferenceColour, "lw 2.5 dt 2") +
-                    " title 'reference (prefiltered)'");
-  for (std::size_t i = 0; i < series.size(); ++i)
+                    lines.back().first + " notitle");
+  }
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    lines.emplace_back(line_style(series[i].colour, "lw 1.5"), series[i].label);
     items.push_back(gnuplot_quote(data_name(i)) + " using " + std::to_string(kX) + ":" +
                     std::to_string(kY) + ":" + std::to_string(kZ) + " with lines " +
-                    line_style(series[i].colour, "lw 1.5") + " title " +
-                    gnuplot_quote(series[i].label));
-  figure.script = script + plot_command("splot", items);
+                    lines.back().first + " notitle");
+  }
+  script << plot_command("splot", items);
+  script << "set origin 0, 0\nset size 1, " << kKeyStrip
+         << "\nunset title\nunset border\nunset tics\nunset xlabel\nunset ylabel\n"
+         << "set xrange [0:1]\nset yrange [0:1]\n"
+         << "set key center center horizontal samplen 3 width 1\n";
+  std::vector<std::string> key;
+  for (const auto& [style, label] : lines)
+    key.push_back("NaN with lines " + style + " title " + gnuplot_quote(label));
+  if (!key.empty()) script << plot_command("plot", key);
+  figure.script = script.str() + "unset multiplot\n";
   return figure;
 }
 

@@ -1,5 +1,6 @@
 #include "reports/report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -18,6 +19,8 @@
 #include "reports/html_writer.h"
 #include "reports/markdown_writer.h"
 #include "reports/profile_sets.h"
+#include "reports/robustness.h"
+#include "reports/robustness_sections.h"
 #include "reports/staging_dir.h"
 #include "reports/tables.h"
 #include "util/file_text.h"
@@ -86,6 +89,15 @@ class ReportBuilder {
             a.below_reference.front().optimizer + "; update " + kReferenceOptimaFile +
             " (see the problem's fixed-target section).");
     doc.sections.push_back(std::move(overview));
+    for (const std::string& problem : data_.problems)
+      if (std::optional<ProblemRobustness> r = analyse_robustness(data_, problem))
+        robustness_.emplace(problem, std::move(*r));
+    // The headline: nominal against robust training, where the campaign has both.
+    const auto nominal = robustness_.find(kNominalProblem);
+    const auto robust = robustness_.find(kRobustProblem);
+    if (nominal != robustness_.end() && robust != robustness_.end())
+      doc.sections.push_back(
+          training_section(compare_training(data_, nominal->second, robust->second)));
     if (data_.problems.size() > 1)
       doc.sections.push_back(
           profiles(profile_set(data_, data_.problems, "all problems"), "all", 2));
@@ -182,7 +194,40 @@ class ReportBuilder {
         3, generalisation_finding(flights), a.problem + ": generalisation", {}, {}, {}};
     if (!flights.flown.empty()) generalisation.tables.push_back(generalisation_table(flights));
     doc.sections.push_back(std::move(generalisation));
+    add_robustness(doc, a.problem, !flights.flown.empty());
     if (!flights.flown.empty()) doc.sections.push_back(paper_figures(a, flights));
+  }
+
+  // The problem's robustness part; for a quadrotor problem of an older campaign, one line.
+  void add_robustness(Document& doc, const std::string& problem, bool quadrotor) {
+    const auto it = robustness_.find(problem);
+    if (it == robustness_.end()) {
+      if (quadrotor) doc.sections.push_back(no_held_out_section(problem));
+      return;
+    }
+    const ProblemRobustness& r = it->second;
+    std::vector<Section> sections = robustness_sections(r);
+    const std::vector<BoxSeries> boxes = test_j_boxes(r, colours_);
+    std::string caption =
+        "Box plots of the test-set J over seeds: each run's survivors' mean J over the "
+        "trajectories (whiskers 1.5 IQR, outliers as dots)";
+    std::size_t without = 0;
+    for (const OptimizerRobustness& o : r.ranked)
+      for (const std::optional<double>& j : o.mean_j) without += j ? 0 : 1;
+    if (without > 0)
+      caption += "; " + std::to_string(without) +
+                 " run(s) with no survivor on some trajectory have no such J and are left out";
+    if (boxes.empty())
+      sections.front().notes.push_back(
+          "No run has survivors on every test trajectory, so there "
+          "is no box plot of test-set J.");
+    else
+      sections.front().figures.push_back(
+          render(box_figure({problem + ": test-set J over seeds", "optimizer (rank order)",
+                             "survivors' mean J on the test set"},
+                            boxes),
+                 slug(problem) + "-test-j", caption + "."));
+    for (Section& s : sections) doc.sections.push_back(std::move(s));
   }
 
   // Data and performance profiles of one problem set, one panel per tolerance.
@@ -242,33 +287,64 @@ class ReportBuilder {
     return s;
   }
 
+  // The best three plus the paper's gains, rather than small multiples: a campaign has up to a
+  // dozen optimizers, and one panel per optimizer for each of the four inputs or three angles
+  // would shrink every panel below legibility at the report's width. Four series per panel stay
+  // apart, and the generalisation table above still lists every optimizer on every trajectory.
+  static constexpr std::size_t kPaperFigureOptimizers = 3;
+
+  // The kPaperFigureOptimizers optimizers with the lowest J on `scenario` (a diverged flight
+  // scores the penalty, so it comes last), best first, then the paper's gains.
+  static std::vector<const FlownGains*> shown_on(const ProblemFlights& flights,
+                                                 const std::string& scenario) {
+    std::vector<const FlownGains*> optimizers;
+    const FlownGains* paper = nullptr;
+    for (const FlownGains& f : flights.flown) {
+      if (f.paper)
+        paper = &f;
+      else
+        optimizers.push_back(&f);
+    }
+    std::stable_sort(optimizers.begin(), optimizers.end(), [&](const auto* x, const auto* y) {
+      return x->traces.at(scenario).j < y->traces.at(scenario).j;
+    });
+    if (optimizers.size() > kPaperFigureOptimizers) optimizers.resize(kPaperFigureOptimizers);
+    if (paper) optimizers.push_back(paper);
+    return optimizers;
+  }
+
   Section paper_figures(const ProblemAnalysis& a, const ProblemFlights& flights) {
     Section s{3, paper_figures_finding(flights), a.problem + ": the paper's figures", {}, {}, {}};
     s.notes.push_back(
-        "Each optimizer's best gains and the paper's gains flown on the paper's "
-        "trajectories (Table II): control inputs as paper Fig. 3, 6, 9, attitude "
-        "against its commands as Fig. 4, 7, 10, and the 3D path against the "
-        "reference as Fig. 5, 8, 11.");
+        "The best gains of the " + std::to_string(kPaperFigureOptimizers) +
+        " optimizers with the lowest J on each trajectory, and the paper's gains (black) as the "
+        "reference, flown on the paper's trajectories (Table II): control inputs as paper Fig. 3, "
+        "6, 9, attitude against its commands as Fig. 4, 7, 10, and the 3D path against the "
+        "reference as Fig. 5, 8, 11. The generalisation table lists every optimizer.");
     const std::string p = slug(a.problem);
     for (const std::string& scenario : kPaperTrajectories) {
       std::vector<FlightSeries> series;
-      for (const FlownGains& f : flights.flown) {
-        const FlightTrace& trace = f.traces.at(scenario);
-        const std::string label = trace.diverged ? f.label + " (diverged at " +
+      std::vector<std::string> names;
+      for (const FlownGains* f : shown_on(flights, scenario)) {
+        const FlightTrace& trace = f->traces.at(scenario);
+        const std::string label = trace.diverged ? f->label + " (diverged at " +
                                                        format_number(trace.failure_time, 3) + " s)"
-                                                 : f.label;
-        series.push_back({label, f.colour, trace});
+                                                 : f->label;
+        series.push_back({label, f->colour, trace});
+        if (!f->paper) names.push_back(f->label);
       }
+      std::string shown;
+      for (std::size_t i = 0; i < names.size(); ++i) shown += (i ? ", " : "") + names[i];
       const std::string what = a.problem + " best gains on " + scenario;
+      const std::string whose = " on " + scenario + ": " + shown + " and the paper's gains.";
       s.figures.push_back(render(inputs_figure("Control inputs, " + what, series),
-                                 p + "-" + scenario + "-inputs",
-                                 "Control inputs u1-u4 on " + scenario + "."));
+                                 p + "-" + scenario + "-inputs", "Control inputs u1-u4" + whose));
       s.figures.push_back(render(attitude_figure("Attitude angles, " + what, series),
                                  p + "-" + scenario + "-attitude",
-                                 "Attitude angles and their commands on " + scenario + "."));
+                                 "Attitude angles and their commands" + whose));
       s.figures.push_back(render(path_figure("3D path, " + what, series),
                                  p + "-" + scenario + "-path",
-                                 "3D path against the prefiltered reference on " + scenario + "."));
+                                 "3D path against the prefiltered reference" + whose));
     }
     return s;
   }
@@ -297,6 +373,7 @@ class ReportBuilder {
   GnuplotRunner gnuplot_;
   std::map<std::string, std::string> colours_;
   std::map<std::string, FlightTrace> paper_flights_;
+  std::map<std::string, ProblemRobustness> robustness_;  // the problems with held_out records
   std::size_t figures_ = 0;
 };
 

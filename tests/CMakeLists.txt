@@ -34,7 +34,8 @@ add_executable(quadtune-tests
 
   test_export.cpp
   test_dfo_profiles.cpp
-  test_reference_optima.cpp)
+  test_reference_optima.cpp
+  test_robustness_report.cpp)
 if(QUADTUNE_WITH_CERES)
   target_sources(quadtune-tests PRIVATE test_ceres.cpp test_quadrotor_derivatives.cpp)
 endif()

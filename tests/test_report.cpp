@@ -168,6 +168,50 @@ std::map<std::string, double> medians_from_records(const std::string& problem) {
   return medians;
 }
 
+// "helix" for "figures/step-helix-inputs.svg" (a paper figure), else "".
+std::string paper_figure_scenario(const std::string& figure) {
+  for (const char* scenario : {"figure8", "helix", "square"})
+    for (const char* kind : {"-inputs.svg", "-attitude.svg", "-path.svg"})
+      // Built by appending (GCC 12 warns falsely on "-" + std::string(...)).
+      if (std::string suffix = std::string(1, '-').append(scenario).append(kind);
+          figure.ends_with(suffix))
+        return scenario;
+  return "";
+}
+
+std::string problem_of(const std::string& figure) {
+  for (const std::string& problem : kProblems)
+    if (figure.starts_with("figures/" + slug(problem) + "-")) return problem;
+  return "";
+}
+
+// J on `scenario` of each optimizer's best gains, from the Markdown generalisation table of
+// `problem` (a diverged flight's cell reads "DIVERGED at t = ... s (J ...)").
+std::map<std::string, double> generalisation_j(const std::string& md, const std::string& problem,
+                                               const std::string& scenario) {
+  std::map<std::string, double> out;
+  const std::size_t section = md.find("(" + problem + ": generalisation)");
+  const std::size_t header = md.find("| gains | seed |", section);
+  if (section == std::string::npos || header == std::string::npos) return out;
+  std::istringstream lines(md.substr(header));
+  std::string line;
+  std::vector<std::string> columns;
+  for (int n = 0; std::getline(lines, line) && line.starts_with("|"); ++n) {
+    std::vector<std::string> cells;
+    std::istringstream row(line.substr(1));
+    for (std::string cell; std::getline(row, cell, '|');)
+      cells.push_back(cell.substr(1, cell.size() - 2));
+    if (n == 0) columns = cells;
+    if (n < 2 || cells.empty() || cells[0] == "paper gains") continue;
+    for (std::size_t c = 0; c < columns.size() && c < cells.size(); ++c)
+      if (columns[c] == "J on " + scenario) {
+        const std::size_t j = cells[c].find("(J ");
+        out[cells[0]] = std::stod(j == std::string::npos ? cells[c] : cells[c].substr(j + 3));
+      }
+  }
+  return out;
+}
+
 TEST(Report, HasEveryTableAndFigureWellFormed) {
   const Report report = make_report("full");
   ASSERT_EQ(report.cli.status, 0) << report.cli.err;
@@ -179,6 +223,7 @@ TEST(Report, HasEveryTableAndFigureWellFormed) {
                                       "figures/all-performance-profiles.svg"};
   for (const std::string& problem : kProblems)
     for (const std::string& figure : expected_figures(problem)) figures.push_back(figure);
+  const std::string md = read_file(report.dir / "report.md");
   for (const std::string& figure : figures) {
     const fs::path svg = report.dir / figure;
     ASSERT_TRUE(fs::exists(svg)) << figure;
@@ -187,9 +232,24 @@ TEST(Report, HasEveryTableAndFigureWellFormed) {
     const quadtune::testing::XmlCheck xml = quadtune::testing::check_xml(text);
     EXPECT_TRUE(xml.well_formed) << figure << ": " << xml.error;
     EXPECT_EQ(xml.root, "svg") << figure;
-    // Every optimizer appears in the legend of every figure but the box plot's axis, too.
+    // Every optimizer appears in the legend of every figure (the box plot's on its axis), but
+    // the paper's figures show the best three on their trajectory and the paper's gains.
+    const std::string scenario = paper_figure_scenario(figure);
+    if (scenario.empty()) {
+      for (const std::string& optimizer : kOptimizers)
+        EXPECT_NE(text.find(">" + optimizer), std::string::npos) << optimizer << " in " << figure;
+      continue;
+    }
+    const std::map<std::string, double> j = generalisation_j(md, problem_of(figure), scenario);
+    ASSERT_EQ(j.size(), kOptimizers.size()) << figure;
+    EXPECT_NE(text.find(">paper gains"), std::string::npos) << figure;
+    std::vector<std::string> shown, hidden;
     for (const std::string& optimizer : kOptimizers)
-      EXPECT_NE(text.find(">" + optimizer), std::string::npos) << optimizer << " in " << figure;
+      (text.find(">" + optimizer) != std::string::npos ? shown : hidden).push_back(optimizer);
+    EXPECT_EQ(shown.size(), 3u) << figure;
+    // No optimizer left out tracks better than one shown (J as the table rounds it).
+    for (const std::string& s : shown)
+      for (const std::string& h : hidden) EXPECT_LE(j.at(s), j.at(h)) << s << " over " << h;
   }
   // No temporary file is left behind: only the expected figures.
   std::set<std::string> files;
@@ -216,7 +276,6 @@ TEST(Report, HasEveryTableAndFigureWellFormed) {
   EXPECT_NE(html.find("data-status=\"pending\""), std::string::npos);
 
   // The Markdown: the same figures by relative link, and pipe tables.
-  const std::string md = read_file(report.dir / "report.md");
   const std::vector<std::string> links = matches(md, R"(!\[[^\]]*\]\(([^)]+)\))");
   EXPECT_EQ(links.size(), images.size());
   for (const std::string& link : links) {

@@ -48,9 +48,14 @@ endif()
 string(REGEX MATCH "data-images=\"([0-9]+)\"" images_attribute "${check}")
 set(images "${CMAKE_MATCH_1}")
 # Per problem: 2 ECDFs, convergence, box plot, data and performance profiles and the paper's 9
-# figures; and the profiles over both problems.
-if(NOT images EQUAL 32)
-  message(FATAL_ERROR "the page loaded ${images} images, not 32")
+# figures; and the profiles over both problems: 32; and where the records carry held_out, a box
+# plot of test-set J per problem.
+file(READ ${index} html)
+string(REGEX MATCHALL "<img src=\"figures/[^\"]*-test-j.svg\"" test_j_images "${html}")
+list(LENGTH test_j_images test_j_count)
+math(EXPR expected_images "32 + ${test_j_count}")
+if(NOT images EQUAL expected_images)
+  message(FATAL_ERROR "the page loaded ${images} images, not ${expected_images}")
 endif()
 
 run_checked(${browser} --screenshot=${WORK_DIR}/screenshot.png --window-size=1280,3000
