@@ -120,8 +120,11 @@ add_library(quadtune
   controllers/gains.cpp
   ${QUADTUNE_OPTIMIZER_SOURCES}
   problems/model_settings.cpp
+  problems/variants.cpp
   problems/tuning_problem.cpp
   problems/quadrotor_batch.cpp
+  problems/variant_batch.cpp
+  problems/held_out.cpp
   problems/problem_registry.cpp
   campaign/result_record.cpp
   campaign/tuning_run.cpp
