@@ -84,7 +84,7 @@ int line_count(const std::string& text) {
 constexpr const char* kCampaignConfig = R"({
   "optimizers": [{"name": "fpa"}, {"name": "pso", "options": {"population": 10}},
                  {"name": "ga", "options": {"population": 10}}, {"name": "random"}],
-  "problems": ["step", "loop:yaw"], "seeds": 3, "budget": 60, "seed": 3})";
+  "problems": ["step", "loop:yaw"], "seeds": 3, "budget": 60, "seed": 4})";
 const std::vector<std::string> kOptimizers = {"fpa", "pso", "ga", "random"};
 const std::vector<std::string> kProblems = {"step", "loop:yaw"};
 
@@ -117,7 +117,7 @@ std::string slug(const std::string& problem) {
 
 // The figures a problem must have: the fixed-target and fixed-budget plots, its data and
 // performance profiles, and for these quadrotor problems the paper's three figures on its three
-// trajectories.
+// trajectories, and the box plot of test-set J of the robustness part.
 std::vector<std::string> expected_figures(const std::string& problem) {
   const std::string p = "figures/" + slug(problem) + "-";
   std::vector<std::string> files = {p + "ecdf-evaluations.svg", p + "ecdf-seconds.svg",
@@ -126,6 +126,8 @@ std::vector<std::string> expected_figures(const std::string& problem) {
   for (const char* scenario : {"figure8", "helix", "square"})
     for (const char* kind : {"inputs", "attitude", "path"})
       files.push_back(p + scenario + "-" + kind + ".svg");
+  // The records carry held_out: the robustness part's box plot of test-set J.
+  files.push_back(p + "test-j.svg");
   return files;
 }
 
@@ -235,6 +237,9 @@ TEST(Report, HasEveryTableAndFigureWellFormed) {
     // Every optimizer appears in the legend of every figure (the box plot's on its axis), but
     // the paper's figures show the best three on their trajectory and the paper's gains.
     const std::string scenario = paper_figure_scenario(figure);
+    // The test-set box plot leaves out an optimizer without a single seed that has survivors
+    // everywhere; tests/test_robustness_report.cpp checks its axis against the records.
+    if (figure.ends_with("test-j.svg")) continue;
     if (scenario.empty()) {
       for (const std::string& optimizer : kOptimizers)
         EXPECT_NE(text.find(">" + optimizer), std::string::npos) << optimizer << " in " << figure;

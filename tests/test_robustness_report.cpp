@@ -302,7 +302,7 @@ TEST(RobustnessReport, TheTrainingTableSaysWhetherTheWinnerChanges) {
 constexpr const char* kCampaignConfig = R"({
   "optimizers": [{"name": "fpa"}, {"name": "pso", "options": {"population": 8}},
                  {"name": "random"}],
-  "problems": ["step", "loop:yaw"], "seeds": 3, "budget": 40, "seed": 11})";
+  "problems": ["step", "loop:yaw"], "seeds": 3, "budget": 40, "seed": 12})";
 const std::vector<std::string> kOptimizers = {"fpa", "pso", "random"};
 const std::vector<std::string> kProblems = {"step", "loop:yaw"};
 
@@ -374,11 +374,16 @@ bool has_test_j(const fs::path& campaign, const std::string& problem,
   return false;
 }
 
+// The report of `campaign` in a folder of this process's own (the shared campaign's folder is
+// every test process's).
 Report report_of(const fs::path& campaign) {
   Report rep;
-  rep.cli = quadtune::testing::run_quadtune_cli("report " + campaign.string());
   rep.campaign = campaign;
-  rep.dir = campaign / "report";
+  rep.dir = quadtune::testing::own_folder("robustness-report-of-" +
+                                          campaign.parent_path().filename().string()) /
+            "report";
+  rep.cli = quadtune::testing::run_quadtune_cli("report " + campaign.string() + " --out " +
+                                                rep.dir.string());
   rep.md = read_text(rep.dir / "report.md");
   rep.html = read_text(rep.dir / "index.html");
   return rep;
@@ -430,8 +435,9 @@ void expect_robustness_part(const Report& rep, const std::string& problem) {
   EXPECT_NE(rep.md.find("](figures/" + slug + "-test-j.svg)"), std::string::npos);
 }
 
-TEST(RobustnessReport, HasEveryRobustnessTableAndFigureAndTheLeaderFromTheRecords) {
-  const fs::path campaign = campaign_with_held_out("robust-part", false);
+// Every problem's robustness part, its leader the one found here from results.jsonl; no
+// side-by-side table and no "no held_out" line.
+void expect_ranked_report(const fs::path& campaign) {
   const Report rep = report_of(campaign);
   ASSERT_EQ(rep.cli.status, 0) << rep.cli.err;
   EXPECT_EQ(rep.cli.err, "");
@@ -448,6 +454,25 @@ TEST(RobustnessReport, HasEveryRobustnessTableAndFigureAndTheLeaderFromTheRecord
   // Only step is in the campaign: no side-by-side table.
   EXPECT_EQ(rep.md.find("nominal against robust training"), std::string::npos);
   EXPECT_EQ(rep.md.find("No record of"), std::string::npos);
+}
+
+TEST(RobustnessReport, HasEveryRobustnessTableAndFigureAndTheLeaderFromTheRecords) {
+  expect_ranked_report(campaign_with_held_out("robust-part", false));
+}
+
+// The campaign's own records, held_out written by the campaign runner (problems/held_out.h).
+TEST(RobustnessReport, RanksTheHeldOutTestOfARealCampaign) {
+  std::istringstream lines(read_text(campaign_dir() / "results.jsonl"));
+  std::string line;
+  std::size_t records = 0;
+  while (std::getline(lines, line)) {
+    const json rec = json::parse(line);
+    ASSERT_TRUE(rec.contains("held_out")) << line;
+    EXPECT_EQ(rec["held_out"]["flights"], 128) << line;
+    ++records;
+  }
+  EXPECT_EQ(records, kOptimizers.size() * kProblems.size() * 3);
+  expect_ranked_report(campaign_dir());
 }
 
 TEST(RobustnessReport, TheSideBySideTableAppearsWithStepAndRobustStep) {
