@@ -118,6 +118,11 @@ std::optional<ProblemRobustness> analyse_robustness(const CampaignData& data,
     if (records.empty()) continue;
     OptimizerRobustness o;
     o.optimizer = optimizer;
+    if (p.ranked.empty()) {
+      p.distribution = records.front()->held_out->distribution;
+      p.set_seed = records.front()->held_out->set_seed;
+      p.variants = records.front()->held_out->variants;
+    }
     for (const RunRecord* r : records) {
       o.seeds.push_back(r->seed);
       o.failure_rates.push_back(r->held_out->failure_rate);

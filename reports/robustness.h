@@ -55,6 +55,9 @@ struct ProblemRobustness {
   std::size_t records = 0;                  // records of the problem with held_out
   std::size_t without_held_out = 0;         // records of the problem without it (not counted)
   bool has_reference = false;               // kReferenceOptimizer has held_out records
+  // The test set as the first record names it (every record of a campaign flies the same one).
+  std::string distribution;
+  unsigned long long set_seed = 0, variants = 0;
 
   const OptimizerRobustness* find(const std::string& optimizer) const;
 };

@@ -301,10 +301,11 @@ std::string training_finding(const TrainingComparison& c) {
 std::vector<Section> robustness_sections(const ProblemRobustness& r) {
   Section ranking{3, robustness_finding(r), r.problem + ": robustness on the test set", {}, {}, {}};
   ranking.notes.push_back(
-      "Each run's best gains flown on the test set, which no optimizer sees in training: 32 "
-      "variants of the distribution flight (MODEL.md section 10: motor lag, control delay, "
-      "sensor noise, wind and model error, set seed 2) on each of " +
-      list_names(r.trajectories) +
+      "Each run's best gains flown on the test set, which no optimizer sees in training: " +
+      std::to_string(r.variants) + " variants of the distribution " + r.distribution +
+      " (MODEL.md section 10: motor lag, control delay, sensor noise, wind and model error), set "
+      "seed " +
+      std::to_string(r.set_seed) + ", on each of " + list_names(r.trajectories) +
       ". A flight fails when it diverges; J statistics are over the survivors, without the "
       "divergence penalty.");
   if (r.without_held_out > 0)
@@ -338,11 +339,13 @@ Section training_section(const TrainingComparison& c) {
             {training_table(c)},
             {}};
   s.notes.push_back(
-      "The question this campaign answers: which optimizer finds gains that fly. " +
-      c.robust->problem + " trains on 16 variants of the distribution flight (set seed 1); " +
-      c.nominal->problem +
-      " on the idealised flight alone. Both are judged on the same 32 test variants (set seed 2) "
-      "on four trajectories, which neither sees.");
+      "Which optimizer finds gains that fly: " + c.robust->problem +
+      " trains on the training set of MODEL.md section 10 (16 variants of the distribution "
+      "flight, set seed 1), " +
+      c.nominal->problem + " on the idealised flight alone. Both are judged on the same " +
+      std::to_string(c.nominal->variants) + " test variants (set seed " +
+      std::to_string(c.nominal->set_seed) + ") on " + list_names(c.nominal->trajectories) +
+      ", which neither sees.");
   return s;
 }
 
