@@ -35,6 +35,8 @@ add_executable(quadtune-tests
   test_export.cpp
   test_dfo_profiles.cpp
   test_reference_optima.cpp
+  test_variants.cpp
+  test_robust_problem.cpp
   test_held_out.cpp
   test_robustness_report.cpp)
 if(QUADTUNE_WITH_CERES)
