@@ -496,6 +496,32 @@ TEST(RobustnessReport, TheSideBySideTableAppearsWithStepAndRobustStep) {
     EXPECT_NE(rep.md.find("| " + o + " | 3 |", table), std::string::npos) << o;
 }
 
+// A real campaign on step and robust:step: the headline from the runner's own records.
+TEST(RobustnessReport, TheSideBySideTableOfARealStepAndRobustStepCampaign) {
+  std::string error;
+  const fs::path campaign =
+      quadtune::testing::shared_campaign("robustness-side-by-side-campaign",
+                                         R"({"optimizers": [{"name": "fpa"}, {"name": "random"}],
+          "problems": ["step", "robust:step"], "seeds": 2, "budget": 20, "seed": 5})",
+                                         error);
+  ASSERT_EQ(error, "");
+  const Report rep = report_of(campaign);
+  ASSERT_EQ(rep.cli.status, 0) << rep.cli.err;
+  const std::string nominal = leader_from_records(campaign, "step");
+  const std::string robust = leader_from_records(campaign, "robust:step");
+  ASSERT_FALSE(nominal.empty());
+  ASSERT_FALSE(robust.empty());
+  const std::string headline =
+      nominal == robust
+          ? "## Robust training does not change the winner: " + nominal + " ranks first"
+          : "## Robust training changes the winner: " + nominal + " ranks first trained on step";
+  EXPECT_EQ(occurrences(rep.md, headline), 1u) << headline;
+  const std::size_t table = rep.md.find("| optimizer | step-trained: seeds |");
+  ASSERT_NE(table, std::string::npos);
+  for (const char* o : {"fpa", "random"})
+    EXPECT_NE(rep.md.find("| " + std::string(o) + " | 2 |", table), std::string::npos) << o;
+}
+
 TEST(RobustnessReport, ACampaignWithoutHeldOutSaysSoInOneLine) {
   const fs::path campaign = edited_campaign("no-held-out", [](json j) {
     j.erase("held_out");
