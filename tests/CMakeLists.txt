@@ -40,7 +40,8 @@ add_executable(quadtune-tests
   test_lane_sharing.cpp
   test_variants.cpp
   test_robust_problem.cpp
-  test_held_out.cpp)
+  test_held_out.cpp
+  test_robustness_report.cpp)
 if(QUADTUNE_WITH_CERES)
   target_sources(quadtune-tests PRIVATE test_ceres.cpp test_quadrotor_derivatives.cpp)
 endif()

@@ -84,7 +84,7 @@ int line_count(const std::string& text) {
 constexpr const char* kCampaignConfig = R"({
   "optimizers": [{"name": "fpa"}, {"name": "pso", "options": {"population": 10}},
                  {"name": "ga", "options": {"population": 10}}, {"name": "random"}],
-  "problems": ["step", "loop:yaw"], "seeds": 3, "budget": 60, "seed": 3})";
+  "problems": ["step", "loop:yaw"], "seeds": 3, "budget": 60, "seed": 4})";
 const std::vector<std::string> kOptimizers = {"fpa", "pso", "ga", "random"};
 const std::vector<std::string> kProblems = {"step", "loop:yaw"};
 
@@ -117,7 +117,7 @@ std::string slug(const std::string& problem) {
 
 // The figures a problem must have: the fixed-target and fixed-budget plots, its data and
 // performance profiles, and for these quadrotor problems the paper's three figures on its three
-// trajectories.
+// trajectories, and the box plot of test-set J of the robustness part.
 std::vector<std::string> expected_figures(const std::string& problem) {
   const std::string p = "figures/" + slug(problem) + "-";
   std::vector<std::string> files = {p + "ecdf-evaluations.svg", p + "ecdf-seconds.svg",
@@ -126,6 +126,8 @@ std::vector<std::string> expected_figures(const std::string& problem) {
   for (const char* scenario : {"figure8", "helix", "square"})
     for (const char* kind : {"inputs", "attitude", "path"})
       files.push_back(p + scenario + "-" + kind + ".svg");
+  // The records carry held_out: the robustness part's box plot of test-set J.
+  files.push_back(p + "test-j.svg");
   return files;
 }
 
@@ -168,6 +170,50 @@ std::map<std::string, double> medians_from_records(const std::string& problem) {
   return medians;
 }
 
+// "helix" for "figures/step-helix-inputs.svg" (a paper figure), else "".
+std::string paper_figure_scenario(const std::string& figure) {
+  for (const char* scenario : {"figure8", "helix", "square"})
+    for (const char* kind : {"-inputs.svg", "-attitude.svg", "-path.svg"})
+      // Built by appending (GCC 12 warns falsely on "-" + std::string(...)).
+      if (std::string suffix = std::string(1, '-').append(scenario).append(kind);
+          figure.ends_with(suffix))
+        return scenario;
+  return "";
+}
+
+std::string problem_of(const std::string& figure) {
+  for (const std::string& problem : kProblems)
+    if (figure.starts_with("figures/" + slug(problem) + "-")) return problem;
+  return "";
+}
+
+// J on `scenario` of each optimizer's best gains, from the Markdown generalisation table of
+// `problem` (a diverged flight's cell reads "DIVERGED at t = ... s (J ...)").
+std::map<std::string, double> generalisation_j(const std::string& md, const std::string& problem,
+                                               const std::string& scenario) {
+  std::map<std::string, double> out;
+  const std::size_t section = md.find("(" + problem + ": generalisation)");
+  const std::size_t header = md.find("| gains | seed |", section);
+  if (section == std::string::npos || header == std::string::npos) return out;
+  std::istringstream lines(md.substr(header));
+  std::string line;
+  std::vector<std::string> columns;
+  for (int n = 0; std::getline(lines, line) && line.starts_with("|"); ++n) {
+    std::vector<std::string> cells;
+    std::istringstream row(line.substr(1));
+    for (std::string cell; std::getline(row, cell, '|');)
+      cells.push_back(cell.substr(1, cell.size() - 2));
+    if (n == 0) columns = cells;
+    if (n < 2 || cells.empty() || cells[0] == "paper gains") continue;
+    for (std::size_t c = 0; c < columns.size() && c < cells.size(); ++c)
+      if (columns[c] == "J on " + scenario) {
+        const std::size_t j = cells[c].find("(J ");
+        out[cells[0]] = std::stod(j == std::string::npos ? cells[c] : cells[c].substr(j + 3));
+      }
+  }
+  return out;
+}
+
 TEST(Report, HasEveryTableAndFigureWellFormed) {
   const Report report = make_report("full");
   ASSERT_EQ(report.cli.status, 0) << report.cli.err;
@@ -179,6 +225,7 @@ TEST(Report, HasEveryTableAndFigureWellFormed) {
                                       "figures/all-performance-profiles.svg"};
   for (const std::string& problem : kProblems)
     for (const std::string& figure : expected_figures(problem)) figures.push_back(figure);
+  const std::string md = read_file(report.dir / "report.md");
   for (const std::string& figure : figures) {
     const fs::path svg = report.dir / figure;
     ASSERT_TRUE(fs::exists(svg)) << figure;
@@ -187,9 +234,27 @@ TEST(Report, HasEveryTableAndFigureWellFormed) {
     const quadtune::testing::XmlCheck xml = quadtune::testing::check_xml(text);
     EXPECT_TRUE(xml.well_formed) << figure << ": " << xml.error;
     EXPECT_EQ(xml.root, "svg") << figure;
-    // Every optimizer appears in the legend of every figure but the box plot's axis, too.
+    // Every optimizer appears in the legend of every figure (the box plot's on its axis), but
+    // the paper's figures show the best three on their trajectory and the paper's gains.
+    const std::string scenario = paper_figure_scenario(figure);
+    // The test-set box plot leaves out an optimizer without a single seed that has survivors
+    // everywhere; tests/test_robustness_report.cpp checks its axis against the records.
+    if (figure.ends_with("test-j.svg")) continue;
+    if (scenario.empty()) {
+      for (const std::string& optimizer : kOptimizers)
+        EXPECT_NE(text.find(">" + optimizer), std::string::npos) << optimizer << " in " << figure;
+      continue;
+    }
+    const std::map<std::string, double> j = generalisation_j(md, problem_of(figure), scenario);
+    ASSERT_EQ(j.size(), kOptimizers.size()) << figure;
+    EXPECT_NE(text.find(">paper gains"), std::string::npos) << figure;
+    std::vector<std::string> shown, hidden;
     for (const std::string& optimizer : kOptimizers)
-      EXPECT_NE(text.find(">" + optimizer), std::string::npos) << optimizer << " in " << figure;
+      (text.find(">" + optimizer) != std::string::npos ? shown : hidden).push_back(optimizer);
+    EXPECT_EQ(shown.size(), 3u) << figure;
+    // No optimizer left out tracks better than one shown (J as the table rounds it).
+    for (const std::string& s : shown)
+      for (const std::string& h : hidden) EXPECT_LE(j.at(s), j.at(h)) << s << " over " << h;
   }
   // No temporary file is left behind: only the expected figures.
   std::set<std::string> files;
@@ -216,7 +281,6 @@ TEST(Report, HasEveryTableAndFigureWellFormed) {
   EXPECT_NE(html.find("data-status=\"pending\""), std::string::npos);
 
   // The Markdown: the same figures by relative link, and pipe tables.
-  const std::string md = read_file(report.dir / "report.md");
   const std::vector<std::string> links = matches(md, R"(!\[[^\]]*\]\(([^)]+)\))");
   EXPECT_EQ(links.size(), images.size());
   for (const std::string& link : links) {
