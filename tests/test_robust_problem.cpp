@@ -67,12 +67,12 @@ TEST(RobustStep, FitnessIsTheMeanOverTheTrainingVariants) {
   const std::vector<double> x = robust.paper_point();
   const std::vector<double> j = robust.flight_fitness(x);
   ASSERT_EQ(j.size(), 16u);
-  // The variants fly side by side in lanes (problems/variant_batch.h): each its scalar flight's J
-  // to the lanes' tolerance (their sin and cos, plant/simd.h).
+  // The variants fly side by side in lanes (problems/variant_batch.h): each lane's J is its
+  // variant's scalar flight's, bit for bit (one arithmetic, plant/sincos.h).
   for (std::size_t i = 0; i < j.size(); ++i)
-    EXPECT_NEAR(j[i], variant_problem(training_set(), i)(x), 1e-12 * j[i]);
+    EXPECT_EQ(j[i], variant_problem(training_set(), i)(x)) << i;
   EXPECT_EQ(robust(x), mean_fitness(j));
-  EXPECT_NEAR(robust(x), mean_over_training_variants(x), 1e-12 * robust(x));
+  EXPECT_EQ(robust(x), mean_over_training_variants(x));
   // Not the nominal J: the variants fly another loop.
   EXPECT_GT(std::abs(robust(x) - make_quadrotor_problem("step")(x)), 1e-3);
   // A stiffer, less damped attitude loop diverges on some variants (measured: 1 of 16), which
@@ -91,7 +91,7 @@ TEST(RobustStep, FitnessIsTheMeanOverTheTrainingVariants) {
   }
   EXPECT_GE(diverged, 1u);
   EXPECT_LT(diverged, 16u);
-  EXPECT_NEAR(robust(stiff), mean_over_training_variants(stiff), 1e-12 * robust(stiff));
+  EXPECT_EQ(robust(stiff), mean_over_training_variants(stiff));
   EXPECT_GT(robust(stiff), 1e3 * static_cast<double>(diverged) / 16.0);
 }
 
@@ -109,7 +109,7 @@ TEST(RobustStep, BatchMatchesScalar) {
   evaluate_quadrotor_batch(robust, points, values);
   for (std::size_t i = 0; i < points.size(); ++i) {
     const double scalar = robust(points[i]);
-    EXPECT_LE(std::abs(values[i] - scalar), 1e-12 * std::abs(scalar))
+    EXPECT_EQ(values[i], scalar)
         << "point " << i << ": batch " << values[i] << ", scalar " << scalar;
   }
   EXPECT_GT(values[1], 1e3);  // the diverging point
@@ -127,7 +127,7 @@ TEST(RobustStep, ResidualsStackTheVariantsScaledByOneOverSqrt16) {
   std::vector<double> r(robust.residual_count());
   double objective = 0.0;
   ASSERT_TRUE(robust.residuals(x, r, objective));
-  EXPECT_NEAR(objective, robust(x), 1e-12 * objective);  // scalar flights against the lanes
+  EXPECT_EQ(objective, robust(x));  // scalar flights against the lanes
   std::vector<double> r0(first.residual_count());
   double j0 = 0.0;
   ASSERT_TRUE(first.residuals(x, r0, j0));
@@ -144,22 +144,18 @@ TEST(RobustStep, ResidualsStackTheVariantsScaledByOneOverSqrt16) {
 }
 
 // A run's best_f re-simulates to the mean over the 16 training variants, each flown as its own
-// `step` problem with apply_variant: exactly for an optimizer that evaluates one point at a time
-// (the scalar path), and for one that evaluates generations in the lanes to the lanes' agreement
-// with the scalar path (its points lie anywhere in the box, where the saturation's clamps amplify
-// the last-bit differences of the lanes' sin and cos, as tests/test_realism.cpp notes).
+// `step` problem with apply_variant, exactly: for an optimizer that evaluates one point at a time
+// and for one that evaluates generations in the lanes (one arithmetic, plant/sincos.h).
 TEST(RobustStep, BestFOfARunIsTheMeanOverTheTrainingVariants) {
-  std::vector<std::pair<std::string, double>> runs = {{"random", 1e-4}};
+  std::vector<std::string> runs = {"random"};
 #ifdef QUADTUNE_HAVE_NLOPT
-  runs.emplace_back("nlopt:LN_SBPLX", 1e-14);
+  runs.emplace_back("nlopt:LN_SBPLX");
 #endif
-  for (const auto& [name, tolerance] : runs) {
+  for (const std::string& name : runs) {
     const TuningRun run = run_tuning(builtin_optimizers().make(name), "robust:step", {}, 8, 3);
     ASSERT_EQ(run.summary.best_x.size(), 12u) << name;
     EXPECT_EQ(run.summary.evaluations, 8u) << name;
-    EXPECT_LE(std::abs(run.summary.best_f - mean_over_training_variants(run.summary.best_x)),
-              tolerance * run.summary.best_f)
-        << name;
+    EXPECT_EQ(run.summary.best_f, mean_over_training_variants(run.summary.best_x)) << name;
     EXPECT_LT(run.summary.best_f, 1e3) << name;
     EXPECT_EQ(run.extras.best_gains, run.summary.best_x) << name;
     EXPECT_EQ(run.extras.generalisation.size(), 3u) << name;
@@ -176,7 +172,9 @@ TEST(RobustStep, DerivativesAreTheMeanOverTheVariants) {
   double f = 0.0, g = 0.0;
   ASSERT_TRUE(quadrotor_residual_jacobian(robust, x, r, jacobian, f));
   ASSERT_TRUE(robust.residuals(x, plain, g));
-  EXPECT_EQ(f, g);
+  // A Jet's value takes ceres's f * (1 / g) where the double path divides (the note in
+  // problems/quadrotor_derivative_kernels.h): the last bits may differ.
+  EXPECT_NEAR(f, g, 1e-13 * g);
   for (std::size_t i = 0; i < r.size(); i += 991) EXPECT_NEAR(r[i], plain[i], 1e-13) << i;
   std::vector<double> gradient(12);
   EXPECT_NEAR(quadrotor_gradient(robust, x, gradient), robust(x), 1e-13 * robust(x));
