@@ -241,8 +241,7 @@ class FlightStepper {
   using Sample = FlightNode<T, kTrackedCount, P>;
 
   FlightStepper(const PlantSettings& settings, const Controller& controller,
-                const References& table, FlightDisturbances disturbances,
-                ControlSchedule schedule)
+                const References& table, FlightDisturbances disturbances, ControlSchedule schedule)
       : FlightStepper(std::span<const PlantSettings>(&settings, 1), controller, table,
                       std::span<const FlightDisturbances>(&disturbances, 1),
                       std::span<const ControlSchedule>(&schedule, 1)) {}

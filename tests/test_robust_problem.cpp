@@ -109,8 +109,8 @@ TEST(RobustStep, BatchMatchesScalar) {
   evaluate_quadrotor_batch(robust, points, values);
   for (std::size_t i = 0; i < points.size(); ++i) {
     const double scalar = robust(points[i]);
-    EXPECT_EQ(values[i], scalar)
-        << "point " << i << ": batch " << values[i] << ", scalar " << scalar;
+    EXPECT_EQ(values[i], scalar) << "point " << i << ": batch " << values[i] << ", scalar "
+                                 << scalar;
   }
   EXPECT_GT(values[1], 1e3);  // the diverging point
   EXPECT_LT(values[0], 1e3);
