@@ -276,7 +276,15 @@ std::string training_finding(const TrainingComparison& c) {
   const OptimizerRobustness& robust = c.robust->ranked.front();
   const std::string n = c.nominal->problem, r = c.robust->problem;
   std::string s;
-  if (nominal.optimizer == robust.optimizer)
+  // Every nominal-trained optimizer with the same keys (say, all failing every test flight): no
+  // winner to change, and naming the first in campaign order as one would mislead.
+  const bool nominal_all_tied =
+      c.nominal->ranked.size() > 1 && same_keys(nominal, c.nominal->ranked.back());
+  if (nominal_all_tied && nominal.optimizer != robust.optimizer)
+    s = "Robust training finds a winner where nominal training has none: trained on " + n +
+        ", every optimizer ties on the test set (" + keys(nominal) + "); trained on " + r + ", " +
+        robust.optimizer + " ranks first (" + keys(robust) + ")";
+  else if (nominal.optimizer == robust.optimizer)
     s = "Robust training does not change the winner: " + nominal.optimizer +
         " ranks first on the test set both trained on " + n + " (" + keys(nominal) +
         ") and trained on " + r + " (" + keys(robust) + ")";

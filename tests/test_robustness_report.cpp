@@ -92,7 +92,10 @@ double median_of(std::vector<double> v) {
 
 // The first-ranked optimizer of `problem` from results.jsonl: the lowest median failure rate,
 // then the lowest median mean_J, then the config's order.
-std::string leader_from_records(const fs::path& campaign, const std::string& problem) {
+// Each optimizer's ranking keys on `problem`, computed from results.jsonl itself: the median
+// failure rate, then the median survivors' mean J (a null as infinity), in campaign order.
+std::vector<std::pair<std::string, std::pair<double, double>>> keys_from_records(
+    const fs::path& campaign, const std::string& problem) {
   const json manifest = json::parse(read_text(campaign / "campaign.json"));
   std::vector<std::string> order;
   for (const json& o : manifest["config"]["optimizers"]) order.push_back(o["name"]);
@@ -108,17 +111,35 @@ std::string leader_from_records(const fs::path& campaign, const std::string& pro
                                        ? h["mean_J"].get<double>()
                                        : std::numeric_limits<double>::infinity());
   }
+  std::vector<std::pair<std::string, std::pair<double, double>>> out;
+  for (const std::string& o : order)
+    if (rates.count(o)) out.push_back({o, {median_of(rates[o]), median_of(js[o])}});
+  return out;
+}
+
+std::string leader_from_records(const fs::path& campaign, const std::string& problem) {
   std::string best;
   std::pair<double, double> best_keys;
-  for (const std::string& o : order) {
-    if (!rates.count(o)) continue;
-    const std::pair<double, double> keys = {median_of(rates[o]), median_of(js[o])};
+  for (const auto& [o, keys] : keys_from_records(campaign, problem))
     if (best.empty() || keys < best_keys) {
       best = o;
       best_keys = keys;
     }
-  }
   return best;
+}
+
+// The side-by-side headline that the records call for.
+std::string training_headline_from_records(const fs::path& campaign) {
+  const auto nominal_keys = keys_from_records(campaign, "step");
+  bool all_tied = nominal_keys.size() > 1;
+  for (const auto& k : nominal_keys) all_tied = all_tied && k.second == nominal_keys[0].second;
+  const std::string nominal = leader_from_records(campaign, "step");
+  const std::string robust = leader_from_records(campaign, "robust:step");
+  if (nominal == robust) return "## Robust training does not change the winner: " + nominal;
+  if (all_tied)
+    return "## Robust training finds a winner where nominal training has none: trained on step, "
+           "every optimizer ties";
+  return "## Robust training changes the winner: " + nominal + " ranks first trained on step";
 }
 
 // --- the reader, the ranking and the tables, in process -----------------------------------------
@@ -294,6 +315,27 @@ TEST(RobustnessReport, TheTrainingTableSaysWhetherTheWinnerChanges) {
   EXPECT_NE(finding.find("ga trained on robust:step"), std::string::npos) << finding;
   EXPECT_NE(finding.find("lowers the median failure rate for 2 of 3 optimizers"), std::string::npos)
       << finding;
+
+  // Every step-trained optimizer failing every flight: no winner on step to name.
+  std::vector<json> all_fail;
+  for (unsigned seed = 1; seed <= 4; ++seed)
+    for (const char* o : {"fpa", "pso", "ga"}) {
+      all_fail.push_back(record(o, "step", seed, held_out_with(1.0, std::nullopt)));
+      all_fail.push_back(
+          record(o, "robust:step", seed, held_out_with(std::string(o) == "ga" ? 0.0 : 0.5, 0.1)));
+    }
+  const r::CampaignData tied = campaign_of(all_fail);
+  const auto tied_nominal = r::analyse_robustness(tied, "step");
+  const auto tied_robust = r::analyse_robustness(tied, "robust:step");
+  ASSERT_TRUE(tied_nominal && tied_robust);
+  const std::string none =
+      r::training_finding(r::compare_training(tied, *tied_nominal, *tied_robust));
+  EXPECT_EQ(none.rfind("Robust training finds a winner where nominal training has none: trained on "
+                       "step, every optimizer ties on the test set",
+                       0),
+            0u)
+      << none;
+  EXPECT_NE(none.find("ga ranks first"), std::string::npos) << none;
 }
 
 // --- the report of a real small campaign
@@ -481,12 +523,7 @@ TEST(RobustnessReport, TheSideBySideTableAppearsWithStepAndRobustStep) {
   ASSERT_EQ(rep.cli.status, 0) << rep.cli.err;
   EXPECT_EQ(occurrences(rep.md, "(nominal against robust training, step and robust:step)"), 1u);
   expect_robustness_part(rep, "robust:step");
-  const std::string nominal = leader_from_records(campaign, "step");
-  const std::string robust = leader_from_records(campaign, "robust:step");
-  const std::string headline =
-      nominal == robust
-          ? "## Robust training does not change the winner: " + nominal + " ranks first"
-          : "## Robust training changes the winner: " + nominal + " ranks first trained on step";
+  const std::string headline = training_headline_from_records(campaign);
   EXPECT_NE(rep.md.find(headline), std::string::npos) << headline;
   // The headline comes before every problem's sections; its table has a row per optimizer.
   EXPECT_LT(rep.md.find(headline), rep.md.find("(problem step)"));
@@ -507,14 +544,9 @@ TEST(RobustnessReport, TheSideBySideTableOfARealStepAndRobustStepCampaign) {
   ASSERT_EQ(error, "");
   const Report rep = report_of(campaign);
   ASSERT_EQ(rep.cli.status, 0) << rep.cli.err;
-  const std::string nominal = leader_from_records(campaign, "step");
-  const std::string robust = leader_from_records(campaign, "robust:step");
-  ASSERT_FALSE(nominal.empty());
-  ASSERT_FALSE(robust.empty());
-  const std::string headline =
-      nominal == robust
-          ? "## Robust training does not change the winner: " + nominal + " ranks first"
-          : "## Robust training changes the winner: " + nominal + " ranks first trained on step";
+  ASSERT_FALSE(leader_from_records(campaign, "step").empty());
+  ASSERT_FALSE(leader_from_records(campaign, "robust:step").empty());
+  const std::string headline = training_headline_from_records(campaign);
   EXPECT_EQ(occurrences(rep.md, headline), 1u) << headline;
   const std::size_t table = rep.md.find("| optimizer | step-trained: seeds |");
   ASSERT_NE(table, std::string::npos);
