@@ -160,21 +160,34 @@ GnuplotFigure profile_figure(const std::string& title, const std::vector<Profile
                              int log_base) {
   GnuplotFigure figure;
   std::ostringstream script = numbers();
-  // The panels side by side, one legend below them all (none over a plot).
-  script << gnuplot_preamble(1200, 520) << "set multiplot layout 1," << panels.size() << " title "
-         << gnuplot_quote(title) << "\nset bmargin 7\nset logscale x " << log_base
-         << "\nset yrange [0:1.02]\n";
+  // The panels side by side above a strip of their own for the legend: a key inside a panel of a
+  // multiplot is laid out in that panel's width, so with a dozen optimizers it grew up over the
+  // middle plot. The legend is a key-only plot in the strip (NaN series in the same styles).
+  constexpr double kStrip = 0.16;
+  const double width = 1.0 / static_cast<double>(std::max<std::size_t>(panels.size(), 1));
+  script << gnuplot_preamble(1200, 560) << "set multiplot title " << gnuplot_quote(title)
+         << "\nset logscale x " << log_base << "\nset yrange [0:1.02]\nunset key\n";
   for (std::size_t k = 0; k < panels.size(); ++k) {
     const ProfilePanel& panel = panels[k];
-    script << axes(panel.labels) << "set xrange [" << panel.x_min << ":" << panel.x_max << "]\n"
-           << (k == 0 ? "set key at screen 0.5, screen 0.02 center bottom horizontal\n"
-                      : "unset key\n");
+    script << "set origin " << width * static_cast<double>(k) << ", " << kStrip << "\nset size "
+           << width << ", " << 0.92 - kStrip << "\n"
+           << axes(panel.labels) << "set xrange [" << panel.x_min << ":" << panel.x_max << "]\n";
     // Each panel's data files are named apart (GCC 12 warns falsely on "p" + to_string(k)).
     std::string prefix = std::to_string(k);
     prefix.insert(0, 1, 'p');
     prefix += '-';
     script << plot_command(
-        "plot", step_items(figure, panel.series, panel.x_min, panel.x_max, prefix, k == 0));
+        "plot", step_items(figure, panel.series, panel.x_min, panel.x_max, prefix, false));
+  }
+  if (!panels.empty() && !panels[0].series.empty()) {
+    script << "set origin 0, 0\nset size 1, " << kStrip
+           << "\nunset title\nunset border\nunset tics\nunset xlabel\nunset ylabel\n"
+           << "unset logscale x\nset xrange [0:1]\nset yrange [0:1]\n"
+           << "set key center center horizontal samplen 3 width 1\n";
+    std::vector<std::string> key;
+    for (const EcdfSeries& s : panels[0].series)
+      key.push_back("NaN with steps " + line_style(s.colour) + " title " + gnuplot_quote(s.label));
+    script << plot_command("plot", key);
   }
   figure.script = script.str() + "unset multiplot\n";
   return figure;
