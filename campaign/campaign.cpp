@@ -350,14 +350,21 @@ std::exception_ptr run_cells(const CampaignConfig& config, const OptimizerRegist
       if (i >= cells.size()) break;
       const CampaignCell& cell = cells[i];
       try {
+        const bool shared = lanes && shares_lanes(cell.problem);
         std::optional<SharedEvaluator::Cell> in_flight;  // with lane sharing
-        if (lanes) in_flight.emplace(*lanes);
+        if (shared) in_flight.emplace(*lanes);
         const CampaignOptimizer& o = config.optimizers[cell.optimizer];
         StopObserver stopper(stop);
         HoldCoreAtEnd extras(in_flight ? &*in_flight : nullptr);
-        const TuningRun run =
-            run_tuning(registry.make(o.name, o.options), cell.problem, settings, cell.budget,
-                       cell.seed, {&stopper, &extras}, lanes ? &*lanes : nullptr);
+        TuningRun run;
+        auto tune = [&] {
+          run = run_tuning(registry.make(o.name, o.options), cell.problem, settings, cell.budget,
+                           cell.seed, {&stopper, &extras}, shared ? &*lanes : nullptr);
+        };
+        if (lanes && !shared)
+          lanes->run_on_core(tune);  // --jobs cores simulate, whatever is in flight
+        else
+          tune();
         // Stopped in the middle: abandoned, to run again on resume.
         if (run.summary.termination == Termination::kStoppedByObserver) continue;
         nlohmann::ordered_json record = result_record(run.summary, run.extras);

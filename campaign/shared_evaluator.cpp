@@ -53,20 +53,25 @@ struct SharedEvaluator::Batch {
   std::vector<std::exception_ptr> errors;  // per point, when the batch failed
 };
 
+// Holds a core token for its lifetime.
+struct SharedEvaluator::CoreToken {
+  explicit CoreToken(SharedEvaluator& evaluator) : evaluator(evaluator) {
+    std::unique_lock<std::mutex> lock(evaluator.mutex_);
+    evaluator.acquire_core(lock);
+  }
+  ~CoreToken() {
+    std::lock_guard<std::mutex> lock(evaluator.mutex_);
+    evaluator.release_core();
+  }
+  CoreToken(const CoreToken&) = delete;
+  CoreToken& operator=(const CoreToken&) = delete;
+  SharedEvaluator& evaluator;
+};
+
 template <class Compute>
 auto SharedEvaluator::with_core(Compute&& compute) {
   if (current_evaluator != this || current_holds_core) return compute();
-  {
-    std::unique_lock<std::mutex> lock(mutex_);
-    acquire_core(lock);
-  }
-  struct Release {
-    SharedEvaluator& evaluator;
-    ~Release() {
-      std::lock_guard<std::mutex> lock(evaluator.mutex_);
-      evaluator.release_core();
-    }
-  } release{*this};
+  const CoreToken token(*this);
   return compute();
 }
 
@@ -112,6 +117,11 @@ void SharedEvaluator::Cell::hold_core() {
   evaluator_.acquire_core(lock);
   holds_core_ = true;
   current_holds_core = true;
+}
+
+void SharedEvaluator::run_on_core(const std::function<void()>& compute) {
+  const CoreToken token(*this);
+  compute();
 }
 
 Problem SharedEvaluator::share(const std::string& key, const Problem& problem) {

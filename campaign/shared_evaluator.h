@@ -35,6 +35,7 @@
 #include <cstdint>
 #include <deque>
 #include <exception>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -88,6 +89,11 @@ class SharedEvaluator {
   // thread they evaluate directly.
   Problem share(const std::string& key, const Problem& problem);
 
+  // Runs `compute` under a core token, from a thread that has no Cell: for a cell whose problem
+  // is not shared (campaign/tuning_run.h, shares_lanes), so that it still counts against `cores`
+  // without being an active cell that the partial batches would wait for.
+  void run_on_core(const std::function<void()>& compute);
+
   // From now on every pending and every new evaluation throws StopRequested.
   void stop();
 
@@ -99,6 +105,7 @@ class SharedEvaluator {
   struct Pending;
   struct Group;
   struct Batch;
+  struct CoreToken;
 
   // With mutex_ held where `lock` is passed or the name says so.
   void evaluate(Group& group, const PointSet& points, std::span<double> values);

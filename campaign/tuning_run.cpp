@@ -41,6 +41,10 @@ std::vector<std::pair<std::string, double>> generalisation_in_lanes(
 
 }  // namespace
 
+bool shares_lanes(std::string_view problem) {
+  return !is_test_function_name(problem);
+}
+
 TuningRun run_tuning(const Optimizer& optimizer, std::string_view problem_name,
                      const ModelSettings& settings, std::size_t budget, std::uint64_t seed,
                      std::vector<Observer*> observers, SharedEvaluator* lanes) {
@@ -53,6 +57,7 @@ TuningRun run_tuning(const Optimizer& optimizer, std::string_view problem_name,
         make_quadrotor_problem(problem_name, settings));
     problem = as_generic_problem(quadrotor);
   }
+  if (!shares_lanes(problem_name)) lanes = nullptr;
   // The same problem with the same settings shares lanes.
   if (lanes)
     problem = lanes->share(std::string(problem_name) + " " + to_json(settings).dump(), problem);

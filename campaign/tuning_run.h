@@ -23,9 +23,16 @@ struct TuningRun {
 
 class SharedEvaluator;
 
+// Whether a campaign shares `problem`'s evaluations in lanes: the quadrotor problems do. A test
+// function costs nanoseconds a point, which a batch cannot save, and its points would queue for a
+// core behind other problems' flights (a sphere cell beside step cells went at the step batches'
+// pace); such a cell runs alone on a core (SharedEvaluator::run_on_core).
+bool shares_lanes(std::string_view problem);
+
 // Throws std::invalid_argument for an unknown problem or one the optimizer cannot run on. With
-// `lanes`, the run's objective evaluations share SIMD lanes with other cells' (a campaign's
-// --lane-sharing, campaign/shared_evaluator.h); the run is the same either way.
+// `lanes` and a problem that shares_lanes, the run's objective evaluations share SIMD lanes with
+// other cells' (a campaign's --lane-sharing, campaign/shared_evaluator.h); the run is the same
+// either way.
 TuningRun run_tuning(const Optimizer& optimizer, std::string_view problem,
                      const ModelSettings& settings, std::size_t budget, std::uint64_t seed,
                      std::vector<Observer*> observers = {}, SharedEvaluator* lanes = nullptr);

@@ -225,8 +225,12 @@ TEST(SharedEvaluator, StopEndsTheCellsWaitingForTheirPoints) {
     std::promise<void> release;
     std::shared_future<void> released = release.get_future().share();
     std::atomic<std::size_t> stopped{0};
+    // The busy cell registers before any other starts: a cell alone would otherwise fly its
+    // point at once in a batch of one (CI's sanitizer pass once saw two such batches).
+    std::promise<void> registered;
     std::thread busy([&] {
       const SharedEvaluator::Cell cell(evaluator);
+      registered.set_value();
       released.wait();
       try {
         shared.objective(point(0, 0));
@@ -234,6 +238,7 @@ TEST(SharedEvaluator, StopEndsTheCellsWaitingForTheirPoints) {
         ++stopped;
       }
     });
+    registered.get_future().wait();
     std::thread others([&] {
       run_cells_on_threads(evaluator, 3, [&](std::size_t c, SharedEvaluator::Cell&) {
         try {
@@ -281,8 +286,9 @@ TEST(SharedEvaluator, PatienceFreesACellWaitingOnAThreadBlockedElsewhere) {
   });
 }
 
-// --jobs is the number of cores simulating: batches, residuals and the simulation after
-// hold_core() never run on more cores than the evaluator has, however many cells are in flight.
+// --jobs is the number of cores simulating: batches, residuals, the simulation after hold_core()
+// and the unshared cells' runs (run_on_core) never run on more cores than the evaluator has,
+// however many cells are in flight.
 TEST(SharedEvaluator, NeverSimulatesOnMoreCoresThanItHas) {
   constexpr std::size_t kCores = 2;
   std::atomic<int> simulating{0}, most{0};
@@ -308,6 +314,11 @@ TEST(SharedEvaluator, NeverSimulatesOnMoreCoresThanItHas) {
   finishes_within(std::chrono::seconds(60), [&] {
     SharedEvaluator evaluator(kCores, kLanes, std::chrono::hours(1));
     const Problem shared = evaluator.share("shifted", problem);
+    std::vector<std::thread> unshared;  // threads without a Cell: no batch waits for them
+    for (int t = 0; t < 4; ++t)
+      unshared.emplace_back([&] {
+        for (int run = 0; run < 10; ++run) evaluator.run_on_core(simulate);
+      });
     run_cells_on_threads(evaluator, 24, [&](std::size_t c, SharedEvaluator::Cell& cell) {
       std::array<double, 1> r{};
       for (std::size_t step = 0; step < 10; ++step) {
@@ -326,6 +337,7 @@ TEST(SharedEvaluator, NeverSimulatesOnMoreCoresThanItHas) {
       double f = 0.0;
       ASSERT_TRUE(shared.residuals(point(c, 0), r, f));
     });
+    for (std::thread& t : unshared) t.join();
   });
   EXPECT_GE(most.load(), 1);
   EXPECT_LE(most.load(), static_cast<int>(kCores));
@@ -451,7 +463,7 @@ TEST(LaneSharing, AFailingCellStopsTheCampaign) {
   with_failing.add<FailingLater>();
   const CampaignConfig config = parse_campaign_config(
       R"({"optimizers": [{"name": "random", "options": {"batch_size": 1}},
-          {"name": "failing-later"}], "problems": ["sphere:2"], "seeds": 12, "budget": 20000})",
+          {"name": "failing-later"}], "problems": ["step"], "seeds": 12, "budget": 20000})",
       with_failing);
   finishes_within(std::chrono::seconds(120), [&] {
     std::size_t records = 0;
