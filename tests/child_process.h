@@ -65,6 +65,29 @@ inline int wait_for_exit(pid_t child) {
   return WIFEXITED(raw) ? WEXITSTATUS(raw) : WIFSIGNALED(raw) ? 128 + WTERMSIG(raw) : -1;
 }
 
+// A started child, killed (SIGKILL) and reaped at the end of its scope unless waited for: a
+// failed assertion leaves no quadtune running on after its test.
+class RunningChild {
+ public:
+  explicit RunningChild(pid_t pid) : pid_(pid) {}
+  ~RunningChild() {
+    if (pid_ <= 0) return;
+    ::kill(pid_, SIGKILL);
+    wait_for_exit(pid_);
+  }
+  RunningChild(const RunningChild&) = delete;
+  RunningChild& operator=(const RunningChild&) = delete;
+  pid_t pid() const { return pid_; }
+  int wait() {
+    const int status = wait_for_exit(pid_);
+    pid_ = -1;
+    return status;
+  }
+
+ private:
+  pid_t pid_;
+};
+
 // Runs `quadtune ARGS...` to its end; `scratch` holds its stdout and stderr files.
 inline ChildResult run_quadtune_child(const std::vector<std::string>& args,
                                       const std::filesystem::path& scratch,

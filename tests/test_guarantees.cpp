@@ -32,8 +32,8 @@ namespace fs = std::filesystem;
 using testing::ChildResult;
 using testing::file_text;
 using testing::run_quadtune_child;
+using testing::RunningChild;
 using testing::start_quadtune;
-using testing::wait_for_exit;
 
 const OptimizerRegistry& registry() {
   static const OptimizerRegistry r = builtin_optimizers();
@@ -116,10 +116,9 @@ TEST(Guarantees, ASecondCampaignOnALockedFolderExitsTwoNamingTheHolder) {
   const fs::path config =
       write_config(root, R"({"optimizers": [{"name": "random"}], "problems": ["step"], "seeds": 2,
                 "budget": 1000000})");
-  const pid_t first =
-      start_quadtune({"campaign", config.string(), "--out", dir.string(), "--quiet"},
-                     root / "first.out", root / "first.err");
-  const std::string pid = std::to_string(first);
+  RunningChild first(start_quadtune({"campaign", config.string(), "--out", dir.string(), "--quiet"},
+                                    root / "first.out", root / "first.err"));
+  const std::string pid = std::to_string(first.pid());
   ASSERT_TRUE(eventually([&] { return file_text(dir / ".lock").find(pid + " ") == 0; }))
       << file_text(root / "first.err");
 
@@ -135,8 +134,8 @@ TEST(Guarantees, ASecondCampaignOnALockedFolderExitsTwoNamingTheHolder) {
   EXPECT_THROW(CampaignLock{dir}, std::invalid_argument);
 
   // The lock goes with the process, however it ends.
-  ::kill(first, SIGKILL);
-  EXPECT_EQ(wait_for_exit(first), 128 + SIGKILL);
+  ::kill(first.pid(), SIGKILL);
+  EXPECT_EQ(first.wait(), 128 + SIGKILL);
   EXPECT_NO_THROW(CampaignLock{dir});
 }
 
@@ -293,15 +292,15 @@ TEST_P(GuaranteesSignal, StopsTheCampaignAbandoningTheCellsInFlight) {
   const char* text = R"({"optimizers": [{"name": "random", "options": {"batch_size": 5}}],
     "problems": ["sphere:2", "step"], "seeds": 3, "budget": 100000, "seed": 4})";
   const fs::path config = write_config(root, text);
-  const pid_t child =
+  RunningChild child(
       start_quadtune({"campaign", config.string(), "--out", dir.string(), "--jobs", "2", "--quiet"},
-                     root / "out", root / "err");
+                     root / "out", root / "err"));
   ASSERT_TRUE(eventually([&] { return lines_of(dir / "results.jsonl").size() >= 3; }))
       << file_text(root / "err");
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // two step cells in flight
   const auto sent = std::chrono::steady_clock::now();
-  ::kill(child, signal);
-  const int status = wait_for_exit(child);
+  ::kill(child.pid(), signal);
+  const int status = child.wait();
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
   EXPECT_EQ(status, 128 + signal);
@@ -351,10 +350,10 @@ TEST(Guarantees, ACampaignStoppedBySigtermResumesToTheSameRecords) {
   // between two; the resume shares lanes, to the same records.
   std::vector<std::string> unshared = args;
   unshared.insert(unshared.end(), {"--lane-sharing", "off"});
-  const pid_t child = start_quadtune(unshared, root / "out", root / "err");
+  RunningChild child(start_quadtune(unshared, root / "out", root / "err"));
   ASSERT_TRUE(eventually([&] { return lines_of(dir / "results.jsonl").size() >= 2; }));
-  ::kill(child, SIGTERM);
-  const int status = wait_for_exit(child);
+  ::kill(child.pid(), SIGTERM);
+  const int status = child.wait();
   ASSERT_EQ(status, 128 + SIGTERM) << "the campaign ended before the signal came";
   EXPECT_LT(lines_of(dir / "results.jsonl").size(), 6u);
   const ChildResult resumed = run_quadtune_child(args, root / "resumed");
