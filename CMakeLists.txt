@@ -23,6 +23,10 @@ option(QUADTUNE_FUZZ "The libFuzzer targets of tests/fuzz/ (clang; scripts/fuzz.
 # width (AVX-512 here): on by default for this benchmark tool, off for a portable binary. Results
 # do not change with it, since FMA contraction is off and no fast-math is used.
 option(QUADTUNE_NATIVE "Compile for this machine's instruction set (-march=native)" ON)
+# Parsing nlohmann/json is most of a typical file's compile (75% of optimizers/random_search.cpp's
+# at -O3), and GoogleTest is the tests': precompiled once per target, they cut the cold build's
+# time (CI builds twice from scratch). Off checks that every file includes what it uses.
+option(QUADTUNE_PRECOMPILED_HEADERS "Precompile nlohmann/json and GoogleTest per target" ON)
 option(QUADTUNE_WITH_NLOPT "The nlopt:<ALGORITHM> optimizers (Debian libnlopt-cxx-dev)" ON)
 option(QUADTUNE_WITH_CERES "The ceres optimizers and automatic derivatives (Debian libceres-dev)" ON)
 option(QUADTUNE_WITH_PAGMO "The pagmo:<algorithm> optimizers (Debian libpagmo-dev)" ON)
@@ -94,6 +98,23 @@ if(QUADTUNE_SANITIZE)
   # as maybe-uninitialized (libstdc++ headers); the Release build keeps the warning.
   target_compile_options(quadtune_flags INTERFACE -Wno-maybe-uninitialized)
 endif()
+
+# The precompiled headers of `target` (QUADTUNE_PRECOMPILED_HEADERS). GCC refuses a header
+# precompiled under other options, so the files compiled with options of their own (another
+# -march, -O1 -fno-inline) parse theirs.
+function(quadtune_precompile_headers target)
+  if(NOT QUADTUNE_PRECOMPILED_HEADERS)
+    return()
+  endif()
+  target_precompile_headers(${target} PRIVATE ${ARGN})
+  get_target_property(sources ${target} SOURCES)
+  foreach(source IN LISTS sources)
+    get_source_file_property(options ${source} COMPILE_OPTIONS)
+    if(options)
+      set_source_files_properties(${source} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+    endif()
+  endforeach()
+endfunction()
 
 include(cmake/GitRevision.cmake)
 
@@ -272,6 +293,10 @@ add_library(quadtune::cli ALIAS quadtune_cli_library)
 set_target_properties(quadtune_cli_library PROPERTIES OUTPUT_NAME quadtune_cli EXPORT_NAME cli)
 target_link_libraries(quadtune_cli_library PUBLIC quadtune quadtune_reports
   PRIVATE $<BUILD_INTERFACE:quadtune_flags> CLI11::CLI11 fmt::fmt)
+
+quadtune_precompile_headers(quadtune <nlohmann/json.hpp>)
+quadtune_precompile_headers(quadtune_reports <nlohmann/json.hpp>)
+quadtune_precompile_headers(quadtune_cli_library <nlohmann/json.hpp>)
 
 add_executable(quadtune_cli cli/main.cpp)
 set_target_properties(quadtune_cli PROPERTIES OUTPUT_NAME quadtune)

@@ -60,6 +60,7 @@ target_include_directories(quadtune-tests SYSTEM PRIVATE ${QUADTUNE_XSIMD_INCLUD
 target_compile_definitions(quadtune-tests PRIVATE
   QUADTUNE_CLI="$<TARGET_FILE:quadtune_cli>" QUADTUNE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   QUADTUNE_TEST_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+quadtune_precompile_headers(quadtune-tests <nlohmann/json.hpp> <gtest/gtest.h>)
 gtest_discover_tests(quadtune-tests DISCOVERY_TIMEOUT 60)
 # The report's tests run the quadtune tool, which must be built first.
 add_dependencies(quadtune-tests quadtune_cli)
