@@ -4,10 +4,10 @@
 #include <fmt/core.h>
 
 #include "cli/command.h"
-#include "problems/model_settings.h"
-#include "problems/problem_registry.h"
 #include "optimizers/test_functions.h"
 #include "plant/trajectory.h"
+#include "problems/model_settings.h"
+#include "problems/problem_registry.h"
 #include "reports/format.h"
 #include "reports/reference_optima.h"
 

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "campaign/campaign_config.h"
-#include "cli/command.h"
 #include "campaign/tuning_run.h"
+#include "cli/command.h"
 #include "optimizers/observers.h"
 
 namespace quadtune::cli {

@@ -105,7 +105,8 @@ std::string unavailable_reason(int a) {
     case NLOPT_LD_TNEWTON_PRECOND:
     case NLOPT_LD_TNEWTON_PRECOND_RESTART:
       return algorithm_string(a) +
-             " reads uninitialised memory in NLopt 2.7 (its runs depend on the heap's contents); use"
+             " reads uninitialised memory in NLopt 2.7 (its runs depend on the heap's contents); "
+             "use"
              " LD_TNEWTON or LD_TNEWTON_RESTART";
     default:
       return "";

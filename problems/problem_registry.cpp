@@ -7,9 +7,9 @@
 #ifdef QUADTUNE_HAVE_CERES
 #include "problems/quadrotor_derivatives.h"
 #endif
-#include "problems/robust_problem.h"
 #include "optimizers/test_functions.h"
 #include "problems/quadrotor_simulation.h"
+#include "problems/robust_problem.h"
 #include "util/join.h"
 
 namespace quadtune {

@@ -10,8 +10,8 @@
 #include <utility>
 #include <vector>
 
-#include "problems/tuning_problem.h"
 #include "optimizers/problem.h"
+#include "problems/tuning_problem.h"
 
 namespace quadtune {
 

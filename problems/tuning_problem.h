@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "problems/model_settings.h"
-#include "problems/variants.h"
 #include "plant/reference_table.h"
 #include "plant/simulator.h"
 #include "plant/trajectory.h"
+#include "problems/model_settings.h"
+#include "problems/variants.h"
 
 namespace quadtune {
 

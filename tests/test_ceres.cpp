@@ -11,11 +11,11 @@
 #include <string>
 #include <vector>
 
-#include "problems/problem_registry.h"
 #include "optimizers/minimize.h"
 #include "optimizers/observers.h"
 #include "optimizers/registry.h"
 #include "optimizers/test_functions.h"
+#include "problems/problem_registry.h"
 
 namespace quadtune {
 namespace {

@@ -11,12 +11,12 @@
 #include <string>
 #include <vector>
 
+#include "controllers/gains.h"
+#include "plant/reference_table.h"
 #include "problems/fitness.h"
 #include "problems/model_settings.h"
 #include "problems/problem_registry.h"
 #include "problems/quadrotor_simulation.h"
-#include "controllers/gains.h"
-#include "plant/reference_table.h"
 
 namespace quadtune {
 namespace {

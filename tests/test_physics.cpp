@@ -8,10 +8,10 @@
 #include <random>
 #include <span>
 
-#include "problems/quadrotor_simulation.h"
 #include "plant/dynamics.h"
 #include "plant/rk4.h"
 #include "plant/rotor.h"
+#include "problems/quadrotor_simulation.h"
 
 namespace quadtune {
 namespace {

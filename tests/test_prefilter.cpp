@@ -6,10 +6,10 @@
 #include <cmath>
 #include <span>
 
+#include "plant/reference_table.h"
 #include "problems/fitness.h"
 #include "problems/model_settings.h"
 #include "problems/quadrotor_simulation.h"
-#include "plant/reference_table.h"
 
 namespace quadtune {
 namespace {

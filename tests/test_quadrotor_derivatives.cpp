@@ -15,9 +15,9 @@
 #include <cmath>
 #include <vector>
 
+#include "optimizers/random.h"
 #include "problems/problem_registry.h"
 #include "problems/quadrotor_derivatives.h"
-#include "optimizers/random.h"
 
 namespace quadtune {
 namespace {

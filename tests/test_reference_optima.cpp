@@ -11,8 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "problems/problem_registry.h"
 #include "optimizers/test_functions.h"
+#include "problems/problem_registry.h"
 #include "reports/reference_optima.h"
 #include "tests/cli_runner.h"
 
