@@ -20,6 +20,7 @@
 #include "campaign/campaign.h"
 #include "optimizers/optimizer.h"
 #include "optimizers/registry.h"
+#include "tests/campaign_helpers.h"
 
 namespace quadtune {
 namespace {
@@ -27,15 +28,11 @@ namespace {
 namespace fs = std::filesystem;
 
 const OptimizerRegistry& registry() {
-  static const OptimizerRegistry r = builtin_optimizers();
-  return r;
+  return testing::builtin_registry();
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("quadtune-campaign-" + std::to_string(::getpid()) + "-" + name);
-  fs::remove_all(dir);
-  return dir;
+  return testing::fresh_temp_dir("campaign", name);
 }
 
 std::vector<std::string> lines_of(const fs::path& path) {

@@ -23,6 +23,7 @@
 #include "campaign/campaign.h"
 #include "campaign/campaign_lock.h"
 #include "campaign/result_record.h"
+#include "tests/campaign_helpers.h"
 #include "tests/child_process.h"
 
 namespace quadtune {
@@ -36,8 +37,7 @@ using testing::RunningChild;
 using testing::start_quadtune;
 
 const OptimizerRegistry& registry() {
-  static const OptimizerRegistry r = builtin_optimizers();
-  return r;
+  return testing::builtin_registry();
 }
 
 fs::path scratch(const std::string& name) {

@@ -29,6 +29,7 @@
 #include "optimizers/context.h"
 #include "optimizers/optimizer.h"
 #include "optimizers/registry.h"
+#include "tests/campaign_helpers.h"
 #include "tests/child_process.h"
 
 namespace quadtune {
@@ -346,15 +347,11 @@ TEST(SharedEvaluator, NeverSimulatesOnMoreCoresThanItHas) {
 // --- Campaigns -----------------------------------------------------------------------------
 
 const OptimizerRegistry& registry() {
-  static const OptimizerRegistry r = builtin_optimizers();
-  return r;
+  return testing::builtin_registry();
 }
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("quadtune-lanes-" + std::to_string(::getpid()) + "-" + name);
-  fs::remove_all(dir);
-  return dir;
+  return testing::fresh_temp_dir("lanes", name);
 }
 
 // The records of a results file without their wall times, sorted.
