@@ -2,7 +2,7 @@
 # Builds quadtune with AddressSanitizer and UndefinedBehaviorSanitizer (QUADTUNE_SANITIZE, at -O1)
 # into build-sanitize/ (or $QUADTUNE_BUILD_DIR) and runs the suite under them; any report fails
 # a test. Run it before committing a change to the plant, the optimizers or the campaign: it is
-# not part of CI, whose two cores would spend about 12 minutes on this build and 9 on these tests
+# not part of CI, whose two cores would spend about 12 minutes on this build and 5 on these tests
 # beside the Release build, the Release suite and the fuzzers (.ci/run; CI stays under 20
 # minutes). Extra arguments go to ctest (for example -R Campaign).
 #
