@@ -4,9 +4,14 @@
 // pages from mmap and gives them back at free. The large buffers that an evaluation allocates
 // and frees (a `step` flight's 40000 residuals, Ceres's 40000 x 12 Jacobian and the QR solver's
 // copy of it, a reference table) then cost a page fault per 4 KiB and the kernel's zeroing, every
-// time: a third of a `ceres` run's time was in the kernel. Serving them from the heap, and
-// keeping up to 128 MiB of freed memory instead of trimming it, halves the CPU time of
-// `quadtune tune --optimizer ceres --problem step --budget 300` (2.9 s to 1.45 s, user + sys).
+// time. So mmap is not used at all (M_MMAP_MAX 0: a thread's arena that cannot hold a block
+// passes it to the main heap), and up to 1 GiB of freed memory is kept instead of trimmed.
+// Measured, user + sys:
+// - `quadtune tune --optimizer ceres --problem step --budget 300`: 2.9 s to 1.45 s (with the mmap
+//   threshold at its 32 MiB maximum, the first version of this);
+// - `quadtune tune --optimizer ceres --problem robust:step --budget 200`: 42.4 s to 16.3 s, at
+//   374 MB peak instead of 328 MB. Its 16 flights make Ceres's Jacobian and scratch 61 MB each,
+//   beyond any threshold, and with IRLS every LM iteration is a new Solve that allocates them.
 // Allocation only: no result changes.
 
 #if defined(__GLIBC__)
@@ -17,8 +22,8 @@ namespace quadtune {
 
 inline void keep_large_allocations_in_the_heap() {
 #if defined(__GLIBC__)
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's largest (DEFAULT_MMAP_THRESHOLD_MAX)
-  mallopt(M_TRIM_THRESHOLD, 128 << 20);
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
 #endif
 }
 
