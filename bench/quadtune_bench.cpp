@@ -241,10 +241,17 @@ BENCHMARK(BM_HeldOutTables)->Unit(benchmark::kMillisecond)->Iterations(2);
 // as a plain 38-state RK4 loop with five right-hand sides per step, at the paper's gains.
 // BM_StepEvaluation and BM_StepBatch/<width> are measured against it in the same run.
 void BM_StepPlainLoop(benchmark::State& state) {
-  double j = 0.0;
-  for (auto _ : state)
-    benchmark::DoNotOptimize(j = plain::fly(plain::Scenario::kStep, kPaperGains.data()).j);
-  if (std::abs(j - 0.436295) > 0.436295e-4) state.SkipWithError("not MODEL.md section 8's J");
+  // Checked once, outside the timed loop: a value read back after DoNotOptimize may be garbage
+  // (its "+r" constraint tells GCC that the asm may have changed it).
+  const double j = plain::fly(plain::Scenario::kStep, kPaperGains.data()).j;
+  if (std::abs(j - 0.436295) > 0.436295e-4) {
+    state.SkipWithError(("not MODEL.md section 8's J: " + std::to_string(j)).c_str());
+    return;
+  }
+  for (auto _ : state) {
+    plain::Result result = plain::fly(plain::Scenario::kStep, kPaperGains.data());
+    benchmark::DoNotOptimize(result);
+  }
   set_step_counters(state, 10000);
 }
 BENCHMARK(BM_StepPlainLoop)->Unit(benchmark::kMillisecond);
