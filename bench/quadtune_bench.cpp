@@ -8,6 +8,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <exception>
@@ -17,6 +18,8 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "bench/plain_loop.h"
 #include "campaign/campaign.h"
@@ -422,7 +425,10 @@ BENCHMARK_CAPTURE(BM_CellThreadScaling, scalar_bobyqa, "nlopt:LN_BOBYQA")
 // nlopt:LN_SBPLX over `seeds` seeds on `problem`, run as `quadtune campaign --jobs 1` runs its
 // cells (records and their generalisation flights included), with --lane-sharing on or off.
 // Items per second are evaluations per second of the whole campaign; on/off of the same problem
-// in one run is the speed-up.
+// in one run is the speed-up. Every quadrotor record also carries its held-out test (128 flights,
+// the same cost on and off, on the one core), which for these short cells is much of the wall
+// time: `evals_per_s_tuning` leaves the records' held_out.seconds out, the speed-up of the
+// tuning itself.
 void lane_sharing_campaign(benchmark::State& state, const std::string& problem, std::size_t seeds,
                            std::size_t budget, bool sharing) {
   const OptimizerRegistry registry = builtin_optimizers();
@@ -433,14 +439,25 @@ void lane_sharing_campaign(benchmark::State& state, const std::string& problem, 
       registry);
   const std::vector<CampaignCell> cells = campaign_cells(config);
   std::size_t evaluations = 0;
+  double held_out_seconds = 0.0, wall_seconds = 0.0;
   for (auto _ : state) {
+    const auto start = std::chrono::steady_clock::now();
     const std::exception_ptr error = run_cells(
         config, registry, cells, 1,
-        [&](const std::string&, std::size_t count) { evaluations += count; }, {}, sharing);
+        [&](const std::string& record, std::size_t count) {
+          evaluations += count;
+          const nlohmann::json held_out = nlohmann::json::parse(record).at("held_out");
+          if (held_out.is_object()) held_out_seconds += held_out.at("seconds").get<double>();
+        },
+        {}, sharing);
+    wall_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (error) state.SkipWithError("a cell failed");
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(evaluations));
   state.counters["cells"] = static_cast<double>(cells.size());
+  state.counters["held_out_s"] = held_out_seconds;
+  state.counters["evals_per_s_tuning"] =
+      static_cast<double>(evaluations) / std::max(wall_seconds - held_out_seconds, 1e-9);
 }
 
 void register_lane_sharing_benchmarks() {
