@@ -57,7 +57,6 @@ TuningRun run_tuning(const Optimizer& optimizer, std::string_view problem_name,
         make_quadrotor_problem(problem_name, settings));
     problem = as_generic_problem(quadrotor);
   }
-  if (!shares_lanes(problem_name)) lanes = nullptr;
   // The same problem with the same settings shares lanes.
   if (lanes)
     problem = lanes->share(std::string(problem_name) + " " + to_json(settings).dump(), problem);

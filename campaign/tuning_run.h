@@ -30,9 +30,9 @@ class SharedEvaluator;
 bool shares_lanes(std::string_view problem);
 
 // Throws std::invalid_argument for an unknown problem or one the optimizer cannot run on. With
-// `lanes` and a problem that shares_lanes, the run's objective evaluations share SIMD lanes with
-// other cells' (a campaign's --lane-sharing, campaign/shared_evaluator.h); the run is the same
-// either way.
+// `lanes`, the run's objective evaluations share SIMD lanes with other cells' (a campaign's
+// --lane-sharing, campaign/shared_evaluator.h; the campaign passes them for the problems that
+// shares_lanes); the run is the same either way.
 TuningRun run_tuning(const Optimizer& optimizer, std::string_view problem,
                      const ModelSettings& settings, std::size_t budget, std::uint64_t seed,
                      std::vector<Observer*> observers = {}, SharedEvaluator* lanes = nullptr);
