@@ -135,7 +135,8 @@ std::string training_headline_from_records(const fs::path& campaign) {
   for (const auto& k : nominal_keys) all_tied = all_tied && k.second == nominal_keys[0].second;
   const std::string nominal = leader_from_records(campaign, "step");
   const std::string robust = leader_from_records(campaign, "robust:step");
-  if (nominal == robust) return "## Robust training does not change the winner: " + nominal;
+  if (nominal == robust)
+    return "## Robust training does not change the winner: " + nominal + " ranks first";
   if (all_tied)
     return "## Robust training finds a winner where nominal training has none: trained on step, "
            "every optimizer ties";
