@@ -33,6 +33,10 @@ option(QUADTUNE_WITH_PAGMO "The pagmo:<algorithm> optimizers (Debian libpagmo-de
 # Off by default, since MPI is a heavy dependency; scripts/build.sh (and so CI) turns it on.
 option(QUADTUNE_WITH_MPI
   "quadtune campaign under mpirun spreads the cells over the ranks (Debian libopenmpi-dev)" OFF)
+# The quadtune tool loads Ceres, pagmo and MPI when first used, from modules of its own
+# (cli/backend_modules.h): linked at start-up they cost every process about 14 ms here. Off links
+# them into the tool, as into every other program.
+option(QUADTUNE_TOOL_MODULES "The quadtune tool loads its Ceres, pagmo and MPI backends on demand" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
@@ -117,6 +121,7 @@ function(quadtune_precompile_headers target)
 endfunction()
 
 include(cmake/GitRevision.cmake)
+include(GNUInstallDirs)
 
 # The optimizer layer's own sources (no NLopt, Ceres or pagmo): the library's, and those the
 # fuzz targets' parsers compile (tests/fuzz/CMakeLists.txt).
@@ -186,7 +191,8 @@ if(QUADTUNE_WITH_CERES)
   # One Jet size per file, so they compile in parallel.
   target_sources(quadtune PRIVATE problems/quadrotor_derivatives.cpp
     problems/quadrotor_derivatives_3.cpp problems/quadrotor_derivatives_12.cpp
-    problems/quadrotor_derivatives_18.cpp optimizers/ceres_optimizer.cpp)
+    problems/quadrotor_derivatives_18.cpp optimizers/ceres_options.cpp
+    optimizers/ceres_optimizer.cpp)
   if(QUADTUNE_SANITIZE)
     # Under UBSan, GCC spends minutes on the inlined Jet simulations (over 4 minutes for
     # Jet<18> at -O3, 8 s with ASan alone); without inlining they take seconds, still fully
@@ -221,7 +227,7 @@ if(QUADTUNE_WITH_PAGMO)
 endif()
 if(QUADTUNE_WITH_MPI)
   # mpi.h stays inside campaign_mpi.cpp: users of the library need MPI to link, not to compile.
-  target_sources(quadtune PRIVATE campaign/campaign_mpi.cpp)
+  target_sources(quadtune PRIVATE campaign/mpi_launcher.cpp campaign/campaign_mpi.cpp)
   target_compile_definitions(quadtune PUBLIC QUADTUNE_HAVE_MPI)
   target_link_libraries(quadtune PRIVATE MPI::MPI_C)
 endif()
@@ -302,6 +308,57 @@ add_executable(quadtune_cli cli/main.cpp)
 set_target_properties(quadtune_cli PROPERTIES OUTPUT_NAME quadtune)
 target_link_libraries(quadtune_cli PRIVATE quadtune_cli_library quadtune_flags)
 
+# The tool's backend modules (QUADTUNE_TOOL_MODULES, cli/backend_modules.h): each compiles its
+# backend's one source again, position-independent and with its symbols hidden but the entry point,
+# beside the tool in the build tree and in lib/quadtune when installed. cli/backend_loaders.cpp,
+# linked ahead of libquadtune.a, takes the place of those sources in the tool, and --as-needed
+# leaves their libraries out.
+set(QUADTUNE_MODULES "")
+function(quadtune_backend_module name source)
+  add_library(quadtune_${name}_module MODULE ${source})
+  set_target_properties(quadtune_${name}_module PROPERTIES PREFIX "" OUTPUT_NAME quadtune-${name}
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+  target_include_directories(quadtune_${name}_module PRIVATE
+    $<TARGET_PROPERTY:quadtune,INTERFACE_INCLUDE_DIRECTORIES>)
+  target_include_directories(quadtune_${name}_module SYSTEM PRIVATE ${QUADTUNE_XSIMD_INCLUDE_DIRS})
+  target_compile_definitions(quadtune_${name}_module PRIVATE
+    $<TARGET_PROPERTY:quadtune,INTERFACE_COMPILE_DEFINITIONS>)
+  target_link_libraries(quadtune_${name}_module PRIVATE quadtune_flags nlohmann_json::nlohmann_json
+    ${ARGN})
+  string(TOUPPER ${name} upper)
+  target_compile_definitions(quadtune_cli PRIVATE
+    QUADTUNE_${upper}_MODULE="$<TARGET_FILE_NAME:quadtune_${name}_module>")
+  add_dependencies(quadtune_cli quadtune_${name}_module)
+  set(QUADTUNE_MODULES ${QUADTUNE_MODULES} quadtune_${name}_module PARENT_SCOPE)
+endfunction()
+if(QUADTUNE_TOOL_MODULES)
+  target_sources(quadtune_cli PRIVATE cli/backend_modules.cpp cli/backend_loaders.cpp)
+  target_link_libraries(quadtune_cli PRIVATE ${CMAKE_DL_LIBS})
+  target_link_options(quadtune_cli PRIVATE LINKER:--as-needed
+    LINKER:--dynamic-list=${PROJECT_SOURCE_DIR}/cli/tool_exports.list)
+  set_property(TARGET quadtune_cli APPEND PROPERTY LINK_DEPENDS
+    ${PROJECT_SOURCE_DIR}/cli/tool_exports.list)
+  file(RELATIVE_PATH QUADTUNE_MODULE_DIR ${CMAKE_INSTALL_FULL_BINDIR}
+    ${CMAKE_INSTALL_FULL_LIBDIR}/quadtune)
+  set_source_files_properties(cli/backend_modules.cpp PROPERTIES
+    COMPILE_DEFINITIONS QUADTUNE_MODULE_DIR="${QUADTUNE_MODULE_DIR}")
+  if(QUADTUNE_WITH_CERES)
+    quadtune_backend_module(ceres optimizers/ceres_optimizer.cpp Ceres::ceres)
+  endif()
+  if(QUADTUNE_WITH_PAGMO)
+    # libpagmo.a is not position-independent, so the module links the shared libpagmo (whose
+    # start-up costs it about 90 ms, once per process that runs a pagmo optimizer).
+    quadtune_backend_module(pagmo optimizers/pagmo_adapter.cpp ${QUADTUNE_PAGMO_SHARED}
+      Threads::Threads Boost::boost Boost::serialization Eigen3::Eigen)
+    target_include_directories(quadtune_pagmo_module SYSTEM PRIVATE
+      $<TARGET_PROPERTY:Pagmo::pagmo,INTERFACE_INCLUDE_DIRECTORIES>)
+  endif()
+  if(QUADTUNE_WITH_MPI)
+    quadtune_backend_module(mpi campaign/campaign_mpi.cpp MPI::MPI_C)
+  endif()
+endif()
+
 if(QUADTUNE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_executable(quadtune-bench bench/quadtune_bench.cpp)
@@ -320,15 +377,17 @@ if(QUADTUNE_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
-# Installation: the libraries, their headers under include/quadtune, the tool, and a CMake
-# package so that `find_package(quadtune CONFIG)` works from a user's own project.
-include(GNUInstallDirs)
+# Installation: the libraries, their headers under include/quadtune, the tool and its modules,
+# and a CMake package so that `find_package(quadtune CONFIG)` works from a user's own project.
 include(CMakePackageConfigHelpers)
 install(TARGETS quadtune quadtune_reports quadtune_cli_library quadtune_cli
   EXPORT quadtuneTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(QUADTUNE_MODULES)
+  install(TARGETS ${QUADTUNE_MODULES} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/quadtune)
+endif()
 install(DIRECTORY plant controllers optimizers problems campaign cli reports util
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quadtune
   FILES_MATCHING PATTERN "*.h")

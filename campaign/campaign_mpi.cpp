@@ -8,9 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
 #include <exception>
-#include <initializer_list>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -45,13 +43,6 @@ int world_size() {
   int size = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   return size;
-}
-
-// The first of `names` set in the environment, or null.
-const char* first_variable(std::initializer_list<const char*> names) {
-  for (const char* name : names)
-    if (const char* value = std::getenv(name)) return value;
-  return nullptr;
 }
 
 nlohmann::json failure_json(const Failure& failure) {
@@ -124,34 +115,29 @@ bool launched() {
   int initialized = 0, finalized = 0;
   MPI_Initialized(&initialized);
   MPI_Finalized(&finalized);
-  // Open MPI, MPICH's Hydra, and PMIx launchers (Slurm's srun --mpi=pmix, Open MPI's prterun).
-  return first_variable({"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK"}) != nullptr ||
-         (initialized && !finalized);
+  return launcher_environment() || (initialized && !finalized);
 }
 
-int launcher_rank() {
-  const char* rank = first_variable({"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK"});
-  return rank ? std::atoi(rank) : 0;
-}
-
-Session::Session() {
+SessionState open_session() {
   int initialized = 0, finalized = 0;
   MPI_Initialized(&initialized);
   MPI_Finalized(&finalized);
   if (finalized)
     throw std::runtime_error("MPI was finalised already: one MPI campaign per process");
+  SessionState state;
   if (!initialized) {
     // Open MPI and MPICH provide at least MPI_THREAD_FUNNELED.
     int provided = 0;
     MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
-    owned_ = true;
+    state.owned = true;
   }
-  rank_ = world_rank();
-  size_ = world_size();
+  state.rank = world_rank();
+  state.size = world_size();
+  return state;
 }
 
-Session::~Session() {
-  if (owned_) MPI_Finalize();
+void close_session(const SessionState& state) {
+  if (state.owned) MPI_Finalize();
 }
 
 std::optional<Failure> agree(const std::optional<Failure>& mine) {
@@ -329,6 +315,12 @@ CampaignOutcome run_campaign_mpi(const CampaignConfig& config, const OptimizerRe
                                        : follow(config, registry, share, options);
   if (end.contains("failure")) raise(failure_from(end["failure"]));
   return outcome_from(end.at("outcome"));
+}
+
+const MpiBackend* quadtune_mpi_backend() {
+  static const MpiBackend backend{&mpi::launched, &mpi::open_session, &mpi::close_session,
+                                  &mpi::agree, &run_campaign_mpi};
+  return &backend;
 }
 
 }  // namespace quadtune

@@ -33,31 +33,43 @@
 namespace quadtune {
 namespace mpi {
 
-// Whether this process was started by an MPI launcher (mpirun or mpiexec of Open MPI or MPICH,
-// Slurm's srun) or its program initialised MPI already. Without either, `quadtune campaign` runs
-// as a single process and never initialises MPI.
+// Whether this process's environment names an MPI launcher (mpirun or mpiexec of Open MPI or
+// MPICH, Slurm's srun): no MPI call (campaign/mpi_launcher.cpp).
+bool launcher_environment();
+
+// Whether this process was started by an MPI launcher (launcher_environment) or its program
+// initialised MPI already. Without either, `quadtune campaign` runs as a single process and never
+// initialises MPI.
 bool launched();
 
 // The rank the launcher gave this process, read from its environment before MPI is initialised
-// (0 if not launched).
+// (0 if not launched; campaign/mpi_launcher.cpp).
 int launcher_rank();
+
+// What Session holds: whether it initialised MPI, and this process's rank among how many.
+struct SessionState {
+  bool owned = false;
+  int rank = 0;
+  int size = 1;
+};
+// Session's MPI calls.
+SessionState open_session();
+void close_session(const SessionState& state);
 
 // Initialises MPI (MPI_THREAD_FUNNELED) unless the program did already, and finalises it on
 // destruction if it initialised it. MPI cannot be initialised twice in a process: a second
 // Session after the first one finalised throws std::runtime_error.
 class Session {
  public:
-  Session();
-  ~Session();
+  Session() : state_(open_session()) {}
+  ~Session() { close_session(state_); }
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
-  int rank() const { return rank_; }
-  int size() const { return size_; }
+  int rank() const { return state_.rank; }
+  int size() const { return state_.size; }
 
  private:
-  bool owned_ = false;
-  int rank_ = 0;
-  int size_ = 1;
+  SessionState state_;
 };
 
 // A failure the ranks agree on: a status and a message.
@@ -79,5 +91,18 @@ std::optional<Failure> agree(const std::optional<Failure>& mine);
 // ranks that parsed different configs; std::runtime_error otherwise.
 CampaignOutcome run_campaign_mpi(const CampaignConfig& config, const OptimizerRegistry& registry,
                                  const CampaignRunOptions& options, std::ostream& log);
+
+// The entry point of the quadtune tool's MPI module (campaign_mpi.cpp, the only unit that calls
+// MPI): the tool loads these from it on first use (cli/backend_loaders.cpp), so that a process
+// that is not launched by mpirun never loads Open MPI's libraries.
+struct MpiBackend {
+  bool (*launched)();
+  mpi::SessionState (*open_session)();
+  void (*close_session)(const mpi::SessionState&);
+  std::optional<mpi::Failure> (*agree)(const std::optional<mpi::Failure>&);
+  CampaignOutcome (*run_campaign)(const CampaignConfig&, const OptimizerRegistry&,
+                                  const CampaignRunOptions&, std::ostream&);
+};
+extern "C" [[gnu::visibility("default")]] const MpiBackend* quadtune_mpi_backend();
 
 }  // namespace quadtune

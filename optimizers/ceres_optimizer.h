@@ -134,6 +134,14 @@ struct CeresOptionsFor : CeresOptions {
 std::string check_ceres(const Problem& problem, CeresDerivatives derivatives);
 Outcome run_ceres(Context& context, const CeresOptions& options, CeresDerivatives derivatives);
 
+// The entry point of the quadtune tool's Ceres module (the only call into Ceres): the tool loads
+// run_ceres from it on first use (cli/backend_loaders.cpp), so that a process that runs no ceres
+// optimizer never loads Ceres and its libraries.
+struct CeresBackend {
+  Outcome (*run)(Context&, const CeresOptions&, CeresDerivatives);
+};
+extern "C" [[gnu::visibility("default")]] const CeresBackend* quadtune_ceres_backend();
+
 template <CeresDerivatives D>
 class CeresLevenbergMarquardt {
  public:

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstddef>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,13 @@ namespace quadtune {
 struct RunInterrupted {};
 struct BudgetExhausted : RunInterrupted {};
 struct StopRequested : RunInterrupted {};
+
+// An optimizer whose implementation cannot be had in this process (the quadtune tool's module of
+// it is missing or does not load, cli/backend_modules.h): an error of the installation, not a
+// failed run, so minimize() lets it through and no result is recorded.
+struct ImplementationUnavailable : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
 
 // For adapters of libraries (NLopt, Ceres) whose callbacks must not be unwound by an exception:
 // guard() runs a callback body and swallows a RunInterrupted, remembering it; the callback then

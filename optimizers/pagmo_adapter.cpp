@@ -226,4 +226,10 @@ Outcome PagmoOptimizer::run(Context& context) const {
   }
 }
 
+const PagmoBackend* quadtune_pagmo_backend() {
+  static const PagmoBackend backend{
+      [](const PagmoOptimizer& optimizer, Context& context) { return optimizer.run(context); }};
+  return &backend;
+}
+
 }  // namespace quadtune

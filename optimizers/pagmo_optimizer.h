@@ -446,4 +446,12 @@ class PagmoOptimizer {
   Options options_;
 };
 
+// The entry point of the quadtune tool's pagmo module (pagmo_adapter.cpp, the only unit that calls
+// pagmo): the tool loads PagmoOptimizer::run from it on first use (cli/backend_loaders.cpp), so
+// that a process that runs no pagmo optimizer never loads pagmo, Boost.Serialization and TBB.
+struct PagmoBackend {
+  Outcome (*run)(const PagmoOptimizer&, Context&);
+};
+extern "C" [[gnu::visibility("default")]] const PagmoBackend* quadtune_pagmo_backend();
+
 }  // namespace quadtune

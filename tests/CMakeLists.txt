@@ -41,7 +41,8 @@ add_executable(quadtune-tests
   test_variants.cpp
   test_robust_problem.cpp
   test_held_out.cpp
-  test_robustness_report.cpp)
+  test_robustness_report.cpp
+  test_backend_modules.cpp)
 if(QUADTUNE_WITH_CERES)
   target_sources(quadtune-tests PRIVATE test_ceres.cpp test_quadrotor_derivatives.cpp)
 endif()
@@ -84,6 +85,19 @@ if(QUADTUNE_WITH_PAGMO)
     COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM}
             "-DOBJECTS=$<JOIN:$<TARGET_OBJECTS:quadtune>,|>|$<JOIN:$<TARGET_OBJECTS:quadtune_cli_library>,|>|$<JOIN:$<TARGET_OBJECTS:quadtune-tests>,|>"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/pagmo/check_symbols.cmake)
+endif()
+
+# The tool starts without Ceres, pagmo or MPI, and its modules are beside it (cli/backend_modules.h).
+if(QUADTUNE_TOOL_MODULES)
+  find_program(QUADTUNE_READELF NAMES readelf REQUIRED)
+  set(modules "")
+  foreach(module ${QUADTUNE_MODULES})
+    list(APPEND modules $<TARGET_FILE_NAME:${module}>)
+  endforeach()
+  add_test(NAME Tool.StartsWithoutTheBackendsLibraries
+    COMMAND ${CMAKE_COMMAND} -DREADELF=${QUADTUNE_READELF} -DQUADTUNE=$<TARGET_FILE:quadtune_cli>
+            "-DMODULES=$<JOIN:${modules},|>"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/tool/check_libraries.cmake)
 endif()
 
 # `quadtune campaign` under mpirun on two ranks against a single process, resume, and failures.

@@ -1,0 +1,26 @@
+# CTest script: the quadtune tool starts without the libraries of its backend modules
+# (cli/backend_modules.h), which it loads only when a run needs them. Fails when any of them is
+# among the tool's NEEDED entries, or when a module is missing beside it.
+#   cmake -DREADELF=... -DQUADTUNE=path/to/quadtune -DMODULES="a.so|b.so" -P check_libraries.cmake
+execute_process(COMMAND ${READELF} -d ${QUADTUNE} OUTPUT_VARIABLE text RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "${READELF} -d ${QUADTUNE} failed")
+endif()
+string(REGEX MATCHALL "\\(NEEDED\\)[^\n]*" needed "${text}")
+if(NOT needed)
+  message(FATAL_ERROR "no NEEDED entry read from ${QUADTUNE}")
+endif()
+foreach(entry ${needed})
+  if(entry MATCHES "ceres|glog|gflags|cholmod|spqr|cxsparse|lapack|blas|atlas|gfortran|mpi|open-pal|open-rte|hwloc|boost|tbb|pagmo")
+    message(FATAL_ERROR "the tool links a backend's library at start-up: ${entry}")
+  endif()
+endforeach()
+get_filename_component(directory ${QUADTUNE} DIRECTORY)
+string(REPLACE "|" ";" modules "${MODULES}")
+foreach(module ${modules})
+  if(NOT EXISTS ${directory}/${module})
+    message(FATAL_ERROR "${module} is not beside the tool in ${directory}")
+  endif()
+endforeach()
+list(LENGTH needed count)
+message(STATUS "the tool needs ${count} libraries, none of a backend's")
