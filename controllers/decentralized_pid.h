@@ -101,7 +101,8 @@ class DecentralizedPid {
   // The fitness samples' errors (MODEL.md sections 7 and 9.2-9.3) at the true state `x`, against
   // the filtered references and the attitude commands in effect: the same expressions as
   // evaluate()'s, which they equal when the controller reads the true state.
-  void tracking_errors(const FilteredReference& ref, const T* x, const T& phi_command,
+  template <class Reference>
+  void tracking_errors(const Reference& ref, const T* x, const T& phi_command,
                        const T& theta_command, T* error) const {
     error[kLoopX] = T(ref.value[0]) - x[kX];
     error[kLoopY] = T(ref.value[1]) - x[kY];

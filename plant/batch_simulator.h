@@ -34,34 +34,6 @@ auto diverged_lanes(const State& y, double divergence_angle) {
   return diverged;
 }
 
-// The filtered references of each lane's own step (lanes of a refilled batch run at different
-// steps): what ClosedLoop::derivative reads of a FilteredReference, one value per lane.
-template <class Batch>
-struct LaneReference {
-  Batch value[kReferenceChannels];
-  Batch rate[kReferenceChannels];
-};
-
-// The references at stage `stage` of each lane's step.
-template <class Batch, std::size_t kLanes>
-LaneReference<Batch> lane_reference(const ReferenceTable& table,
-                                    const std::array<long, kLanes>& step, int stage) {
-  double value[kReferenceChannels][kLanes], rate[kReferenceChannels][kLanes];
-  for (std::size_t lane = 0; lane < kLanes; ++lane) {
-    const FilteredReference& r = table.at(step[lane], stage);
-    for (int c = 0; c < kReferenceChannels; ++c) {
-      value[c][lane] = r.value[c];
-      rate[c][lane] = r.rate[c];
-    }
-  }
-  LaneReference<Batch> out;
-  for (int c = 0; c < kReferenceChannels; ++c) {
-    out.value[c] = Batch::load_unaligned(value[c]);
-    out.rate[c] = Batch::load_unaligned(rate[c]);
-  }
-  return out;
-}
-
 // run_simulation (along the shared table) for `count` candidates through the Batch::size lanes of
 // `loop`, one result per candidate, each the one run_simulation gives that candidate alone, bit
 // for bit. `load(lane, candidate)` puts a candidate's gains into a lane of the loop's controller.

@@ -1,11 +1,15 @@
 #pragma once
 
-// run_flight (plant/flight_simulator.h) for Batch::size candidates at once, one per SIMD lane:
-// a diverged lane is frozen with its failing step, as run_batch_simulation does
-// (plant/batch_simulator.h), and every lane reads the same tabulated disturbances.
+// run_flight (plant/flight_simulator.h) for several candidates at once, one per SIMD lane:
+// run_flight_batch flies Batch::size of them (the variants of problems/variant_batch.h, each lane
+// under settings of its own), a diverged lane frozen with its failing step; and
+// run_refilling_flight_batch flies any number through the lanes, a lane whose candidate has
+// diverged or finished taking the next one, as run_refilling_batch does for the idealised loop
+// (plant/batch_simulator.h).
 
 #include <array>
 #include <cstddef>
+#include <vector>
 
 #include "plant/batch_simulator.h"
 #include "plant/flight_simulator.h"
@@ -63,6 +67,136 @@ auto run_flight_batch(Stepper& stepper, double divergence_angle, double hover_sp
     set_flight_metrics(r, lane_sums, sums.saturated.get(lane), sums.squared_effort.get(lane),
                        r.diverged ? r.steps - 1 : r.steps);
   }
+  return results;
+}
+
+// run_flight for `count` candidates through the Batch::size lanes of `stepper`, one result per
+// candidate, each the one run_flight gives that candidate alone, bit for bit. `load(lane,
+// candidate)` puts a candidate's gains into a lane of the stepper's controller. A lane whose
+// candidate has diverged or finished takes the next pending candidate (refill), from the flight's
+// start (FlightStepper::restart), at the next tick, or with a sampled controller at the next
+// control instant; lanes then run at different steps, each reading its own step's references,
+// noise and wind. Lanes with no candidate left stay at rest. `ticks`, when given, receives the
+// steps the batch took.
+template <class Stepper, class Load>
+std::vector<SimulationResult<double>> run_refilling_flight_batch(Stepper& stepper,
+                                                                 double divergence_angle,
+                                                                 double hover_speed,
+                                                                 std::size_t count, Load&& load,
+                                                                 long* ticks = nullptr) {
+  using Batch = typename Stepper::Scalar;
+  using Mask = typename Batch::batch_bool_type;
+  constexpr std::size_t kLanes = Batch::size;
+  constexpr int kTracked = Stepper::kTrackedCount;
+  const long steps = stepper.steps();
+  const long period = stepper.control_period();
+
+  std::vector<SimulationResult<double>> results(count);
+  for (SimulationResult<double>& r : results) {
+    r.planned_steps = steps;
+    r.duration = static_cast<double>(steps) * stepper.dt();
+  }
+  if (count == 0) return results;
+  double lane_numbers[kLanes];
+  for (std::size_t lane = 0; lane < kLanes; ++lane) lane_numbers[lane] = static_cast<double>(lane);
+  const Batch lane_number = Batch::load_unaligned(lane_numbers);
+  auto only = [&](std::size_t lane) { return lane_number == Batch(static_cast<double>(lane)); };
+
+  const Batch zero(0.0);
+  const Batch upper(stepper.max_squared_speed());
+  FlightSums<Batch, Batch, kTracked> sums;
+  sums.squared_error.fill(zero);
+  sums.squared_effort = zero;
+  sums.saturated = zero;
+  std::array<std::size_t, kLanes> candidate{};
+  std::size_t next = 0;  // the next pending candidate
+  Mask running(false);
+  // The lanes not running take the next candidates, from tick n.
+  auto refill = [&](long n) {
+    Mask started(false);
+    for (std::size_t lane = 0; lane < kLanes && next < count; ++lane)
+      if (!running.get(lane)) {
+        load(lane, next);
+        candidate[lane] = next++;
+        started = started | only(lane);
+      }
+    if (none(started)) return;
+    for (Batch& v : sums.squared_error) v = select(started, zero, v);
+    sums.squared_effort = select(started, zero, sums.squared_effort);
+    sums.saturated = select(started, zero, sums.saturated);
+    stepper.restart(started, n);
+    running = running | started;
+  };
+  // The lanes with no candidate take the clock of a running lane, or tick n's (all of them: one
+  // may have followed a lane that just finished, and must not step past the tables' end).
+  auto idle = [&](long n) {
+    long start = n;
+    for (std::size_t lane = 0; lane < kLanes; ++lane)
+      if (running.get(lane)) {
+        start = stepper.start_of(lane);
+        break;
+      }
+    stepper.set_clock(!running, start);
+  };
+  // The lane's candidate is done after `samples` samples; its lane is free.
+  auto finish = [&](std::size_t lane, long samples) {
+    SimulationResult<double>& r = results[candidate[lane]];
+    FlightSums<double, double, kTracked> lane_sums;
+    for (int i = 0; i < kTracked; ++i) lane_sums.squared_error[i] = sums.squared_error[i].get(lane);
+    set_flight_metrics(r, lane_sums, sums.saturated.get(lane), sums.squared_effort.get(lane),
+                       samples);
+    running = running & !only(lane);
+  };
+
+  refill(0);
+  stepper.node(0);
+  long n = 0;  // the tick: lane l is at its node n - start_l
+  for (;;) {
+    stepper.advance(n);  // every running lane's step n - start_l
+    const Mask failed = running & diverged_lanes(stepper.state(), divergence_angle);
+    if (any(failed)) {
+      for (std::size_t lane = 0; lane < kLanes; ++lane)
+        if (failed.get(lane)) {
+          const long step = n - stepper.start_of(lane);
+          mark_diverged(results[candidate[lane]], step, stepper.dt());
+          finish(lane, step);  // the samples before its failing step
+        }
+      idle(n + 1);
+    }
+    if (!all(running)) stepper.freeze(running);
+    ++n;
+    Mask fresh(false);  // lanes starting at tick n: node n is their node 0, no sample
+    if (!all(running) && next < count && (period == 0 || n % period == 0)) {
+      const Mask before = running;
+      refill(n);
+      fresh = running & !before;
+    }
+    if (none(running) && next == count) break;  // else lanes wait for a control instant
+    const auto sample = stepper.node(n);
+    const Mask counted = running & !fresh;
+    for (int i = 0; i < kTracked; ++i) {
+      const Batch& e = sample.control.error[i];
+      sums.squared_error[i] = sums.squared_error[i] + select(counted, e * e, zero);
+    }
+    sums.squared_effort = sums.squared_effort +
+                          select(counted, relative_speed_squares(sample.speeds, hover_speed), zero);
+    Mask outside(false);
+    for (const Batch& w : sample.commanded) outside = outside | (w < zero) | (w > upper);
+    sums.saturated = sums.saturated + select(counted & outside, Batch(1.0), zero);
+    // Candidates at their last node are done.
+    Mask done(false);
+    for (std::size_t lane = 0; lane < kLanes; ++lane)
+      if (counted.get(lane) && n - stepper.start_of(lane) == steps) {
+        results[candidate[lane]].steps = steps;
+        finish(lane, steps);
+        done = done | only(lane);
+      }
+    if (any(done)) {
+      if (none(running) && next == count) break;
+      idle(n);
+    }
+  }
+  if (ticks) *ticks = n;
   return results;
 }
 

@@ -24,7 +24,11 @@
 //
 // A FlightStepper is one flight: node(n) processes node n (the controller, continuous or at a
 // control instant, and any command taking effect) and returns the fitness sample there;
-// advance(n) integrates step n. A Controller provides, besides ClosedLoop's interface,
+// advance(n) integrates step n. In a refilled batch (run_refilling_flight_batch) n is the batch's
+// tick and each lane flies its own candidate from a tick of its own (restart): lane l's node is
+// then n - start_l, and it reads its own step's references, noise and wind, so that it computes
+// what the candidate's flight alone computes. A Controller provides, besides ClosedLoop's
+// interface,
 //   void tracking_errors(const FilteredReference&, const Scalar* x, const Scalar& phi_command,
 //                        const Scalar& theta_command, Scalar* error) const;
 // and its Output has phi_command and theta_command.
@@ -170,8 +174,10 @@ class FlightPlant {
     return w;
   }
 
-  // d/dt of the plant state; `wind` is the air's velocity (3 values) or null without drag.
-  void derivative(const T* x, const AttitudeTrig<T>& trig, const Drive& d, const P* wind,
+  // d/dt of the plant state; `wind` is the air's velocity (3 values, of type P, or T when the
+  // lanes read their own rows) or null without drag.
+  template <class Wind>
+  void derivative(const T* x, const AttitudeTrig<T>& trig, const Drive& d, const Wind* wind,
                   T* dx) const {
     plant_derivative(constants_, x, trig, body(x, d), dx);
     if (wind) {  // F = -drag (v - v_w), x'' += F / m (9.4)
@@ -239,6 +245,14 @@ class FlightStepper {
   static constexpr int kStateSize = kPlantPart + (kSampled ? 0 : kTrackedCount);
   using State = std::array<T, kStateSize>;
   using Sample = FlightNode<T, kTrackedCount, P>;
+  // A SIMD batch (lanes that may run at different steps once refilled), or one flight.
+  static constexpr bool kLaneBatch = requires { typename T::batch_bool_type; };
+  static constexpr std::size_t kLanes = [] {
+    if constexpr (kLaneBatch)
+      return T::size;
+    else
+      return std::size_t{1};
+  }();
 
   FlightStepper(const PlantSettings& settings, const Controller& controller,
                 const References& table, FlightDisturbances disturbances, ControlSchedule schedule)
@@ -273,10 +287,10 @@ class FlightStepper {
                T(0.0)},
         active_(hover_) {
     const PlantSettings& settings = lanes[0];
+    hover_speed_ = hover_rotor_speed(settings.parameters);
     y_.fill(T(0.0));  // MODEL.md section 5; the rotors start at the hover speed (9.1)
     if constexpr (kLagged)
-      for (int i = 0; i < 4; ++i)
-        y_[kPlantStateSize + i] = T(hover_rotor_speed(settings.parameters));
+      for (int i = 0; i < 4; ++i) y_[kPlantStateSize + i] = T(hover_speed_);
     if constexpr (kSampled) {
       integral_.fill(T(0.0));
       // Commands in flight: those of the instants within the longest delay, and none that would
@@ -296,14 +310,15 @@ class FlightStepper {
   // the fitness sample at t_n (MODEL.md 5, 9.2).
   Sample node(long n) {
     Sample s;
-    s.wind = wind_at(n);
+    s.wind = wind_at(n - start_[0]);  // lane 0's, for recorders (a single flight's)
     if constexpr (kSampled) {
       if (n % period_ == 0) control_instant(n);
       s.measured = last_measured_;
       take_effect(n);
       fill_sample(n, active_, s);
     } else {
-      const auto out = evaluate(n, table_.node(n), y_, k1_, &s);
+      const auto out = with_reference(
+          n, kStageStart, [&](const auto& ref) { return evaluate(n, ref, y_, k1_, &s); });
       const auto& u = out.control;
       fill_sample(n, {n, out.drive, u.u1, u.u2, u.u3, u.u4, u.phi_command, u.theta_command}, s);
     }
@@ -319,7 +334,7 @@ class FlightStepper {
                   [&](int, const State& ys, State& k) { plant_rates(n, ys, k); });
     } else {
       rk4_advance(y_, k1_, table_.dt(), [&](int stage, const State& ys, State& k) {
-        rates(n, table_.at(n, stage), ys, k);
+        with_reference(n, stage, [&](const auto& ref) { rates(n, ref, ys, k); });
       });
     }
   }
@@ -336,6 +351,39 @@ class FlightStepper {
     }
   }
 
+  // Refilled batches: the lanes of `lanes` start a flight of their own at tick n, from the state a
+  // flight starts from (MODEL.md section 5, the rotors at the hover speed, 9.1) under the hover
+  // command, with no command in flight: tick n is their node 0. With a sampled controller n must
+  // be a control instant (a multiple of the period), so that every lane's instants fall on the
+  // same ticks.
+  template <class Mask>
+  void restart(const Mask& lanes, long n) requires kLaneBatch {
+    set_clock(lanes, n);
+    for (int i = 0; i < kPlantStateSize; ++i) y_[i] = select(lanes, T(0.0), y_[i]);
+    if constexpr (kLagged)
+      for (int i = 0; i < 4; ++i)
+        y_[kPlantStateSize + i] = select(lanes, T(hover_speed_), y_[kPlantStateSize + i]);
+    if constexpr (kSampled) {
+      for (T& v : integral_) v = select(lanes, T(0.0), v);
+      blend(lanes, hover_, active_);
+      for (Command& c : pending_) blend(lanes, hover_, c);
+    } else {
+      for (int i = kPlantPart; i < kStateSize; ++i) y_[i] = select(lanes, T(0.0), y_[i]);
+    }
+  }
+
+  // Refilled batches: the lanes of `lanes` count their steps from tick `start`. Idle lanes take a
+  // running lane's clock, so that what they read stays within the tables (and the lanes stay in
+  // step where they can).
+  template <class Mask>
+  void set_clock(const Mask& lanes, long start) requires kLaneBatch {
+    for (std::size_t lane = 0; lane < kLanes; ++lane)
+      if (lanes.get(lane)) start_[lane] = start;
+    aligned_ = std::all_of(start_.begin(), start_.end(), [&](long s) { return s == start_[0]; });
+  }
+  long start_of(std::size_t lane) const { return start_[lane]; }
+  long control_period() const { return period_; }
+
  private:
   struct Command {
     long instant;  // the step of the control instant that computed it
@@ -349,6 +397,62 @@ class FlightStepper {
         std::declval<const AttitudeTrig<T>&>())) control;
     Drive drive;
   };
+
+  // Each lane's node at tick n.
+  std::array<long, kLanes> lane_steps(long n) const {
+    std::array<long, kLanes> steps;
+    for (std::size_t lane = 0; lane < kLanes; ++lane) steps[lane] = n - start_[lane];
+    return steps;
+  }
+
+  // f(the references of every lane at stage `stage` of tick n's step): the table's own entry
+  // while the lanes run in step, else each lane's own step's, gathered (a refilled batch).
+  template <class F>
+  decltype(auto) with_reference(long n, int stage, F&& f) const {
+    if constexpr (kLaneBatch && std::is_same_v<References, ReferenceTable>)
+      if (!aligned_) return f(lane_reference<T>(table_, lane_steps(n), stage));
+    return f(table_.at(n - start_[0], stage));
+  }
+
+  // Noise instant of node `step`: the node itself, or its control instant (9.2, 9.3).
+  long noise_instant(long step) const {
+    if constexpr (kSampled)
+      return step / period_;
+    else
+      return step;
+  }
+  // Draw i (0..11) of each lane's noise instant at tick n.
+  T noise_draw(long n, int i) const {
+    if constexpr (kLaneBatch)
+      if (!aligned_) {
+        alignas(64) double draws[kLanes];
+        for (std::size_t lane = 0; lane < kLanes; ++lane)
+          draws[lane] = noise_.tables[std::min(lane, noise_.tables.size() - 1)]
+                                     [kPlantStateSize * noise_instant(n - start_[lane]) + i];
+        return T::load_aligned(draws);
+      }
+    return T(noise_.at(kPlantStateSize * noise_instant(n - start_[0]) + i));
+  }
+
+  // The plant's derivative during tick n's step, under each lane's own wind.
+  void plant_derivative(long n, const T* x, const AttitudeTrig<T>& trig, const Drive& drive,
+                        T* dx) const {
+    if constexpr (kLaneBatch)
+      if (!aligned_ && wind_.present()) {
+        if (lane_air_tick_ != n) {
+          for (int c = 0; c < 3; ++c) {
+            alignas(64) double rows[kLanes];
+            for (std::size_t lane = 0; lane < kLanes; ++lane)
+              rows[lane] =
+                  wind_.tables[std::min(lane, wind_.tables.size() - 1)][3 * (n - start_[lane]) + c];
+            lane_air_[c] = T::load_aligned(rows);
+          }
+          lane_air_tick_ = n;
+        }
+        return plant_.derivative(x, trig, drive, lane_air_.data(), dx);
+      }
+    plant_.derivative(x, trig, drive, air(n - start_[0]), dx);
+  }
 
   // m g with the nominal mass: the hover command (9.2).
   static double hover_thrust(const PlantSettings& s) {
@@ -388,23 +492,23 @@ class FlightStepper {
     return {w[0], w[1], w[2]};
   }
 
-  // The measured plant state (9.3): x + n with the draws of noise instant `instant`.
-  void measured_into(Sample& s, const T* x, long instant) const {
+  // The measured plant state (9.3): x + n with the draws of tick n's noise instant.
+  void measured_into(Sample& s, const T* x, long n) const {
     for (int i = 0; i < kPlantStateSize; ++i)
-      s.measured[i] = noise_.present() ? x[i] + T(noise_.at(kPlantStateSize * instant + i)) : x[i];
+      s.measured[i] = noise_.present() ? x[i] + noise_draw(n, i) : x[i];
   }
 
-  // The controller at the state x under reference ref, reading the measured state of noise
-  // instant `instant`; `s`, when given, receives the measured state.
-  auto control(const FilteredReference& ref, const T* x, const T* integral,
-               const AttitudeTrig<T>& trig, long instant, Sample* s) const {
+  // The controller at the state x under reference ref, reading the measured state of tick n's
+  // noise instant; `s`, when given, receives the measured state.
+  template <class Reference>
+  auto control(const Reference& ref, const T* x, const T* integral, const AttitudeTrig<T>& trig,
+               long n, Sample* s) const {
     if (!noise_.present()) {
-      if (s) measured_into(*s, x, instant);
+      if (s) measured_into(*s, x, n);
       return controller_.evaluate(ref, x, integral, trig);
     }
     std::array<T, kPlantStateSize> measured;
-    for (int i = 0; i < kPlantStateSize; ++i)
-      measured[i] = x[i] + T(noise_.at(kPlantStateSize * instant + i));
+    for (int i = 0; i < kPlantStateSize; ++i) measured[i] = x[i] + noise_draw(n, i);
     if (s) s->measured = measured;
     // Gravity compensation and eq. (16) use the measured angles too.
     const AttitudeTrig<T> measured_trig =
@@ -412,19 +516,20 @@ class FlightStepper {
     return controller_.evaluate(ref, measured.data(), integral, measured_trig);
   }
 
-  // The continuous closed loop's right-hand side at step n's stage with reference ref.
-  Evaluation evaluate(long n, const FilteredReference& ref, const State& s, State& ds,
+  // The continuous closed loop's right-hand side at tick n's stage with reference ref.
+  template <class Reference>
+  Evaluation evaluate(long n, const Reference& ref, const State& s, State& ds,
                       Sample* sample) const {
     const T* x = s.data();
     const AttitudeTrig<T> trig = AttitudeTrig<T>::from_angles(x[kPhi], x[kTheta], x[kPsi]);
     const auto out = control(ref, x, x + kPlantPart, trig, n, sample);
     const Drive drive = plant_.drive(out.u1, out.u2, out.u3, out.u4);
-    plant_.derivative(x, trig, drive, air(n), ds.data());
+    plant_derivative(n, x, trig, drive, ds.data());
     for (int i = 0; i < kTrackedCount; ++i) ds[kPlantPart + i] = out.error[i];
     return {out, drive};
   }
-  [[gnu::flatten]] void rates(long n, const FilteredReference& ref, const State& s,
-                              State& ds) const {
+  template <class Reference>
+  [[gnu::flatten]] void rates(long n, const Reference& ref, const State& s, State& ds) const {
     evaluate(n, ref, s, ds, nullptr);
   }
 
@@ -432,7 +537,7 @@ class FlightStepper {
   [[gnu::flatten]] void plant_rates(long n, const State& s, State& ds) const {
     const T* x = s.data();
     const AttitudeTrig<T> trig = AttitudeTrig<T>::from_angles(x[kPhi], x[kTheta], x[kPsi]);
-    plant_.derivative(x, trig, active_.drive, air(n), ds.data());
+    plant_derivative(n, x, trig, active_.drive, ds.data());
   }
 
   // 9.2: control instant k = n / period reads the measured state and the filtered reference at
@@ -442,11 +547,14 @@ class FlightStepper {
     const T* x = y_.data();
     const AttitudeTrig<T> trig = AttitudeTrig<T>::from_angles(x[kPhi], x[kTheta], x[kPsi]);
     Sample read;
-    const auto out = control(table_.node(n), x, integral_.data(), trig, n / period_, &read);
+    const auto out = with_reference(n, kStageStart, [&](const auto& ref) {
+      return control(ref, x, integral_.data(), trig, n, &read);
+    });
     last_measured_ = read.measured;
     for (int i = 0; i < kTrackedCount; ++i)
       integral_[i] = integral_[i] + out.error[i] * control_period_s_;
-    if (n + min_delay_ > table_.steps()) return;  // it would never take effect
+    // It would never take effect, in any lane: not even in the one that started last.
+    if (n - *std::max_element(start_.begin(), start_.end()) + min_delay_ > table_.steps()) return;
     const std::size_t slot = (pending_head_ + pending_count_) % pending_.size();
     pending_[slot] = {n,
                       plant_.drive(out.u1, out.u2, out.u3, out.u4),
@@ -479,8 +587,10 @@ class FlightStepper {
 
   // The sample at node n under command c.
   void fill_sample(long n, const Command& c, Sample& s) const {
-    controller_.tracking_errors(table_.node(n), y_.data(), c.phi_command, c.theta_command,
-                                s.control.error.data());
+    with_reference(n, kStageStart, [&](const auto& ref) {
+      controller_.tracking_errors(ref, y_.data(), c.phi_command, c.theta_command,
+                                  s.control.error.data());
+    });
     s.control.u1 = c.u1;
     s.control.u2 = c.u2;
     s.control.u3 = c.u3;
@@ -524,6 +634,12 @@ class FlightStepper {
   double control_period_s_;
   mutable std::array<P, 3> air_{};  // lane-wise wind: the air's velocity during step air_step_
   mutable long air_step_ = -1;
+  double hover_speed_;  // W_h, nominal (9.1)
+  // Refilled batches: the tick at which each lane's flight started, and whether they all agree.
+  std::array<long, kLanes> start_{};
+  bool aligned_ = true;
+  mutable std::array<T, 3> lane_air_{};  // the lanes' own wind rows during tick lane_air_tick_
+  mutable long lane_air_tick_ = -1;
   Command hover_;   // u = (m g, 0, 0, 0), phi_d = theta_d = 0, before any command (9.2)
   Command active_;  // the command in effect (sampled)
   State y_;

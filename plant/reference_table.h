@@ -9,6 +9,7 @@
 // states, not 38. A single flight flown once needs no table: plant/reference_stream.h computes
 // the same values a window at a time.
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -52,6 +53,34 @@ long step_count(double duration, double dt);
 // Throws std::invalid_argument, naming `what`, when `bytes` exceed this machine's physical
 // memory: a dt so small that a run's tables cannot fit is bad input, refused before allocating.
 void require_memory(double bytes, const char* what);
+
+// The filtered references of each lane's own step (lanes of a refilled batch run at different
+// steps): what ClosedLoop::derivative reads of a FilteredReference, one value per lane.
+template <class Batch>
+struct LaneReference {
+  Batch value[kReferenceChannels];
+  Batch rate[kReferenceChannels];
+};
+
+// The references at stage `stage` of each lane's step.
+template <class Batch, std::size_t kLanes>
+LaneReference<Batch> lane_reference(const ReferenceTable& table,
+                                    const std::array<long, kLanes>& step, int stage) {
+  double value[kReferenceChannels][kLanes], rate[kReferenceChannels][kLanes];
+  for (std::size_t lane = 0; lane < kLanes; ++lane) {
+    const FilteredReference& r = table.at(step[lane], stage);
+    for (int c = 0; c < kReferenceChannels; ++c) {
+      value[c][lane] = r.value[c];
+      rate[c][lane] = r.rate[c];
+    }
+  }
+  LaneReference<Batch> out;
+  for (int c = 0; c < kReferenceChannels; ++c) {
+    out.value[c] = Batch::load_unaligned(value[c]);
+    out.rate[c] = Batch::load_unaligned(rate[c]);
+  }
+  return out;
+}
 
 // require_memory for the table of a scenario of `steps` steps. ReferenceStream refuses the same
 // steps, although it holds one window: a flight that long would take days (DESIGN.md section 9).

@@ -41,17 +41,22 @@ class LaneGainSets {
   std::array<std::array<double, kLanes>, kLoopCount> kp_, ki_, kd_;
 };
 
-// Runs up to kLanes gain sets through one batch of the flight loop and appends their results.
-void simulate_flight_group(const ModelSettings& settings, const ReferenceTable& table,
-                           std::span<const LoopGains<double>> gains,
-                           std::vector<SimulationResult<double>>& out) {
+// The flight loop: every gain set through the lanes, a lane taking the next set as soon as its
+// own has diverged or finished (run_refilling_flight_batch).
+std::vector<SimulationResult<double>> fly_refilling(const ModelSettings& settings,
+                                                    const ReferenceTable& table,
+                                                    std::span<const LoopGains<double>> gains) {
   const QuadrotorParameters& p = settings.plant.parameters;
-  const DecentralizedPid<Batch> pid(LaneGainSets(gains).batches(), settings.pid, p.mass, p.gravity);
-  const std::array<SimulationResult<double>, kLanes> results =
-      with_flight_stepper(settings, pid, table, [&](auto& stepper) {
-        return run_flight_batch(stepper, settings.plant.divergence_angle, hover_rotor_speed(p));
-      });
-  for (std::size_t lane = 0; lane < gains.size(); ++lane) out.push_back(results[lane]);
+  LaneGainSets lanes(gains);
+  DecentralizedPid<Batch> pid(lanes.batches(), settings.pid, p.mass, p.gravity);
+  return with_flight_stepper(settings, pid, table, [&](auto& stepper) {
+    return run_refilling_flight_batch(stepper, settings.plant.divergence_angle,
+                                      hover_rotor_speed(p), gains.size(),
+                                      [&](std::size_t lane, std::size_t candidate) {
+                                        lanes.set(lane, gains[candidate]);
+                                        pid.set_gains(lanes.batches());
+                                      });
+  });
 }
 
 // The idealised loop: every gain set through the lanes, a lane taking the next set as soon as its
@@ -81,12 +86,7 @@ std::vector<SimulationResult<double>> simulate_quadrotor_batch(
     std::span<const LoopGains<double>> gains) {
   if (gains.empty()) return {};
   if (!needs_flight_loop(settings)) return simulate_refilling(settings, table, gains);
-  std::vector<SimulationResult<double>> out;
-  out.reserve(gains.size());
-  for (std::size_t first = 0; first < gains.size(); first += kLanes)
-    simulate_flight_group(settings, table,
-                          gains.subspan(first, std::min(kLanes, gains.size() - first)), out);
-  return out;
+  return fly_refilling(settings, table, gains);
 }
 
 void evaluate_quadrotor_batch(const QuadrotorTuningProblem& problem, const PointSet& points,

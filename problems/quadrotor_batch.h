@@ -4,10 +4,10 @@
 // xsimd::batch<double>, one candidate per SIMD lane (plant/batch_simulator.h, DESIGN.md
 // section 8). The problems' Problem::batch_objective (problems/problem_registry.cpp).
 //
-// Any number of candidates. The idealised loop streams them through the batch_lane_count() lanes:
-// a lane whose candidate has diverged or finished takes the next one at once (refill,
-// run_refilling_batch). The flight loop (realism settings) runs full groups, and a last, partial
-// group is padded with copies of its last candidate. A batch of 8 lanes costs about 2 ms for
+// Any number of candidates, streamed through the batch_lane_count() lanes: a lane whose candidate
+// has diverged or finished takes the next one (refill): at once in the idealised loop
+// (run_refilling_batch), at the next step or control instant in the flight loop (realism
+// settings, run_refilling_flight_batch). A batch of 8 lanes costs about 2 ms for
 // `step`, less than one scalar evaluation (2.6 ms), so the lanes beat the scalar path even for a
 // single candidate. A candidate's result does not depend on its lane, its group or the other
 // candidates.

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -18,6 +19,7 @@
 
 #include "campaign/tuning_run.h"
 #include "optimizers/registry.h"
+#include "plant/flight_batch_simulator.h"
 #include "plant/turbulence.h"
 #include "problems/fitness.h"
 #include "problems/flight_conditions.h"
@@ -329,6 +331,80 @@ TEST(Realism, BatchEqualsScalarAcrossRandomGains) {
       }
       EXPECT_GE(diverged, 4);
     }
+  }
+}
+
+// Refill in the flight loop (run_refilling_flight_batch): 20 candidates through the lanes, every
+// third diverging at once (a negative attitude Kp) and the rest at random in the box, under each
+// kind of flight loop (lagged rotors; a sampled controller with a delay; noise, drag and
+// turbulence; all of it). Each candidate's result is its flight alone, bit for bit: the same
+// steps, failure time, RMS errors, effort and saturation. And the freed lanes took the next
+// candidates: the batch took fewer steps than the three groups of lanes it would fly without.
+TEST(Realism, RefilledLanesFlyEachCandidateAsItFliesAlone) {
+  using Batch = xsimd::batch<double>;
+  constexpr std::size_t kLanes = Batch::size;
+  for (const ModelSettings& s :
+       {with({"motor_tau=0.02"}), with({"control_rate=250", "control_delay=0.006"}),
+        with({"noise_angle=2e-3", "drag=0.15", "turbulence=moderate"}), full_realism(3)}) {
+    const QuadrotorTuningProblem problem = make_quadrotor_problem("step", s);
+    std::mt19937_64 random(5);
+    const std::size_t count = 20;
+    std::vector<std::vector<double>> points;
+    std::vector<LoopGains<double>> gains;
+    for (std::size_t i = 0; i < count; ++i) {
+      std::vector<double> k = problem.paper_point();
+      for (std::size_t j = 0; j < k.size(); ++j)
+        k[j] = std::uniform_real_distribution<double>(0.0, problem.upper_bounds()[j])(random);
+      if (i % 3 == 0) k[6] = -5.0;
+      points.push_back(k);
+      gains.push_back(problem.loop_gains(k));
+    }
+    std::array<std::size_t, kLanes> in_lane{};
+    auto lane_gains = [&] {
+      LoopGains<Batch> out;
+      for (int loop = 0; loop < kLoopCount; ++loop) {
+        double kp[kLanes], ki[kLanes], kd[kLanes];
+        for (std::size_t lane = 0; lane < kLanes; ++lane) {
+          kp[lane] = gains[in_lane[lane]][loop].kp;
+          ki[lane] = gains[in_lane[lane]][loop].ki;
+          kd[lane] = gains[in_lane[lane]][loop].kd;
+        }
+        out[loop] = {Batch::load_unaligned(kp), Batch::load_unaligned(ki),
+                     Batch::load_unaligned(kd)};
+      }
+      return out;
+    };
+    const QuadrotorParameters& p = s.plant.parameters;
+    DecentralizedPid<Batch> pid(lane_gains(), s.pid, p.mass, p.gravity);
+    long ticks = 0;
+    const std::vector<SimulationResult<double>> runs =
+        with_flight_stepper(s, pid, problem.reference_table(), [&](auto& stepper) {
+          return run_refilling_flight_batch(
+              stepper, s.plant.divergence_angle, hover_rotor_speed(p), count,
+              [&](std::size_t lane, std::size_t candidate) {
+                in_lane[lane] = candidate;
+                pid.set_gains(lane_gains());
+              },
+              &ticks);
+        });
+    ASSERT_EQ(runs.size(), count);
+    int diverged = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+      const SimulationResult<double> alone = problem.simulate(points[i]);
+      const SimulationResult<double>& lane = runs[i];
+      EXPECT_EQ(lane.diverged, alone.diverged) << i;
+      EXPECT_EQ(lane.steps, alone.steps) << i;
+      EXPECT_EQ(lane.failure_time, alone.failure_time) << i;
+      EXPECT_EQ(lane.rmse, alone.rmse) << i;
+      EXPECT_EQ(lane.effort, alone.effort) << i;
+      EXPECT_EQ(lane.saturation, alone.saturation) << i;
+      EXPECT_EQ(lane.planned_steps, alone.planned_steps) << i;
+      diverged += alone.diverged;
+    }
+    EXPECT_GE(diverged, 7);
+
+    const long groups = static_cast<long>((count + kLanes - 1) / kLanes);
+    EXPECT_LT(ticks, groups * problem.reference_table().steps());
   }
 }
 
