@@ -277,16 +277,14 @@ class FlightStepper {
         min_delay_(extreme_delay(schedules, false)),
         max_delay_(extreme_delay(schedules, true)),
         control_period_s_(static_cast<double>(period_) * table.dt()),
-        hover_{0,
-               plant_.drive(T(hover_thrust(lanes[0])), T(0.0), T(0.0), T(0.0)),
-               T(hover_thrust(lanes[0])),
-               T(0.0),
-               T(0.0),
-               T(0.0),
-               T(0.0),
-               T(0.0)},
+        hover_(hover_command(lanes[0])),
         active_(hover_) {
     const PlantSettings& settings = lanes[0];
+    if constexpr (!std::is_floating_point_v<P>)
+      for (std::size_t lane = 0; lane < kLanes; ++lane) {
+        lane_settings_[lane] = lanes[std::min(lane, lanes.size() - 1)];
+        lane_schedules_[lane] = schedules[std::min(lane, schedules.size() - 1)];
+      }
     hover_speed_ = hover_rotor_speed(settings.parameters);
     y_.fill(T(0.0));  // MODEL.md section 5; the rotors start at the hover speed (9.1)
     if constexpr (kLagged)
@@ -382,6 +380,40 @@ class FlightStepper {
     aligned_ = std::all_of(start_.begin(), start_.end(), [&](long s) { return s == start_[0]; });
   }
   long start_of(std::size_t lane) const { return start_[lane]; }
+
+  // Refilled variant batches (P the batch): lane `lane` flies `settings` under `disturbances` and
+  // `schedule`'s delay from its next restart: what the lanes may hold of their own (the
+  // constructor's model error, motor_tau, drag, delay and tables).
+  void retarget(std::size_t lane, const PlantSettings& settings,
+                const FlightDisturbances& disturbances,
+                const ControlSchedule& schedule) requires(!std::is_floating_point_v<P>) {
+    lane_settings_[lane] = settings;
+    lane_schedules_[lane] = schedule;
+    plant_ = Plant(std::span<const PlantSettings>(lane_settings_));
+    noise_.tables[lane] = disturbances.noise;
+    wind_.tables[lane] = disturbances.wind;
+    air_step_ = -1;
+    lane_air_tick_ = -1;
+    const std::span<const ControlSchedule> schedules(lane_schedules_);
+    delays_ = per_lane<P>(schedules,
+                          [](const ControlSchedule& c) { return static_cast<double>(c.delay); });
+    min_delay_ = extreme_delay(schedules, false);
+    max_delay_ = extreme_delay(schedules, true);
+    hover_ = hover_command(lane_settings_[0]);
+    if constexpr (kSampled) {
+      // A longer delay keeps more commands in flight: the ring grows, its order kept.
+      const auto in_flight =
+          static_cast<std::size_t>(std::min(max_delay_, table_.steps()) / period_ + 2);
+      if (in_flight > pending_.size()) {
+        std::vector<Command> ring;
+        for (std::size_t j = 0; j < pending_count_; ++j)
+          ring.push_back(pending_[(pending_head_ + j) % pending_.size()]);
+        ring.resize(in_flight, hover_);
+        pending_ = std::move(ring);
+        pending_head_ = 0;
+      }
+    }
+  }
   long control_period() const { return period_; }
 
  private:
@@ -452,6 +484,14 @@ class FlightStepper {
         return plant_.derivative(x, trig, drive, lane_air_.data(), dx);
       }
     plant_.derivative(x, trig, drive, air(n - start_[0]), dx);
+  }
+
+  // The command before any other: u = (m g, 0, 0, 0) with the nominal mass, phi_d = theta_d = 0
+  // (9.2), as the plant takes it in each lane.
+  Command hover_command(const PlantSettings& first) const {
+    const T thrust(hover_thrust(first));
+    const T zero(0.0);
+    return {0, plant_.drive(thrust, zero, zero, zero), thrust, zero, zero, zero, zero, zero};
   }
 
   // m g with the nominal mass: the hover command (9.2).
@@ -638,6 +678,9 @@ class FlightStepper {
   // Refilled batches: the tick at which each lane's flight started, and whether they all agree.
   std::array<long, kLanes> start_{};
   bool aligned_ = true;
+  // Refilled variant batches: each lane's settings and schedule (retarget).
+  std::array<PlantSettings, std::is_floating_point_v<P> ? 0 : kLanes> lane_settings_{};
+  std::array<ControlSchedule, std::is_floating_point_v<P> ? 0 : kLanes> lane_schedules_{};
   mutable std::array<T, 3> lane_air_{};  // the lanes' own wind rows during tick lane_air_tick_
   mutable long lane_air_tick_ = -1;
   Command hover_;   // u = (m g, 0, 0, 0), phi_d = theta_d = 0, before any command (9.2)

@@ -45,7 +45,8 @@ LoopGains<Batch> broadcast(const LoopGains<double>& gains) {
   return out;
 }
 
-// Flies up to kLanes settings that can share lanes and appends their results.
+// Flies settings that can share lanes and appends their results: through the lanes, a lane whose
+// variant has diverged or finished taking the next one (run_refilling_flight_batch, retarget).
 void fly_group(std::span<const ModelSettings> group, const ReferenceTable& table,
                const LoopGains<Batch>& gains, long table_steps,
                std::vector<SimulationResult<double>>& out) {
@@ -62,12 +63,19 @@ void fly_group(std::span<const ModelSettings> group, const ReferenceTable& table
     disturbances.push_back(tables.back()->view());
     schedules.push_back(control_schedule(s.plant));
   }
+  const std::size_t lanes = std::min(kLanes, group.size());
   const auto results = with_flight_kind(first.plant, [&](auto lagged, auto sampled) {
     FlightStepper<DecentralizedPid<Batch>, decltype(lagged)::value, decltype(sampled)::value, Batch>
-        stepper(plants, pid, table, disturbances, schedules);
-    return run_flight_batch(stepper, first.plant.divergence_angle, hover_rotor_speed(p));
+        stepper(std::span<const PlantSettings>(plants).first(lanes), pid, table,
+                std::span<const FlightDisturbances>(disturbances).first(lanes),
+                std::span<const ControlSchedule>(schedules).first(lanes));
+    return run_refilling_flight_batch(stepper, first.plant.divergence_angle, hover_rotor_speed(p),
+                                      group.size(), [&](std::size_t lane, std::size_t variant) {
+                                        stepper.retarget(lane, plants[variant],
+                                                         disturbances[variant], schedules[variant]);
+                                      });
   });
-  for (std::size_t lane = 0; lane < group.size(); ++lane) out.push_back(results[lane]);
+  out.insert(out.end(), results.begin(), results.end());
 }
 
 }  // namespace
@@ -90,9 +98,7 @@ std::vector<SimulationResult<double>> simulate_variants_batch(
   std::size_t first = 0;
   while (first < settings.size()) {
     std::size_t end = first + 1;
-    while (end < settings.size() && end - first < kLanes &&
-           can_share_lanes(settings[first], settings[end]))
-      ++end;
+    while (end < settings.size() && can_share_lanes(settings[first], settings[end])) ++end;
     fly_group(settings.subspan(first, end - first), table, lanes, table_steps, out);
     first = end;
   }

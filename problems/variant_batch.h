@@ -5,10 +5,10 @@
 // delay and their noise and wind tables, side by side (plant/flight_loop.h with the lane type the
 // batch itself). The reference trajectory and the controller are shared.
 //
-// Each lane's result is the one simulate_quadrotor gives for its settings alone (the same
-// failing step for a diverged flight), to the last bits that the lanes' sin and cos
-// (plant/simd.h) may differ from the C library's: every lane's parameters are computed as the
-// single flight computes them, and the step does the same operations on them.
+// Each lane's result is the one simulate_quadrotor gives for its settings alone, bit for bit (the
+// same failing step for a diverged flight): every lane's parameters are computed as the single
+// flight computes them, and the step does the same operations on them, one sin and cos
+// (plant/sincos.h) included.
 
 #include <cstddef>
 #include <span>
@@ -27,9 +27,10 @@ namespace quadtune {
 // whether there is noise or drag, 9.5 the scales).
 bool can_share_lanes(const ModelSettings& a, const ModelSettings& b);
 
-// simulate_quadrotor(settings[i], table, gains) for every i, through the flight loop. Runs of
-// consecutive settings that can share lanes fly batch_lane_count() at a time; a last, partial
-// batch is padded with its last settings. The disturbance tables read are those of flights of
+// simulate_quadrotor(settings[i], table, gains) for every i, through the flight loop. Each run of
+// consecutive settings that can share lanes streams through the batch_lane_count() lanes: a lane
+// whose flight has diverged or finished takes the next settings (refill), at the next step or
+// control instant. The disturbance tables read are those of flights of
 // `table_steps` steps (at least table.steps(); 0 means table.steps()): a longer flight's tables
 // begin with a shorter one's, so flights of several lengths can share one table per settings.
 std::vector<SimulationResult<double>> simulate_variants_batch(

@@ -138,6 +138,35 @@ TEST(VariantLanes, EachLaneIsTheScalarFlightOfItsVariant) {
   }
 }
 
+// Refill across variants: 17 variants through the lanes, two diverging (the first at once, so
+// that its lane takes the ninth variant mid-flight), one with a longer delay than any before it
+// (its commands need more room in flight). Each lane is its variant's flight alone, bit for bit.
+TEST(VariantLanes, ARefilledLaneFliesItsNextVariantAsItFliesAlone) {
+  std::vector<ModelSettings> variants = {diverging_variant()};
+  for (int i = 0; i < 7; ++i) variants.push_back(flight_variant(i));
+  variants.push_back(with({"control_delay=0.008"}, flight_variant(7)));
+  variants.push_back(diverging_variant());
+  for (int i = 8; i < 15; ++i) variants.push_back(flight_variant(i));
+  const LoopGains<double> gains = paper_loop_gains();
+  const auto table =
+      shared_reference_table("step", variants[1].plant.prefilter, variants[1].plant.dt);
+  const std::vector<SimulationResult<double>> lanes =
+      simulate_variants_batch(variants, *table, gains);
+  ASSERT_EQ(lanes.size(), variants.size());
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    const SimulationResult<double> alone = simulate_flight(variants[i], *table, gains);
+    EXPECT_EQ(lanes[i].diverged, alone.diverged) << i;
+    EXPECT_EQ(lanes[i].steps, alone.steps) << i;
+    EXPECT_EQ(lanes[i].failure_time, alone.failure_time) << i;
+    EXPECT_EQ(lanes[i].rmse, alone.rmse) << i;
+    EXPECT_EQ(lanes[i].effort, alone.effort) << i;
+    EXPECT_EQ(lanes[i].saturation, alone.saturation) << i;
+  }
+  EXPECT_TRUE(lanes[0].diverged);
+  EXPECT_TRUE(lanes[9].diverged);
+  EXPECT_LT(lanes[0].steps, table->steps() / 2);
+}
+
 // The statistics by their definitions (MODEL.md section 10) on a hand-made trajectory: 7
 // survivors, so the CVaR is the mean of the worst ceil(1.4) = 2.
 TEST(HeldOut, TrajectoryStatisticsByDefinition) {
