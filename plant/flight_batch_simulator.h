@@ -7,8 +7,10 @@
 // diverged or finished taking the next one, as run_refilling_batch does for the idealised loop
 // (plant/batch_simulator.h).
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 #include "plant/batch_simulator.h"
@@ -148,7 +150,16 @@ std::vector<SimulationResult<double>> run_refilling_flight_batch(Stepper& steppe
     running = running & !only(lane);
   };
 
+  // The first tick at which a running lane reaches its last node: the lanes are checked only then.
+  long first_end = 0;
+  auto find_first_end = [&] {
+    first_end = std::numeric_limits<long>::max();
+    for (std::size_t lane = 0; lane < kLanes; ++lane)
+      if (running.get(lane)) first_end = std::min(first_end, stepper.start_of(lane) + steps);
+  };
+
   refill(0);
+  find_first_end();
   stepper.node(0);
   long n = 0;  // the tick: lane l is at its node n - start_l
   for (;;) {
@@ -162,6 +173,7 @@ std::vector<SimulationResult<double>> run_refilling_flight_batch(Stepper& steppe
           finish(lane, step);  // the samples before its failing step
         }
       idle(n + 1);
+      find_first_end();
     }
     if (!all(running)) stepper.freeze(running);
     ++n;
@@ -170,6 +182,7 @@ std::vector<SimulationResult<double>> run_refilling_flight_batch(Stepper& steppe
       const Mask before = running;
       refill(n);
       fresh = running & !before;
+      find_first_end();
     }
     if (none(running) && next == count) break;  // else lanes wait for a control instant
     const auto sample = stepper.node(n);
@@ -184,16 +197,15 @@ std::vector<SimulationResult<double>> run_refilling_flight_batch(Stepper& steppe
     for (const Batch& w : sample.commanded) outside = outside | (w < zero) | (w > upper);
     sums.saturated = sums.saturated + select(counted & outside, Batch(1.0), zero);
     // Candidates at their last node are done.
-    Mask done(false);
-    for (std::size_t lane = 0; lane < kLanes; ++lane)
-      if (counted.get(lane) && n - stepper.start_of(lane) == steps) {
-        results[candidate[lane]].steps = steps;
-        finish(lane, steps);
-        done = done | only(lane);
-      }
-    if (any(done)) {
+    if (n >= first_end) {
+      for (std::size_t lane = 0; lane < kLanes; ++lane)
+        if (counted.get(lane) && n - stepper.start_of(lane) == steps) {
+          results[candidate[lane]].steps = steps;
+          finish(lane, steps);
+        }
       if (none(running) && next == count) break;
       idle(n);
+      find_first_end();
     }
   }
   if (ticks) *ticks = n;
