@@ -182,6 +182,7 @@ std::vector<SimulationResult<double>> run_refilling_flight_batch(Stepper& steppe
       const Mask before = running;
       refill(n);
       fresh = running & !before;
+      idle(n);  // lanes still idle may have had no running lane to follow
       find_first_end();
     }
     if (none(running) && next == count) break;  // else lanes wait for a control instant

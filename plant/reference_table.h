@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cstddef>
+#include <stdexcept>
 #include <vector>
 
 #include "plant/prefilter.h"
@@ -62,12 +63,15 @@ struct LaneReference {
   Batch rate[kReferenceChannels];
 };
 
-// The references at stage `stage` of each lane's step.
+// The references at stage `stage` of each lane's step. A step outside the table is a driver's
+// fault (a lane's clock not kept), refused rather than read.
 template <class Batch, std::size_t kLanes>
 LaneReference<Batch> lane_reference(const ReferenceTable& table,
                                     const std::array<long, kLanes>& step, int stage) {
   double value[kReferenceChannels][kLanes], rate[kReferenceChannels][kLanes];
   for (std::size_t lane = 0; lane < kLanes; ++lane) {
+    if (step[lane] < 0 || step[lane] > table.steps() || (step[lane] == table.steps() && stage != 0))
+      throw std::logic_error("a lane's step lies outside the reference table");
     const FilteredReference& r = table.at(step[lane], stage);
     for (int c = 0; c < kReferenceChannels; ++c) {
       value[c][lane] = r.value[c];
