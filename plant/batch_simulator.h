@@ -34,6 +34,22 @@ auto diverged_lanes(const State& y, double divergence_angle) {
   return diverged;
 }
 
+// only(lane): the mask that is true in lane `lane` alone (the batched drivers' lane bookkeeping).
+template <class Batch>
+class LaneMask {
+ public:
+  LaneMask() {
+    double numbers[Batch::size];
+    for (std::size_t lane = 0; lane < Batch::size; ++lane)
+      numbers[lane] = static_cast<double>(lane);
+    number_ = Batch::load_unaligned(numbers);
+  }
+  auto operator()(std::size_t lane) const { return number_ == Batch(static_cast<double>(lane)); }
+
+ private:
+  Batch number_;
+};
+
 // run_simulation (along the shared table) for `count` candidates through the Batch::size lanes of
 // `loop`, one result per candidate, each the one run_simulation gives that candidate alone, bit
 // for bit. `load(lane, candidate)` puts a candidate's gains into a lane of the loop's controller.
@@ -56,10 +72,7 @@ std::vector<SimulationResult<double>> run_refilling_batch(const Loop& loop,
 
   std::vector<SimulationResult<double>> results(count, planned_result<double>(table));
   if (count == 0) return results;
-  double lane_numbers[kLanes];
-  for (std::size_t lane = 0; lane < kLanes; ++lane) lane_numbers[lane] = static_cast<double>(lane);
-  const Batch lane_number = Batch::load_unaligned(lane_numbers);
-  auto only = [&](std::size_t lane) { return lane_number == Batch(static_cast<double>(lane)); };
+  const LaneMask<Batch> only;
 
   std::array<std::size_t, kLanes> candidate;  // each lane's candidate while it runs
   std::array<long, kLanes> step{};            // each lane's node: t_step

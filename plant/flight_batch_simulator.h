@@ -1,11 +1,10 @@
 #pragma once
 
-// run_flight (plant/flight_simulator.h) for several candidates at once, one per SIMD lane:
-// run_flight_batch flies Batch::size of them (the variants of problems/variant_batch.h, each lane
-// under settings of its own), a diverged lane frozen with its failing step; and
-// run_refilling_flight_batch flies any number through the lanes, a lane whose candidate has
-// diverged or finished taking the next one, as run_refilling_batch does for the idealised loop
-// (plant/batch_simulator.h).
+// run_flight (plant/flight_simulator.h) for any number of candidates through the SIMD lanes, one
+// per lane at a time: a lane whose candidate has diverged or finished takes the next one, as
+// run_refilling_batch does for the idealised loop (plant/batch_simulator.h). The candidates are
+// gain sets under one flight's settings (problems/quadrotor_batch.h), or one gain set under the
+// settings of a variant set, each lane its own (problems/variant_batch.h).
 
 #include <algorithm>
 #include <array>
@@ -18,63 +17,10 @@
 
 namespace quadtune {
 
-// run_flight for Batch::size candidates at once, one result per lane. Nothing is recorded.
-template <class Stepper>
-auto run_flight_batch(Stepper& stepper, double divergence_angle, double hover_speed) {
-  using Batch = typename Stepper::Scalar;
-  using Mask = typename Batch::batch_bool_type;
-  constexpr std::size_t kLanes = Batch::size;
-  constexpr int kTracked = Stepper::kTrackedCount;
-
-  std::array<SimulationResult<double>, kLanes> results;
-  for (SimulationResult<double>& r : results) {
-    r.planned_steps = stepper.steps();
-    r.duration = static_cast<double>(stepper.steps()) * stepper.dt();
-  }
-  stepper.node(0);
-  FlightSums<Batch, Batch, kTracked> sums;
-  sums.squared_error.fill(Batch(0.0));
-  sums.squared_effort = Batch(0.0);
-  sums.saturated = Batch(0.0);
-  const Batch upper(stepper.max_squared_speed());
-  Mask running(true);
-  for (long n = 0; n < stepper.steps(); ++n) {
-    stepper.advance(n);
-    const Mask failed = running & diverged_lanes(stepper.state(), divergence_angle);
-    if (any(failed)) {
-      for (std::size_t lane = 0; lane < kLanes; ++lane)
-        if (failed.get(lane)) mark_diverged(results[lane], n, stepper.dt());
-      running = running & !failed;
-      if (none(running)) break;
-    }
-    if (!all(running)) stepper.freeze(running);
-    const auto sample = stepper.node(n + 1);
-    const Batch zero(0.0);
-    for (int i = 0; i < kTracked; ++i) {
-      const Batch& e = sample.control.error[i];
-      sums.squared_error[i] = sums.squared_error[i] + select(running, e * e, zero);
-    }
-    sums.squared_effort = sums.squared_effort +
-                          select(running, relative_speed_squares(sample.speeds, hover_speed), zero);
-    Mask outside(false);
-    for (const Batch& w : sample.commanded) outside = outside | (w < zero) | (w > upper);
-    sums.saturated = sums.saturated + select(running & outside, Batch(1.0), zero);
-  }
-
-  for (std::size_t lane = 0; lane < kLanes; ++lane) {
-    SimulationResult<double>& r = results[lane];
-    if (!r.diverged) r.steps = stepper.steps();
-    FlightSums<double, double, kTracked> lane_sums;
-    for (int i = 0; i < kTracked; ++i) lane_sums.squared_error[i] = sums.squared_error[i].get(lane);
-    set_flight_metrics(r, lane_sums, sums.saturated.get(lane), sums.squared_effort.get(lane),
-                       r.diverged ? r.steps - 1 : r.steps);
-  }
-  return results;
-}
-
 // run_flight for `count` candidates through the Batch::size lanes of `stepper`, one result per
 // candidate, each the one run_flight gives that candidate alone, bit for bit. `load(lane,
-// candidate)` puts a candidate's gains into a lane of the stepper's controller. A lane whose
+// candidate)` puts a candidate into a lane: its gains into the stepper's controller, or its
+// settings into the stepper (FlightStepper::retarget). A lane whose
 // candidate has diverged or finished takes the next pending candidate (refill), from the flight's
 // start (FlightStepper::restart), at the next tick, or with a sampled controller at the next
 // control instant; lanes then run at different steps, each reading its own step's references,
@@ -99,10 +45,7 @@ std::vector<SimulationResult<double>> run_refilling_flight_batch(Stepper& steppe
     r.duration = static_cast<double>(steps) * stepper.dt();
   }
   if (count == 0) return results;
-  double lane_numbers[kLanes];
-  for (std::size_t lane = 0; lane < kLanes; ++lane) lane_numbers[lane] = static_cast<double>(lane);
-  const Batch lane_number = Batch::load_unaligned(lane_numbers);
-  auto only = [&](std::size_t lane) { return lane_number == Batch(static_cast<double>(lane)); };
+  const LaneMask<Batch> only;
 
   const Batch zero(0.0);
   const Batch upper(stepper.max_squared_speed());

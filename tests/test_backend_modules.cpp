@@ -14,8 +14,8 @@
 #include <nlohmann/json.hpp>
 
 #include "campaign/tuning_run.h"
-#include "cli_runner.h"
 #include "optimizers/registry.h"
+#include "tests/cli_runner.h"
 
 namespace quadtune {
 namespace {

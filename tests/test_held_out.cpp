@@ -26,6 +26,7 @@
 #include "problems/variant_batch.h"
 #include "problems/variants.h"
 #include "tests/cli_runner.h"
+#include "tests/flight_checks.h"
 
 namespace quadtune {
 namespace {
@@ -154,13 +155,8 @@ TEST(VariantLanes, ARefilledLaneFliesItsNextVariantAsItFliesAlone) {
       simulate_variants_batch(variants, *table, gains);
   ASSERT_EQ(lanes.size(), variants.size());
   for (std::size_t i = 0; i < variants.size(); ++i) {
-    const SimulationResult<double> alone = simulate_flight(variants[i], *table, gains);
-    EXPECT_EQ(lanes[i].diverged, alone.diverged) << i;
-    EXPECT_EQ(lanes[i].steps, alone.steps) << i;
-    EXPECT_EQ(lanes[i].failure_time, alone.failure_time) << i;
-    EXPECT_EQ(lanes[i].rmse, alone.rmse) << i;
-    EXPECT_EQ(lanes[i].effort, alone.effort) << i;
-    EXPECT_EQ(lanes[i].saturation, alone.saturation) << i;
+    testing::expect_same_run_bits(lanes[i], simulate_flight(variants[i], *table, gains),
+                                  "variant " + std::to_string(i));
   }
   EXPECT_TRUE(lanes[0].diverged);
   EXPECT_TRUE(lanes[9].diverged);

@@ -27,6 +27,7 @@
 #include "problems/problem_registry.h"
 #include "problems/quadrotor_batch.h"
 #include "problems/quadrotor_simulation.h"
+#include "tests/flight_checks.h"
 #ifdef QUADTUNE_HAVE_CERES
 #include "problems/quadrotor_derivatives.h"
 #endif
@@ -391,14 +392,7 @@ TEST(Realism, RefilledLanesFlyEachCandidateAsItFliesAlone) {
     int diverged = 0;
     for (std::size_t i = 0; i < count; ++i) {
       const SimulationResult<double> alone = problem.simulate(points[i]);
-      const SimulationResult<double>& lane = runs[i];
-      EXPECT_EQ(lane.diverged, alone.diverged) << i;
-      EXPECT_EQ(lane.steps, alone.steps) << i;
-      EXPECT_EQ(lane.failure_time, alone.failure_time) << i;
-      EXPECT_EQ(lane.rmse, alone.rmse) << i;
-      EXPECT_EQ(lane.effort, alone.effort) << i;
-      EXPECT_EQ(lane.saturation, alone.saturation) << i;
-      EXPECT_EQ(lane.planned_steps, alone.planned_steps) << i;
+      testing::expect_same_run_bits(runs[i], alone, "candidate " + std::to_string(i));
       diverged += alone.diverged;
     }
     EXPECT_GE(diverged, 7);

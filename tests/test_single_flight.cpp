@@ -23,6 +23,7 @@
 #include "problems/flight_recording.h"
 #include "problems/problem_registry.h"
 #include "problems/quadrotor_simulation.h"
+#include "tests/flight_checks.h"
 
 namespace quadtune {
 namespace {
@@ -60,19 +61,6 @@ std::vector<LoopGains<double>> gain_cases() {
   fragile[8] = 0.3;
   return {expand_gains(GainLayout::kShared12, std::span<const double>(kPaperGains)),
           expand_gains(GainLayout::kShared12, std::span<const double>(fragile))};
-}
-
-void expect_same_run(const SimulationResult<double>& table, const SimulationResult<double>& stream,
-                     const std::string& what) {
-  ASSERT_EQ(table.rmse.size(), stream.rmse.size()) << what;
-  for (std::size_t i = 0; i < table.rmse.size(); ++i)
-    EXPECT_EQ(std::memcmp(&table.rmse[i], &stream.rmse[i], sizeof(double)), 0) << what << " " << i;
-  EXPECT_EQ(table.diverged, stream.diverged) << what;
-  EXPECT_EQ(table.failure_time, stream.failure_time) << what;
-  EXPECT_EQ(table.steps, stream.steps) << what;
-  EXPECT_EQ(table.planned_steps, stream.planned_steps) << what;
-  EXPECT_EQ(table.effort, stream.effort) << what;
-  EXPECT_EQ(table.saturation, stream.saturation) << what;
 }
 
 TEST(ReferenceStream, EveryStageEqualsTheTablesBitForBit) {
@@ -122,8 +110,9 @@ TEST(SingleFlight, SameRunAsTheTablePathOnEveryScenario) {
       const ReferenceTable table(trajectory, settings.plant.prefilter, settings.plant.dt);
       for (const LoopGains<double>& gains : gain_cases()) {
         const ReferenceStream stream(trajectory, settings.plant.prefilter, settings.plant.dt);
-        expect_same_run(simulate_quadrotor(settings, table, gains),
-                        simulate_quadrotor(settings, stream, gains), name + " " + scenario);
+        testing::expect_same_run_bits(simulate_quadrotor(settings, table, gains),
+                                      simulate_quadrotor(settings, stream, gains),
+                                      name + " " + scenario);
       }
     }
 }
@@ -149,7 +138,7 @@ TEST(SingleFlight, SameSamplesAsTheTablePathOnEveryScenario) {
           });
       EXPECT_EQ(count, expected.size()) << name << " " << scenario;
       EXPECT_EQ(mismatches, 0u) << name << " " << scenario;
-      expect_same_run(from_table, from_stream, name + " " + scenario);
+      testing::expect_same_run_bits(from_table, from_stream, name + " " + scenario);
       EXPECT_EQ(fitness(from_table, kJointFitnessLoops, settings.divergence_penalty,
                         settings.effort_weight),
                 fitness(from_stream, kJointFitnessLoops, settings.divergence_penalty,
