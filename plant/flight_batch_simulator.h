@@ -72,17 +72,7 @@ std::vector<SimulationResult<double>> run_refilling_flight_batch(Stepper& steppe
     stepper.restart(started, n);
     running = running | started;
   };
-  // The lanes with no candidate take the clock of a running lane, or tick n's (all of them: one
-  // may have followed a lane that just finished, and must not step past the tables' end).
-  auto idle = [&](long n) {
-    long start = n;
-    for (std::size_t lane = 0; lane < kLanes; ++lane)
-      if (running.get(lane)) {
-        start = stepper.start_of(lane);
-        break;
-      }
-    stepper.set_clock(!running, start);
-  };
+
   // The lane's candidate is done after `samples` samples; its lane is free.
   auto finish = [&](std::size_t lane, long samples) {
     SimulationResult<double>& r = results[candidate[lane]];
@@ -93,16 +83,24 @@ std::vector<SimulationResult<double>> run_refilling_flight_batch(Stepper& steppe
     running = running & !only(lane);
   };
 
-  // The first tick at which a running lane reaches its last node: the lanes are checked only then.
+  // After the running lanes changed at tick n: the lanes with no candidate take the clock of a
+  // running lane, or tick n's (all of them: one may have followed a lane that just finished, and
+  // must not step past the tables' end); and first_end, the first tick at which a running lane
+  // reaches its last node, is found again (the lanes are checked for their end only then).
   long first_end = 0;
-  auto find_first_end = [&] {
+  auto running_changed = [&](long n) {
+    long start = n;
     first_end = std::numeric_limits<long>::max();
     for (std::size_t lane = 0; lane < kLanes; ++lane)
-      if (running.get(lane)) first_end = std::min(first_end, stepper.start_of(lane) + steps);
+      if (running.get(lane)) {
+        if (first_end == std::numeric_limits<long>::max()) start = stepper.start_of(lane);
+        first_end = std::min(first_end, stepper.start_of(lane) + steps);
+      }
+    stepper.set_clock(!running, start);
   };
 
   refill(0);
-  find_first_end();
+  running_changed(0);
   stepper.node(0);
   long n = 0;  // the tick: lane l is at its node n - start_l
   for (;;) {
@@ -115,8 +113,7 @@ std::vector<SimulationResult<double>> run_refilling_flight_batch(Stepper& steppe
           mark_diverged(results[candidate[lane]], step, stepper.dt());
           finish(lane, step);  // the samples before its failing step
         }
-      idle(n + 1);
-      find_first_end();
+      running_changed(n + 1);
     }
     if (!all(running)) stepper.freeze(running);
     ++n;
@@ -125,8 +122,7 @@ std::vector<SimulationResult<double>> run_refilling_flight_batch(Stepper& steppe
       const Mask before = running;
       refill(n);
       fresh = running & !before;
-      idle(n);  // lanes still idle may have had no running lane to follow
-      find_first_end();
+      running_changed(n);  // lanes still idle may have had no running lane to follow
     }
     if (none(running) && next == count) break;  // else lanes wait for a control instant
     const auto sample = stepper.node(n);
@@ -148,8 +144,7 @@ std::vector<SimulationResult<double>> run_refilling_flight_batch(Stepper& steppe
           finish(lane, steps);
         }
       if (none(running) && next == count) break;
-      idle(n);
-      find_first_end();
+      running_changed(n);
     }
   }
   if (ticks) *ticks = n;

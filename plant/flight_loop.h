@@ -341,12 +341,7 @@ class FlightStepper {
   // diverged lane carries no infinity or NaN from step to step.
   template <class Mask>
   void freeze(const Mask& running) {
-    for (T& v : y_) v = select(running, v, T(0.0));
-    if constexpr (kSampled) {
-      for (T& v : integral_) v = select(running, v, T(0.0));
-      blend(!running, hover_, active_);
-      for (Command& c : pending_) blend(!running, hover_, c);
-    }
+    put_at_rest(!running, T(0.0));
   }
 
   // Refilled batches: the lanes of `lanes` start a flight of their own at tick n, from the state a
@@ -357,17 +352,7 @@ class FlightStepper {
   template <class Mask>
   void restart(const Mask& lanes, long n) requires kLaneBatch {
     set_clock(lanes, n);
-    for (int i = 0; i < kPlantStateSize; ++i) y_[i] = select(lanes, T(0.0), y_[i]);
-    if constexpr (kLagged)
-      for (int i = 0; i < 4; ++i)
-        y_[kPlantStateSize + i] = select(lanes, T(hover_speed_), y_[kPlantStateSize + i]);
-    if constexpr (kSampled) {
-      for (T& v : integral_) v = select(lanes, T(0.0), v);
-      blend(lanes, hover_, active_);
-      for (Command& c : pending_) blend(lanes, hover_, c);
-    } else {
-      for (int i = kPlantPart; i < kStateSize; ++i) y_[i] = select(lanes, T(0.0), y_[i]);
-    }
+    put_at_rest(lanes, T(hover_speed_));
   }
 
   // Refilled batches: the lanes of `lanes` count their steps from tick `start`. Idle lanes take a
@@ -430,6 +415,21 @@ class FlightStepper {
     Drive drive;
   };
 
+  // The lanes of `lanes` at rest: every state 0 but the rotor speeds (lagged), which take
+  // `rotor_speed`; no integral, and the hover command in effect and in flight.
+  template <class Mask>
+  void put_at_rest(const Mask& lanes, const T& rotor_speed) {
+    for (T& v : y_) v = select(lanes, T(0.0), v);
+    if constexpr (kLagged)
+      for (int i = 0; i < 4; ++i)
+        y_[kPlantStateSize + i] = select(lanes, rotor_speed, y_[kPlantStateSize + i]);
+    if constexpr (kSampled) {
+      for (T& v : integral_) v = select(lanes, T(0.0), v);
+      blend(lanes, hover_, active_);
+      for (Command& c : pending_) blend(lanes, hover_, c);
+    }
+  }
+
   // Each lane's node at tick n.
   std::array<long, kLanes> lane_steps(long n) const {
     std::array<long, kLanes> steps;
@@ -457,11 +457,9 @@ class FlightStepper {
   T noise_draw(long n, int i) const {
     if constexpr (kLaneBatch)
       if (!aligned_) {
-        alignas(64) double draws[kLanes];
-        for (std::size_t lane = 0; lane < kLanes; ++lane)
-          draws[lane] = noise_.tables[std::min(lane, noise_.tables.size() - 1)]
-                                     [kPlantStateSize * noise_instant(n - start_[lane]) + i];
-        return T::load_aligned(draws);
+        std::array<long, kLanes> index = lane_steps(n);
+        for (long& k : index) k = kPlantStateSize * noise_instant(k) + i;
+        return noise_.template at_lanes<T>(index);
       }
     return T(noise_.at(kPlantStateSize * noise_instant(n - start_[0]) + i));
   }
@@ -472,12 +470,11 @@ class FlightStepper {
     if constexpr (kLaneBatch)
       if (!aligned_ && wind_.present()) {
         if (lane_air_tick_ != n) {
+          const std::array<long, kLanes> steps = lane_steps(n);
           for (int c = 0; c < 3; ++c) {
-            alignas(64) double rows[kLanes];
-            for (std::size_t lane = 0; lane < kLanes; ++lane)
-              rows[lane] =
-                  wind_.tables[std::min(lane, wind_.tables.size() - 1)][3 * (n - start_[lane]) + c];
-            lane_air_[c] = T::load_aligned(rows);
+            std::array<long, kLanes> index;
+            for (std::size_t lane = 0; lane < kLanes; ++lane) index[lane] = 3 * steps[lane] + c;
+            lane_air_[c] = wind_.template at_lanes<T>(index);
           }
           lane_air_tick_ = n;
         }

@@ -39,7 +39,8 @@ P per_lane(std::span<const Source> sources, Field&& field) {
   }
 }
 
-// One table per lane, read at the same index in every lane.
+// One table per lane, read at the same index in every lane (at), or each lane at its own
+// (at_lanes).
 template <class P>
 struct LaneTables {
   std::array<const double*, lane_count<P>()> tables{};
@@ -53,6 +54,15 @@ struct LaneTables {
       for (std::size_t lane = 0; lane < P::size; ++lane) values[lane] = tables[lane][index];
       return P::load_unaligned(values.data());
     }
+  }
+  // Lane i of the batch T from table i (the only one for a double P) at index[i]: the lanes of a
+  // refilled batch, each at its own step.
+  template <class T, std::size_t kLanes>
+  T at_lanes(const std::array<long, kLanes>& index) const {
+    std::array<double, kLanes> values;
+    for (std::size_t lane = 0; lane < kLanes; ++lane)
+      values[lane] = tables[std::min(lane, tables.size() - 1)][index[lane]];
+    return T::load_unaligned(values.data());
   }
 };
 
