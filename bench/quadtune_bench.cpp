@@ -35,6 +35,7 @@
 #include "problems/quadrotor_derivatives.h"
 #endif
 #include "problems/quadrotor_simulation.h"
+#include "problems/robust_problem.h"
 #include "problems/variants.h"
 #include "util/large_allocations.h"
 
@@ -136,30 +137,41 @@ void BM_StepGradientAutodiff(benchmark::State& state) {
 }
 BENCHMARK(BM_StepGradientAutodiff)->Unit(benchmark::kMillisecond);
 #endif
-// `width` evaluations of the `step` problem through its batch objective, the candidates side by
-// side in SIMD lanes (problems/quadrotor_batch.h): items per second are `step` evaluations per
-// second, s_per_eval the time per candidate. The candidates are the paper's gains scaled by up to
-// +-10%, all stable, so that no lane stops early.
-void step_batch(benchmark::State& state, const ModelSettings& settings) {
-  const auto problem =
-      std::make_shared<const QuadrotorTuningProblem>(make_quadrotor_problem("step", settings));
+// `count` points of `problem`: the paper's gains scaled by 0.9 + 0.2 i / count, all stable.
+std::vector<double> scaled_paper_points(const QuadrotorTuningProblem& problem, std::size_t count) {
+  const std::vector<double> paper = problem.paper_point();
+  std::vector<double> points;
+  for (std::size_t i = 0; i < count; ++i)
+    for (double g : paper)
+      points.push_back(g * (0.9 + 0.2 * static_cast<double>(i) / static_cast<double>(count)));
+  return points;
+}
+
+// `width` evaluations of a quadrotor problem through its batch objective, the candidates side by
+// side in SIMD lanes (problems/quadrotor_batch.h): items per second are evaluations per second,
+// s_per_eval the time per candidate, s_per_rk4_step per RK4 step of one of its flights. The
+// candidates are the paper's gains scaled by up to +-10%, all stable, so that no lane stops early.
+void batch_evaluations(benchmark::State& state, const QuadrotorTuningProblem& tuning_problem) {
+  const auto problem = std::make_shared<const QuadrotorTuningProblem>(tuning_problem);
   const Problem generic = as_generic_problem(problem);
   const std::size_t width = static_cast<std::size_t>(state.range(0));
-  const std::vector<double> paper = problem->paper_point();
-  std::vector<double> points;
-  for (std::size_t i = 0; i < width; ++i)
-    for (double g : paper)
-      points.push_back(g * (0.9 + 0.2 * static_cast<double>(i) / static_cast<double>(width)));
+  const std::vector<double> points = scaled_paper_points(*problem, width);
   std::vector<double> values(width);
   for (auto _ : state) {
-    generic.batch_objective(PointSet{points, paper.size()}, values);
+    generic.batch_objective(PointSet{points, problem->dimension()}, values);
     benchmark::DoNotOptimize(values.data());
   }
   for (double j : values)
-    if (j >= settings.divergence_penalty) state.SkipWithError("a candidate diverged");
+    if (j >= problem->settings().divergence_penalty) state.SkipWithError("a candidate diverged");
+  if (values[0] != (*problem)(std::span<const double>(points).first(problem->dimension())))
+    state.SkipWithError("not the problem's J");
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(width));
   state.counters["s_per_eval"] = seconds_per(static_cast<double>(width));
-  state.counters["s_per_rk4_step"] = seconds_per(static_cast<double>(width) * 10000.0);
+  state.counters["s_per_rk4_step"] = seconds_per(
+      static_cast<double>(width * problem->flights().size() * problem->reference_table().steps()));
+}
+void step_batch(benchmark::State& state, const ModelSettings& settings) {
+  batch_evaluations(state, make_quadrotor_problem("step", settings));
 }
 void BM_StepBatch(benchmark::State& state) {
   step_batch(state, ModelSettings{});
@@ -170,6 +182,43 @@ void BM_StepBatchRealism(benchmark::State& state) {
   step_batch(state, realism_settings());
 }
 BENCHMARK(BM_StepBatchRealism)->Arg(8)->Unit(benchmark::kMillisecond);
+
+// What one robust:step evaluation (16 training variants) costs on each path, s_per_eval per
+// point, at the paper's gains scaled by up to +-10% (all stable): its 16 flights one at a time on
+// the scalar path (BM_RobustStepScalar: what a sequential optimizer's point cost before the
+// variants flew in lanes, issue 13's baseline for lane sharing); the point alone, its variants
+// side by side in the lanes (BM_RobustStepPoint: `--lane-sharing off`); and 8 points through the
+// batch objective, one pass of the lanes per variant (BM_RobustStepBatch/8: what lane sharing
+// runs once 8 cells' points are pending). All three give the same J, bit for bit.
+void BM_RobustStepScalar(benchmark::State& state) {
+  const QuadrotorTuningProblem problem = make_quadrotor_problem("robust:step");
+  const std::vector<double> point = scaled_paper_points(problem, 1);
+  const LoopGains<double> gains = problem.loop_gains(point);
+  double j = 0.0;
+  for (auto _ : state) {
+    std::vector<double> flights;
+    for (const ModelSettings& flight : problem.flights())
+      flights.push_back(
+          problem.fitness_of(simulate_quadrotor(flight, problem.reference_table(), gains)));
+    benchmark::DoNotOptimize(j = mean_fitness(flights));
+  }
+  if (j != problem(point)) state.SkipWithError("not the problem's J");
+  state.counters["s_per_eval"] = seconds_per(1.0);
+}
+BENCHMARK(BM_RobustStepScalar)->Unit(benchmark::kMillisecond);
+
+void BM_RobustStepPoint(benchmark::State& state) {
+  const QuadrotorTuningProblem problem = make_quadrotor_problem("robust:step");
+  const std::vector<double> point = scaled_paper_points(problem, 1);
+  for (auto _ : state) benchmark::DoNotOptimize(problem(point));
+  state.counters["s_per_eval"] = seconds_per(1.0);
+}
+BENCHMARK(BM_RobustStepPoint)->Unit(benchmark::kMillisecond);
+
+void BM_RobustStepBatch(benchmark::State& state) {
+  batch_evaluations(state, make_quadrotor_problem("robust:step"));
+}
+BENCHMARK(BM_RobustStepBatch)->Arg(8)->Unit(benchmark::kMillisecond);
 
 // The same evaluation through the literal 38-state ODE (prefilter integrated with the plant):
 // what a plain scalar loop of the model costs.
