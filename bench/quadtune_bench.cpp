@@ -170,16 +170,13 @@ void batch_evaluations(benchmark::State& state, const QuadrotorTuningProblem& tu
   state.counters["s_per_rk4_step"] = seconds_per(
       static_cast<double>(width * problem->flights().size() * problem->reference_table().steps()));
 }
-void step_batch(benchmark::State& state, const ModelSettings& settings) {
-  batch_evaluations(state, make_quadrotor_problem("step", settings));
-}
 void BM_StepBatch(benchmark::State& state) {
-  step_batch(state, ModelSettings{});
+  batch_evaluations(state, make_quadrotor_problem("step"));
 }
 BENCHMARK(BM_StepBatch)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 // The same under every section-9 setting: target at most 1.5x BM_StepBatch at the same width.
 void BM_StepBatchRealism(benchmark::State& state) {
-  step_batch(state, realism_settings());
+  batch_evaluations(state, make_quadrotor_problem("step", realism_settings()));
 }
 BENCHMARK(BM_StepBatchRealism)->Arg(8)->Unit(benchmark::kMillisecond);
 
@@ -193,13 +190,11 @@ BENCHMARK(BM_StepBatchRealism)->Arg(8)->Unit(benchmark::kMillisecond);
 void BM_RobustStepScalar(benchmark::State& state) {
   const QuadrotorTuningProblem problem = make_quadrotor_problem("robust:step");
   const std::vector<double> point = scaled_paper_points(problem, 1);
-  const LoopGains<double> gains = problem.loop_gains(point);
   double j = 0.0;
   for (auto _ : state) {
     std::vector<double> flights;
-    for (const ModelSettings& flight : problem.flights())
-      flights.push_back(
-          problem.fitness_of(simulate_quadrotor(flight, problem.reference_table(), gains)));
+    for (std::size_t f = 0; f < problem.flights().size(); ++f)
+      flights.push_back(problem.fitness_of(problem.simulate(point, f)));
     benchmark::DoNotOptimize(j = mean_fitness(flights));
   }
   if (j != problem(point)) state.SkipWithError("not the problem's J");
