@@ -12,7 +12,7 @@
 // the one run_simulation gives it alone, bit for bit, with the same failing step, in whatever
 // lane and beside whatever companions: the lanes run the scalar path's floating-point operations,
 // sin and cos included (plant/sincos.h), whatever the lane count. (The flight loop's batched
-// driver, plant/flight_batch_simulator.h, runs groups of Batch::size, without refill.)
+// driver, plant/flight_batch_simulator.h, refills its lanes the same way.)
 
 #include <array>
 #include <cstddef>
