@@ -215,10 +215,11 @@ CampaignConfig default_campaign_config(const OptimizerRegistry& registry) {
       // Not in this build (QUADTUNE_WITH_NLOPT, QUADTUNE_WITH_CERES or QUADTUNE_WITH_PAGMO off).
     }
   }
-  config.problems = {"step", "robust:step"};
-  // robust:step flies 16 variants per evaluation: fewer seeds and evaluations keep the main job
-  // (README) within its few minutes.
-  config.problem_overrides["robust:step"] = {kDefaultRobustBudget, kDefaultRobustSeeds, {}};
+  config.problems = {"step", kDefaultRobustProblem};
+  // robust:step+climb flies 32 flights per evaluation: a smaller budget keeps the main job
+  // within its five minutes; ten seeds, so that a rank-sum test can separate two optimizers
+  // (with 3 seeds its smallest two-sided p is 0.1).
+  config.problem_overrides[kDefaultRobustProblem] = {kDefaultRobustBudget, kDefaultRobustSeeds, {}};
   return config;
 }
 

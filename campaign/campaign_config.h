@@ -85,10 +85,11 @@ inline constexpr std::size_t kMaxCells = 1'000'000;
 
 // The built-in default campaign (fpa, fpa-yang, ga, pso, bat, random, nlopt:LN_BOBYQA,
 // nlopt:LN_SBPLX, nlopt:GN_CRS2_LM, ceres, cmaes, lshade, pagmo:de and pagmo:sade on `step`, 10
-// seeds, budget 1000, and on `robust:step` with its own seeds and budget below), less the
-// optimizers this build lacks.
+// seeds, budget 1000, and on the default robust problem with its own seeds and budget below),
+// less the optimizers this build lacks.
+inline constexpr const char* kDefaultRobustProblem = "robust:step+climb";
 inline constexpr std::size_t kDefaultRobustBudget = 200;
-inline constexpr std::size_t kDefaultRobustSeeds = 3;
+inline constexpr std::size_t kDefaultRobustSeeds = 10;
 CampaignConfig default_campaign_config(const OptimizerRegistry& registry);
 
 // The resolved config, as written to campaign.json and compared on resume. A problem without

@@ -28,7 +28,7 @@ std::vector<std::pair<std::string, double>> generalisation_in_lanes(
                                    tuned.layout,
                                    {},
                                    {std::begin(kJointFitnessLoops), std::end(kJointFitnessLoops)},
-                                   scenario};
+                                   {scenario}};
     const std::string key =
         flight.name + " " + std::to_string(gains.size()) + " " + to_json(problem.settings()).dump();
     const Problem shared =

@@ -41,11 +41,14 @@ int run_list(const OptimizerRegistry& registry) {
     const std::size_t dimension = d.tuned_gains.empty()
                                       ? static_cast<std::size_t>(gain_count(d.layout))
                                       : d.tuned_gains.size();
-    fmt::print("  {:<15} {:>2} gains  {}; {}\n", d.name, dimension, d.description,
+    fmt::print("  {:<18} {:>2} gains  {}; {}\n", d.name, dimension, d.description,
                reference_text(d.name));
   }
+  fmt::print("  {:<18} 12 gains  {}\n", "robust:S1+S2+...",
+             "the robust problem over any scenarios: the mean J over the 16 training variants on "
+             "each listed scenario (MODEL.md section 11); f_ref for those listed above");
   for (const std::string& family : test_function_families())
-    fmt::print("  {:<15}  N gains  {}; {}\n", family + ":N", test_function_description(family),
+    fmt::print("  {:<18}  N gains  {}; {}\n", family + ":N", test_function_description(family),
                reference_text(family + ":1"));
   fmt::print("scenarios:\n");
   for (const std::string& name : scenario_names())

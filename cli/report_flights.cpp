@@ -12,9 +12,7 @@ namespace quadtune {
 reports::FlightTrace QuadrotorFlights::fly(const std::string& problem,
                                            std::span<const double> best_gains,
                                            const std::string& scenario) const {
-  for (const TuningProblemDefinition& d : quadrotor_problem_definitions())
-    if (d.name == problem) return fly_layout(d.layout, best_gains, scenario);
-  throw std::invalid_argument("problem '" + problem + "' is not a quadrotor problem");
+  return fly_layout(quadrotor_problem_definition(problem).layout, best_gains, scenario);
 }
 
 reports::FlightTrace QuadrotorFlights::fly_paper_gains(const std::string& scenario) const {

@@ -92,8 +92,9 @@ void add_tune_command(CLI::App& app, CommandAction& action, const OptimizerRegis
   tune->add_option("--optimizer", options->optimizer, "Optimizer name (see `quadtune list`)")
       ->required();
   tune->add_option("--problem", options->problem,
-                   "Problem name: step, step18, loop:..., sphere:N, rosenbrock:N, rastrigin:N, "
-                   "ackley:N, ellipsoid:N, ellipsoid_rotated:N")
+                   "Problem name: step, step18, loop:..., robust:S1+S2+... (robust:step, "
+                   "robust:step+climb), sphere:N, rosenbrock:N, rastrigin:N, ackley:N, "
+                   "ellipsoid:N, ellipsoid_rotated:N (see `quadtune list`)")
       ->capture_default_str();
   tune->add_option("--budget", options->budget, "Objective evaluations allowed (at least 1)")
       ->capture_default_str();

@@ -9,6 +9,7 @@
 
 #include "cli/command.h"
 #include "problems/problem_registry.h"
+#include "problems/robust_problem.h"
 #include "problems/variants.h"
 
 namespace quadtune::cli {
@@ -20,20 +21,21 @@ struct VariantsOptions {
   bool json = false;
 };
 
-const TuningProblemDefinition& quadrotor_definition(const std::string& name) {
-  for (const TuningProblemDefinition& d : quadrotor_problem_definitions())
-    if (d.name == name) return d;
-  std::string robust;
-  for (const TuningProblemDefinition& d : quadrotor_problem_definitions())
-    if (d.variants) robust += (robust.empty() ? "" : ", ") + d.name;
-  throw UsageError("unknown problem '" + name + "' (valid: " + robust +
-                   "; with --test any quadrotor problem)");
+TuningProblemDefinition quadrotor_definition(const std::string& name) {
+  try {
+    return quadrotor_problem_definition(name);
+  } catch (const std::invalid_argument& e) {
+    if (is_robust_problem_name(name)) throw UsageError(e.what());
+  }
+  throw UsageError("unknown problem '" + name +
+                   "' (valid: robust:S1+S2+..., such as robust:step or robust:step+climb; with "
+                   "--test any quadrotor problem)");
 }
 
 // The training set of a robust problem; the test set, which every quadrotor problem's held-out
 // check flies, with --test.
 const VariantSet& chosen_set(const VariantsOptions& options) {
-  const TuningProblemDefinition& d = quadrotor_definition(options.problem);
+  const TuningProblemDefinition d = quadrotor_definition(options.problem);
   if (options.test) return test_set();
   if (!d.variants)
     throw UsageError("problem '" + d.name +

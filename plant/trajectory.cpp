@@ -32,12 +32,22 @@ Trajectory figure8() {
 }
 
 // Paper Table II, T2.
+RawReference helix_reference(double t) {
+  if (t < 40.0) return RawReference{0.0, 0.0, 0.0, kYawReference};
+  return RawReference{std::cos(2.0 * kPi * t / 10.0), std::sin(2.0 * kPi * t / 10.0), 0.1 * t,
+                      kYawReference};
+}
+
 Trajectory helix() {
-  return Trajectory("helix", 60.0, [](double t) {
-    if (t < 40.0) return RawReference{0.0, 0.0, 0.0, kYawReference};
-    return RawReference{std::cos(2.0 * kPi * t / 10.0), std::sin(2.0 * kPi * t / 10.0), 0.1 * t,
-                        kYawReference};
-  });
+  return Trajectory("helix", 60.0, helix_reference);
+}
+
+// MODEL.md section 11: the training flight that carries the helix's hazard, climb(t) =
+// helix(t + 35 s) on 10 s. It hovers at the origin for 5 s, so that the integrators hold the
+// vehicle against the wind, then the reference jumps to (1, 0, 4) m and climbs in a circle of
+// radius 1 m.
+Trajectory climb() {
+  return Trajectory("climb", 10.0, [](double t) { return helix_reference(t + 35.0); });
 }
 
 // Paper Table II, T3: corners (0,0) -> (2,0) at 10 s -> (2,2) at 20 s -> (0,2) at 40 s -> (0,0)
@@ -59,6 +69,10 @@ const ScenarioEntry kScenarios[] = {
      helix},
     {"square", "T = 80 s; a 2 m square at 4 m, one corner every 10-20 s (paper Table II, T3)",
      square},
+    {"climb",
+     "T = 10 s; helix(t + 35 s): hover, then from t = 5 s the climbing circle (MODEL.md section "
+     "11, a training flight)",
+     climb},
 };
 
 const ScenarioEntry* find_scenario(std::string_view name) {

@@ -25,39 +25,40 @@ const std::vector<TuningProblemDefinition>& quadrotor_problem_definitions() {
        GainLayout::kShared12,
        {},
        joint,
-       "step"},
+       {"step"}},
       {"step18",
        "18 independent gains on the step scenario, J = J_x + J_y + J_z + J_psi",
        GainLayout::kIndependent18,
        {},
        joint,
-       "step"},
+       {"step"}},
       {"loop:position",
        "Kp_xy, Ki_xy, Kd_xy on step, J = J_x + J_y",
        GainLayout::kShared12,
        {0, 1, 2},
        {kLoopX, kLoopY},
-       "step"},
+       {"step"}},
       {"loop:altitude",
        "Kp_z, Ki_z, Kd_z on step, J = J_z",
        GainLayout::kShared12,
        {3, 4, 5},
        {kLoopZ},
-       "step"},
+       {"step"}},
       {"loop:attitude",
        "Kp_phitheta, Ki_phitheta, Kd_phitheta on step, J = J_phi + J_theta",
        GainLayout::kShared12,
        {6, 7, 8},
        {kLoopPhi, kLoopTheta},
-       "step"},
+       {"step"}},
       {"loop:yaw",
        "Kp_psi, Ki_psi, Kd_psi on step, J = J_psi",
        GainLayout::kShared12,
        {9, 10, 11},
        {kLoopPsi},
-       "step"},
+       {"step"}},
   };
-  // Then the robust problems of MODEL.md section 10 (problems/robust_problem.h).
+  // Then the named robust problems of MODEL.md sections 10-11 (problems/robust_problem.h); any
+  // other robust:S1+S2+... is made on demand.
   static const std::vector<TuningProblemDefinition> definitions = [] {
     std::vector<TuningProblemDefinition> all = nominal;
     for (const TuningProblemDefinition& d : robust_problem_definitions()) all.push_back(d);
@@ -66,15 +67,20 @@ const std::vector<TuningProblemDefinition>& quadrotor_problem_definitions() {
   return definitions;
 }
 
-QuadrotorTuningProblem make_quadrotor_problem(std::string_view name,
-                                              const ModelSettings& settings) {
+TuningProblemDefinition quadrotor_problem_definition(std::string_view name) {
   for (const TuningProblemDefinition& d : quadrotor_problem_definitions())
-    if (d.name == name) return QuadrotorTuningProblem(d, settings);
+    if (d.name == name) return d;
+  if (is_robust_problem_name(name)) return robust_problem_definition(name);
   const std::string valid = join_names(quadrotor_problem_definitions(),
                                        [](const TuningProblemDefinition& d) { return d.name; });
   throw std::invalid_argument("unknown problem '" + std::string(name) + "' (valid: " + valid +
-                              ", sphere:N, rosenbrock:N, rastrigin:N, ackley:N, ellipsoid:N, "
-                              "ellipsoid_rotated:N)");
+                              ", robust:S1+S2+..., sphere:N, rosenbrock:N, rastrigin:N, "
+                              "ackley:N, ellipsoid:N, ellipsoid_rotated:N)");
+}
+
+QuadrotorTuningProblem make_quadrotor_problem(std::string_view name,
+                                              const ModelSettings& settings) {
+  return QuadrotorTuningProblem(quadrotor_problem_definition(name), settings);
 }
 
 Problem as_generic_problem(std::shared_ptr<const QuadrotorTuningProblem> problem) {

@@ -1,7 +1,7 @@
 #pragma once
 
 // The named quadrotor tuning problems: `step`, `step18` and the per-loop problems of MODEL.md
-// section 7, and the robust problem `robust:step` of section 10.
+// section 7, and the robust problems `robust:S1+S2+...` of sections 10 and 11.
 
 #include <memory>
 #include <span>
@@ -15,8 +15,13 @@
 
 namespace quadtune {
 
-// Every quadrotor problem, in the order `quadtune list` prints them.
+// The quadrotor problems that `quadtune list` names, in its order: every one but the robust
+// problems over other scenario lists, which quadrotor_problem_definition() makes on demand.
 const std::vector<TuningProblemDefinition>& quadrotor_problem_definitions();
+
+// The definition of the quadrotor problem of that name (a listed one or any robust:S1+S2+...);
+// throws std::invalid_argument, in one line naming the valid ones, if there is none.
+TuningProblemDefinition quadrotor_problem_definition(std::string_view name);
 
 // The problem of that name; throws std::invalid_argument, naming the valid ones, if unknown.
 QuadrotorTuningProblem make_quadrotor_problem(std::string_view name,

@@ -94,13 +94,13 @@ void evaluate_quadrotor_batch(const QuadrotorTuningProblem& problem, const Point
   std::vector<LoopGains<double>> gains;
   gains.reserve(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) gains.push_back(problem.loop_gains(points[i]));
-  // One pass of the lanes per flight (a robust problem's variants); a point's J is the mean of its
-  // flights', as on the scalar path.
+  // One pass of the lanes per flight (a robust problem's variants and scenarios); a point's J is
+  // the mean of its flights', as on the scalar path.
   const std::vector<ModelSettings>& flights = problem.flights();
   std::vector<double> j(points.size() * flights.size());
   for (std::size_t f = 0; f < flights.size(); ++f) {
     const std::vector<SimulationResult<double>> runs =
-        simulate_quadrotor_batch(flights[f], problem.reference_table(), gains);
+        simulate_quadrotor_batch(flights[f], problem.flight_table(f), gains);
     for (std::size_t i = 0; i < runs.size(); ++i)
       j[i * flights.size() + f] = problem.fitness_of(runs[i]);
   }

@@ -76,17 +76,17 @@ bool residual_jacobian_n(const QuadrotorTuningProblem& problem, std::span<const 
   using Jet = ceres::Jet<double, N>;
   const LoopGains<Jet> gains = jet_gains<N>(problem, x);
   const std::vector<ModelSettings>& flights = problem.flights();
-  const std::size_t count = problem.flight_residual_count();
   const double scale = flights.size() > 1 ? problem.flight_residual_scale() : 1.0;
   std::vector<double> j(flights.size());
   bool valid = true;
-  std::vector<Jet> r(count);
+  std::vector<Jet> r;
   for (std::size_t f = 0; f < flights.size(); ++f) {
-    std::fill(r.begin(), r.end(), Jet(0.0));
-    const auto run = simulate_residuals(flights[f], problem.reference_table(), gains,
+    const std::size_t count = problem.flight_residual_count(f);
+    r.assign(count, Jet(0.0));
+    const auto run = simulate_residuals(flights[f], problem.flight_table(f), gains,
                                         problem.definition().fitness_loops, std::span<Jet>(r));
     for (std::size_t i = 0; i < count; ++i) {
-      const std::size_t row = f * count + i;
+      const std::size_t row = problem.flight_residual_offset(f) + i;
       residuals[row] = scale * r[i].a;
       for (int k = 0; k < N; ++k)
         jacobian[row * N + static_cast<std::size_t>(k)] = scale * r[i].v[k];
@@ -109,7 +109,7 @@ double gradient_n(const QuadrotorTuningProblem& problem, std::span<const double>
   std::vector<double> j(flights.size());
   std::vector<double> sum(N, 0.0);
   for (std::size_t f = 0; f < flights.size(); ++f) {
-    const auto run = simulate_quadrotor(flights[f], problem.reference_table(), gains);
+    const auto run = simulate_quadrotor(flights[f], problem.flight_table(f), gains);
     if (!run.diverged)
       for (int loop : problem.definition().fitness_loops)
         for (int k = 0; k < N; ++k) sum[static_cast<std::size_t>(k)] += run.rmse[loop].v[k];

@@ -1,21 +1,69 @@
 #include "problems/robust_problem.h"
 
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+#include "plant/trajectory.h"
 #include "problems/fitness.h"
+#include "util/join.h"
 
 namespace quadtune {
+namespace {
+
+std::vector<std::string> split_scenarios(std::string_view name) {
+  const std::string problem(name);
+  const std::string valid =
+      " (robust:S1+S2+..., each S one of " + join_names(scenario_names()) + ")";
+  std::string_view rest = name.substr(kRobustPrefix.size());
+  if (rest.empty())
+    throw std::invalid_argument("problem '" + problem + "' names no scenario" + valid);
+  std::vector<std::string> scenarios;
+  while (true) {
+    const std::size_t plus = rest.find('+');
+    const std::string scenario(rest.substr(0, plus));
+    if (scenario.empty())
+      throw std::invalid_argument("problem '" + problem + "' has an empty scenario" + valid);
+    const std::vector<std::string>& known = scenario_names();
+    if (std::find(known.begin(), known.end(), scenario) == known.end())
+      throw std::invalid_argument("problem '" + problem + "': unknown scenario '" + scenario + "'" +
+                                  valid);
+    if (std::find(scenarios.begin(), scenarios.end(), scenario) != scenarios.end())
+      throw std::invalid_argument("problem '" + problem + "' lists scenario '" + scenario +
+                                  "' twice");
+    scenarios.push_back(scenario);
+    if (plus == std::string_view::npos) return scenarios;
+    rest.remove_prefix(plus + 1);
+  }
+}
+
+}  // namespace
+
+bool is_robust_problem_name(std::string_view name) {
+  return name.starts_with(kRobustPrefix);
+}
+
+TuningProblemDefinition robust_problem_definition(std::string_view name) {
+  if (!is_robust_problem_name(name))
+    throw std::invalid_argument("problem '" + std::string(name) + "' is not robust:S1+S2+...");
+  std::vector<std::string> scenarios = split_scenarios(name);
+  const std::string flights =
+      std::to_string(kTrainingVariants) + " variants of the training set" +
+      (scenarios.size() > 1 ? " on each of " + join_in_words(scenarios) : "");
+  return {std::string(name),
+          "12 shared gains on " + join_in_words(scenarios) +
+              ", J = the mean of J_x + J_y + J_z + J_psi over the " + flights +
+              " (MODEL.md sections 10-11; `quadtune variants " + std::string(name) + "`)",
+          GainLayout::kShared12,
+          {},
+          {std::begin(kJointFitnessLoops), std::end(kJointFitnessLoops)},
+          std::move(scenarios),
+          &training_set()};
+}
 
 const std::vector<TuningProblemDefinition>& robust_problem_definitions() {
-  const std::vector<int> joint(std::begin(kJointFitnessLoops), std::end(kJointFitnessLoops));
   static const std::vector<TuningProblemDefinition> definitions = {
-      {"robust:step",
-       "12 shared gains on step, J = the mean of J_x + J_y + J_z + J_psi over the 16 variants of "
-       "the training set (MODEL.md section 10; `quadtune variants robust:step`)",
-       GainLayout::kShared12,
-       {},
-       joint,
-       "step",
-       &training_set()},
-  };
+      robust_problem_definition("robust:step"), robust_problem_definition("robust:step+climb")};
   return definitions;
 }
 

@@ -1,15 +1,18 @@
 #pragma once
 
-// The robust problems of MODEL.md section 10: `robust:step` tunes the 12 gains of `step` for the
-// mean J over the 16 variants of the training set (problems/variants.h), each variant one flight of
-// `step` with its settings applied on top of the problem's. A diverged variant counts with its
-// section 7 penalty, so any divergence dominates the mean, as intended for training.
+// The robust problems of MODEL.md sections 10 and 11: `robust:S1+S2+...` tunes the 12 gains of
+// `step` for the mean J over the 16 variants of the training set (problems/variants.h) on each of
+// the listed scenarios, each variant one flight with its settings applied on top of the
+// problem's. A diverged flight counts with its section 7 penalty, so any divergence dominates the
+// mean, as intended for training. `robust:step` is the one-scenario case (section 10), and
+// `robust:step+climb` the default robust problem (section 11).
 //
-// QuadrotorTuningProblem flies a robust problem's variants as its flights(); the batch objective
-// (problems/quadrotor_batch.h) makes one pass of the candidates' lanes per variant, and each
-// variant's disturbance tables are built once and shared (problems/flight_conditions.h).
+// QuadrotorTuningProblem flies a robust problem's variants and scenarios as its flights(); the
+// batch objective (problems/quadrotor_batch.h) makes one pass of the candidates' lanes per flight,
+// and each variant's disturbance tables are built once and shared (problems/flight_conditions.h).
 
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "problems/model_settings.h"
@@ -18,8 +21,17 @@
 
 namespace quadtune {
 
-// The robust problems, in the order `quadtune list` prints them.
+inline constexpr std::string_view kRobustPrefix = "robust:";
+
+// The robust problems that `quadtune list` prints with their reference optima, in its order.
 const std::vector<TuningProblemDefinition>& robust_problem_definitions();
+
+// Whether a problem name is of the family robust:S1+S2+... (well formed or not).
+bool is_robust_problem_name(std::string_view name);
+
+// The definition of `robust:S1+S2+...`. Throws std::invalid_argument, in one line, for a name
+// that lists no scenario, an empty or unknown scenario, or one scenario twice.
+TuningProblemDefinition robust_problem_definition(std::string_view name);
 
 // `base` with each variant of `set` applied, in the set's order. Throws std::invalid_argument when
 // a variant cannot fly with `base` (say a dt that no control period of 2 ms is a multiple of).

@@ -18,15 +18,29 @@ QuadrotorTuningProblem::QuadrotorTuningProblem(TuningProblemDefinition definitio
     : definition_(std::move(definition)), settings_(settings) {
   if (const std::string error = validate(settings_); !error.empty())
     throw std::invalid_argument(error);
-  flights_ = definition_.variants ? variant_flights(settings_, *definition_.variants)
-                                  : std::vector<ModelSettings>{settings_};
+  if (definition_.scenarios.empty())
+    throw std::invalid_argument("problem " + definition_.name + " flies no scenario");
+  const std::vector<ModelSettings> variants =
+      definition_.variants ? variant_flights(settings_, *definition_.variants)
+                           : std::vector<ModelSettings>{settings_};
+  // Flights scenario after scenario; each scenario's variants in the set's order.
+  residual_offsets_.push_back(0);
+  for (const std::string& scenario : definition_.scenarios) {
+    tables_.push_back(
+        shared_reference_table(scenario, settings_.plant.prefilter, settings_.plant.dt));
+    const std::size_t count = residual_count_of(settings_, definition_.fitness_loops.size(),
+                                                static_cast<std::size_t>(tables_.back()->steps()));
+    for (const ModelSettings& flight : variants) {
+      flights_.push_back(flight);
+      flight_tables_.push_back(tables_.back().get());
+      residual_offsets_.push_back(residual_offsets_.back() + count);
+    }
+  }
   const int count = gain_count(definition_.layout);
   if (definition_.tuned_gains.empty()) {
     definition_.tuned_gains.resize(static_cast<std::size_t>(count));
     std::iota(definition_.tuned_gains.begin(), definition_.tuned_gains.end(), 0);
   }
-  table_ =
-      shared_reference_table(definition_.scenario, settings_.plant.prefilter, settings_.plant.dt);
   base_gains_ = paper_gains(definition_.layout);
   const std::vector<double> upper = gain_upper_bounds(definition_.layout, settings_.box);
   for (int index : definition_.tuned_gains) {
@@ -62,44 +76,46 @@ LoopGains<double> QuadrotorTuningProblem::loop_gains(std::span<const double> x) 
 }
 
 SimulationResult<double> QuadrotorTuningProblem::simulate(std::span<const double> x) const {
-  return simulate_quadrotor(settings_, *table_, loop_gains(x));
+  return simulate_quadrotor(settings_, reference_table(), loop_gains(x));
 }
 
 SimulationResult<double> QuadrotorTuningProblem::simulate(std::span<const double> x,
                                                           std::size_t flight) const {
-  return simulate_quadrotor(flights_.at(flight), *table_, loop_gains(x));
+  return simulate_quadrotor(flights_.at(flight), flight_table(flight), loop_gains(x));
 }
 
-std::size_t QuadrotorTuningProblem::flight_residual_count() const {
-  return residual_count_of(settings_, definition_.fitness_loops.size(),
-                           static_cast<std::size_t>(table_->steps()));
+std::size_t QuadrotorTuningProblem::flight_residual_count(std::size_t flight) const {
+  return residual_offsets_.at(flight + 1) - residual_offsets_.at(flight);
+}
+
+std::size_t QuadrotorTuningProblem::flight_residual_offset(std::size_t flight) const {
+  return residual_offsets_.at(flight);
 }
 
 std::size_t QuadrotorTuningProblem::residual_count() const {
-  return flights_.size() * flight_residual_count();
+  return residual_offsets_.back();
 }
 
 std::vector<std::size_t> QuadrotorTuningProblem::residual_groups() const {
-  const std::size_t samples = static_cast<std::size_t>(table_->steps());
-  std::vector<std::size_t> flight(definition_.fitness_loops.size(), samples);
-  if (settings_.effort_weight > 0.0) flight.push_back(4 * samples);  // the effort's
   std::vector<std::size_t> groups;
-  for (std::size_t f = 0; f < flights_.size(); ++f)
-    groups.insert(groups.end(), flight.begin(), flight.end());
+  for (std::size_t f = 0; f < flights_.size(); ++f) {
+    const std::size_t samples = static_cast<std::size_t>(flight_tables_[f]->steps());
+    groups.insert(groups.end(), definition_.fitness_loops.size(), samples);
+    if (settings_.effort_weight > 0.0) groups.push_back(4 * samples);  // the effort's
+  }
   return groups;
 }
 
 bool QuadrotorTuningProblem::residuals(std::span<const double> x, std::span<double> r,
                                        double& objective) const {
   const LoopGains<double> gains = loop_gains(x);
-  const std::size_t count = flight_residual_count();
   const double scale = flight_residual_scale();
   std::vector<double> j(flights_.size());
   bool valid = true;
   for (std::size_t f = 0; f < flights_.size(); ++f) {
-    const std::span<double> part = r.subspan(f * count, count);
+    const std::span<double> part = r.subspan(flight_residual_offset(f), flight_residual_count(f));
     const SimulationResult<double> run =
-        simulate_residuals(flights_[f], *table_, gains, definition_.fitness_loops, part);
+        simulate_residuals(flights_[f], flight_table(f), gains, definition_.fitness_loops, part);
     if (flights_.size() > 1)
       for (double& v : part) v *= scale;
     j[f] = fitness_of(run);
@@ -123,14 +139,19 @@ std::vector<double> QuadrotorTuningProblem::flight_fitness(std::span<const doubl
   std::vector<double> j;
   j.reserve(flights_.size());
   if (flights_.size() > 1) {
-    // A robust problem's variants side by side in SIMD lanes (problems/variant_batch.h): 16
-    // training variants are 2 passes of 8 lanes instead of 16 flights.
-    for (const SimulationResult<double>& run : simulate_variants_batch(flights_, *table_, gains))
-      j.push_back(fitness_of(run));
+    // A robust problem's variants side by side in SIMD lanes (problems/variant_batch.h), one
+    // scenario at a time: 16 training variants are 2 passes of 8 lanes instead of 16 flights.
+    const std::size_t per_scenario = flights_.size() / tables_.size();
+    for (std::size_t s = 0; s < tables_.size(); ++s) {
+      const std::span<const ModelSettings> variants =
+          std::span<const ModelSettings>(flights_).subspan(s * per_scenario, per_scenario);
+      for (const SimulationResult<double>& run :
+           simulate_variants_batch(variants, *tables_[s], gains))
+        j.push_back(fitness_of(run));
+    }
     return j;
   }
-  for (const ModelSettings& flight : flights_)
-    j.push_back(fitness_of(simulate_quadrotor(flight, *table_, gains)));
+  j.push_back(fitness_of(simulate_quadrotor(flights_.front(), reference_table(), gains)));
   return j;
 }
 

@@ -1,9 +1,10 @@
 #pragma once
 
-// A tuning problem: gains in, J out (MODEL.md section 7). It owns the scenario's shared reference
-// table, so evaluations cost only the 18-state closed loop. A robust problem (MODEL.md section 10,
-// problems/robust_problem.h) flies one flight per variant of its variant set, and its J is their
-// mean; every other problem flies one flight, under its settings.
+// A tuning problem: gains in, J out (MODEL.md section 7). It owns its scenarios' shared reference
+// tables, so evaluations cost only the 18-state closed loop. A robust problem (MODEL.md sections
+// 10 and 11, problems/robust_problem.h) flies one flight per variant of its variant set on each of
+// its scenarios, and its J is their mean; every other problem flies one flight, under its
+// settings, on its one scenario.
 
 #include <memory>
 #include <span>
@@ -26,9 +27,10 @@ struct TuningProblemDefinition {
   // others stay at the paper's values.
   std::vector<int> tuned_gains;
   std::vector<int> fitness_loops;  // J = sum of J_i over these loops
-  std::string scenario = "step";
-  // MODEL.md section 10: with a variant set, the fitness is the mean J over its variants, each
-  // flown with its assignments applied on top of the problem's settings.
+  // The scenarios flown; more than one only for a robust problem (MODEL.md section 11).
+  std::vector<std::string> scenarios = {"step"};
+  // MODEL.md section 10: with a variant set, the fitness is the mean J over its variants on each
+  // scenario, each flown with its assignments applied on top of the problem's settings.
   const VariantSet* variants = nullptr;
 };
 
@@ -42,8 +44,13 @@ class QuadrotorTuningProblem {
   // The problem's own settings (for a robust problem, the base its variants are applied to).
   const ModelSettings& settings() const { return settings_; }
   // The settings of each flight whose J the fitness averages: the settings themselves, or for a
-  // robust problem one per variant, in the variant set's order.
+  // robust problem one per variant and scenario, scenario after scenario (definition().scenarios'
+  // order), each scenario's variants in the variant set's order.
   const std::vector<ModelSettings>& flights() const { return flights_; }
+  // The reference table that flight `flight` flies (its scenario's).
+  const ReferenceTable& flight_table(std::size_t flight) const {
+    return *flight_tables_.at(flight);
+  }
   std::size_t dimension() const { return lower_.size(); }
   const std::vector<double>& lower_bounds() const { return lower_; }
   const std::vector<double>& upper_bounds() const { return upper_; }
@@ -56,8 +63,8 @@ class QuadrotorTuningProblem {
   // the variants side by side in SIMD lanes, each its scalar flight's J to about 1e-13).
   std::vector<double> flight_fitness(std::span<const double> x) const;
 
-  // The closed-loop run of flight `flight` at x; without one, the run under settings(), which for
-  // a robust problem is its nominal flight (not part of its fitness).
+  // The closed-loop run of flight `flight` at x; without one, the run under settings() on the
+  // first scenario, which for a robust problem is its nominal flight (not part of its fitness).
   SimulationResult<double> simulate(std::span<const double> x) const;
   SimulationResult<double> simulate(std::span<const double> x, std::size_t flight) const;
 
@@ -67,14 +74,16 @@ class QuadrotorTuningProblem {
   // sqrt(flights().size()) J, which is J for a single flight. Returns false when a flight
   // diverged; `objective` is J (the penalty in it) either way.
   std::size_t residual_count() const;
-  std::size_t flight_residual_count() const;  // of one flight
-  double flight_residual_scale() const;       // 1/sqrt(flights().size())
+  std::size_t flight_residual_count(std::size_t flight) const;   // of that flight
+  std::size_t flight_residual_offset(std::size_t flight) const;  // where its residuals begin
+  double flight_residual_scale() const;                          // 1/sqrt(flights().size())
   std::vector<std::size_t> residual_groups() const;
   bool residuals(std::span<const double> x, std::span<double> r, double& objective) const;
 
   // The gains x completed with the untuned ones, as one triple per loop.
   LoopGains<double> loop_gains(std::span<const double> x) const;
-  const ReferenceTable& reference_table() const { return *table_; }
+  // The first scenario's table: the nominal flight's (simulate(x)).
+  const ReferenceTable& reference_table() const { return *tables_.front(); }
 
   // The fitness of a run of this problem.
   double fitness_of(const SimulationResult<double>& run) const;
@@ -89,7 +98,9 @@ class QuadrotorTuningProblem {
   TuningProblemDefinition definition_;
   ModelSettings settings_;
   std::vector<ModelSettings> flights_;
-  std::shared_ptr<const ReferenceTable> table_;
+  std::vector<std::shared_ptr<const ReferenceTable>> tables_;  // one per scenario
+  std::vector<const ReferenceTable*> flight_tables_;           // one per flight
+  std::vector<std::size_t> residual_offsets_;                  // one per flight, and the end
   std::vector<double> base_gains_;
   std::vector<double> lower_, upper_;
 };

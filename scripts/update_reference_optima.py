@@ -5,7 +5,8 @@ For every quadrotor problem of the campaign, the record with the lowest J replac
 entry when it is lower than the entry's f_ref (or when the file has none): its J, its point x
 (best_x), its full gain vector, and how it was found (the command given here, the optimizer, its
 options, the seed, the evaluations and the git revision of the record). Test functions keep their
-analytic entries. Rebuild afterwards: the file is compiled into the report library.
+analytic entries. A problem the file does not list yet gets an entry when it is named with
+--new PROBLEM=FUNCTION_ID. Rebuild afterwards: the file is compiled into the report library.
 
     python3 scripts/update_reference_optima.py out/reference-optima \
         --command "quadtune campaign configs/reference_optima_search.json --out out/reference-optima --jobs 2"
@@ -25,9 +26,23 @@ def main():
     parser.add_argument("campaign", type=pathlib.Path)
     parser.add_argument("--command", required=True, help="the campaign command, as run")
     parser.add_argument("--file", type=pathlib.Path, default=FILE)
+    parser.add_argument("--new", action="append", default=[], metavar="PROBLEM=FUNCTION_ID",
+                        help="add an entry for a problem the file does not list yet")
     args = parser.parse_args()
 
     optima = json.loads(args.file.read_text())
+    ids = {e["function_id"] for e in list(optima["problems"].values()) +
+           list(optima["test_functions"].values())}
+    for new in args.new:
+        problem, _, function_id = new.partition("=")
+        if not problem or not function_id.isdigit():
+            sys.exit(f"--new {new}: expected PROBLEM=FUNCTION_ID")
+        if problem in optima["problems"]:
+            sys.exit(f"--new {new}: the file already lists {problem}")
+        if int(function_id) in ids:
+            sys.exit(f"--new {new}: function id {function_id} is taken")
+        optima["problems"][problem] = {"function_id": int(function_id)}
+        ids.add(int(function_id))
     best = {}
     for line in (args.campaign / "results.jsonl").read_text().splitlines():
         if not line.strip():

@@ -40,6 +40,7 @@ add_executable(quadtune-tests
   test_lane_sharing.cpp
   test_variants.cpp
   test_robust_problem.cpp
+  test_robust_scenarios.cpp
   test_held_out.cpp
   test_robustness_report.cpp
   test_backend_modules.cpp)

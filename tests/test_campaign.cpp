@@ -70,11 +70,15 @@ CampaignOutcome run(const std::string& config, const fs::path& dir, std::size_t 
 
 TEST(CampaignConfig, DefaultCampaign) {
   const CampaignConfig c = default_campaign_config(registry());
-  EXPECT_EQ(c.problems, (std::vector<std::string>{"step", "robust:step"}));
+  EXPECT_EQ(c.problems, (std::vector<std::string>{"step", "robust:step+climb"}));
   EXPECT_EQ(c.seed_count, 10u);
   EXPECT_EQ(c.budget, 1000u);
-  EXPECT_EQ(problem_budget(c, "robust:step"), kDefaultRobustBudget);
-  EXPECT_EQ(problem_repetitions(c, "robust:step"), kDefaultRobustSeeds);
+  EXPECT_EQ(problem_budget(c, "robust:step+climb"), kDefaultRobustBudget);
+  EXPECT_EQ(problem_repetitions(c, "robust:step+climb"), kDefaultRobustSeeds);
+  // At least ten seeds, so that a rank-sum test can separate two optimizers (with 3 its smallest
+  // two-sided p is 0.1), and 200 evaluations on the robust problem.
+  EXPECT_GE(kDefaultRobustSeeds, 10u);
+  EXPECT_GE(kDefaultRobustBudget, 200u);
   ASSERT_GE(c.optimizers.size(), 6u);
   EXPECT_EQ(c.optimizers[0].name, "fpa");
   EXPECT_EQ(campaign_cells(c).size(), c.optimizers.size() * (10 + kDefaultRobustSeeds));
@@ -113,7 +117,7 @@ TEST(CampaignConfig, RobustConfigIsValid) {
   const CampaignConfig c = parse_campaign_config(text.str(), registry());
   EXPECT_EQ(c.seed_count, 30u);
   EXPECT_EQ(c.budget, 5000u);
-  EXPECT_EQ(c.problems, (std::vector<std::string>{"step", "robust:step"}));
+  EXPECT_EQ(c.problems, (std::vector<std::string>{"step", "robust:step", "robust:step+climb"}));
   EXPECT_EQ(c.optimizers.size(), default_campaign_config(registry()).optimizers.size());
 }
 #endif

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
+
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -216,7 +218,7 @@ INSTANTIATE_TEST_SUITE_P(Quadrotor, EveryProblem, ::testing::ValuesIn(quadrotor_
                          [](const auto& info) {
                            std::string name = info.param;
                            for (char& c : name)
-                             if (c == ':') c = '_';
+                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return name;
                          });
 

@@ -71,6 +71,7 @@ TEST(ReferenceStream, EveryStageEqualsTheTablesBitForBit) {
                                                    {"figure8", 1e-3},
                                                    {"helix", 1e-3},
                                                    {"square", 1e-3},
+                                                   {"climb", 1e-3},
                                                    {"figure8", 5e-3}}) {
     const Trajectory trajectory = make_scenario(scenario);
     const ReferenceTable table(trajectory, filter, dt);

@@ -1,4 +1,5 @@
-// MODEL.md section 8: the paper's gains on every scenario reproduce the reference J_i and J.
+// MODEL.md sections 8 and 11: the paper's gains on every scenario reproduce the reference J_i and
+// J, to section 8's relative 1e-4.
 
 #include <gtest/gtest.h>
 
@@ -20,6 +21,8 @@ const ReferenceRow kRows[] = {
     {"figure8", 0.00181846, 0.00418242, 0.0347091, 0.000583729, 0.0412937},
     {"helix", 0.0502894, 0.0204281, 0.0374926, 0.000630499, 0.108841},
     {"square", 0.218331, 0.223547, 0.0324674, 0.000546028, 0.474891},
+    // Section 11's training flight, climb(t) = helix(t + 35 s) on 10 s.
+    {"climb", 0.1205816899, 0.04601515922, 0.09183767410, 0.001544400902, 0.2599789241},
 };
 
 class SpecReference : public ::testing::TestWithParam<ReferenceRow> {};
