@@ -6,7 +6,8 @@
 // classical RK4 with five right-hand sides per step (k1..k4, then one more at the state reached,
 // for the fitness sample), std::sin and std::cos of every angle in every right-hand side, the
 // equations' divisions as written. It shares no code with quadtune (only <cmath>), so it is also
-// an independent check of the model: tests/test_plain_loop.cpp holds it to section 8.
+// an independent check of the model: PlainLoop.ReproducesSectionEight, in
+// tests/test_single_flight.cpp, holds it to section 8.
 
 #include <array>
 #include <cmath>

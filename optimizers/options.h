@@ -12,7 +12,8 @@
 //     std::string validate() const;   // "" when valid, else a one-line reason
 //   };
 //
-// Supported field types: int, std::size_t, double, bool and std::string.
+// Field types: bool, std::string, any integer type (values at most 10^6 in magnitude) and any
+// floating-point type (finite values); the value must also convert to JSON (options_to_json).
 
 #include <charconv>
 #include <cmath>

@@ -3,8 +3,10 @@
 // Optimizers by name. Options are set as `key=value` text, from `--option name.key=value` on the
 // command line or from JSON, and validated before a run starts.
 //
-// Adding an optimizer to quadtune: one source file in optimizers/, one `add<...>()` line in
-// builtin_optimizers.cpp, and one entry in tests/optimizer_cases.h. Out of tree:
+// Adding an optimizer to quadtune takes two new files and three edits (docs/development.md):
+// optimizers/NAME.h and NAME.cpp; the include and an `add<...>()` line in builtin_optimizers.cpp,
+// the .cpp in QUADTUNE_OPTIMIZER_SOURCES (CMakeLists.txt), and an entry in tests/optimizer_cases.h.
+// Out of tree, no edit:
 //
 //   quadtune::OptimizerRegistry registry = quadtune::builtin_optimizers();
 //   registry.add<MyOptimizer>();
