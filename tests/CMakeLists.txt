@@ -118,3 +118,16 @@ add_test(NAME Report.OpensInHeadlessChromium
           -P ${CMAKE_CURRENT_SOURCE_DIR}/report/run_browser_test.cmake)
 set_tests_properties(Report.OpensInHeadlessChromium PROPERTIES TIMEOUT 180
   SKIP_REGULAR_EXPRESSION "SKIPPED: no chromium")
+
+# docs/optimizers.md and docs/problems.md hold `quadtune list --markdown`'s tables
+# (docs/development.md, "Generated tables"); they describe a build with every optional backend.
+if(QUADTUNE_WITH_NLOPT AND QUADTUNE_WITH_CERES AND QUADTUNE_WITH_PAGMO)
+  set(QUADTUNE_COMPARE_DOCS ON)
+else()
+  set(QUADTUNE_COMPARE_DOCS OFF)
+endif()
+add_test(NAME Docs.TablesAreQuadtuneListMarkdown
+  COMMAND ${CMAKE_COMMAND} -DQUADTUNE=$<TARGET_FILE:quadtune_cli> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DCOMPARE=${QUADTUNE_COMPARE_DOCS} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/docs
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/list_markdown.cmake)
+
