@@ -131,3 +131,13 @@ add_test(NAME Docs.TablesAreQuadtuneListMarkdown
           -DCOMPARE=${QUADTUNE_COMPARE_DOCS} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/docs
           -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/list_markdown.cmake)
 
+# No tracked file names a path outside the repository (docs/development.md). Off until every
+# reference points into docs/.
+option(QUADTUNE_CHECK_OUTSIDE_PATHS "Test that no tracked file names a path outside the repository"
+       OFF)
+if(QUADTUNE_CHECK_OUTSIDE_PATHS)
+  add_test(NAME Docs.NoPathOutsideTheRepository
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/no_outside_paths.cmake)
+  set_tests_properties(Docs.NoPathOutsideTheRepository PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
+endif()
