@@ -119,3 +119,26 @@ add_test(NAME Report.OpensInHeadlessChromium
           -P ${CMAKE_CURRENT_SOURCE_DIR}/report/run_browser_test.cmake)
 set_tests_properties(Report.OpensInHeadlessChromium PROPERTIES TIMEOUT 180
   SKIP_REGULAR_EXPRESSION "SKIPPED: no chromium")
+
+# docs/optimizers.md and docs/problems.md hold `quadtune list --markdown`'s tables
+# (docs/development.md, "Generated tables"); they describe a build with every optional backend.
+if(QUADTUNE_WITH_NLOPT AND QUADTUNE_WITH_CERES AND QUADTUNE_WITH_PAGMO)
+  set(QUADTUNE_COMPARE_DOCS ON)
+else()
+  set(QUADTUNE_COMPARE_DOCS OFF)
+endif()
+add_test(NAME Docs.TablesAreQuadtuneListMarkdown
+  COMMAND ${CMAKE_COMMAND} -DQUADTUNE=$<TARGET_FILE:quadtune_cli> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DCOMPARE=${QUADTUNE_COMPARE_DOCS} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/docs
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/list_markdown.cmake)
+
+# No tracked file names a path outside the repository (docs/development.md). Off until every
+# reference points into docs/.
+option(QUADTUNE_CHECK_OUTSIDE_PATHS "Test that no tracked file names a path outside the repository"
+       OFF)
+if(QUADTUNE_CHECK_OUTSIDE_PATHS)
+  add_test(NAME Docs.NoPathOutsideTheRepository
+    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/no_outside_paths.cmake)
+  set_tests_properties(Docs.NoPathOutsideTheRepository PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
+endif()
