@@ -77,6 +77,14 @@ set_tests_properties(OutOfTree.CompassSearchOnSphere PROPERTIES TIMEOUT 300)
 
 # Only optimizers/pagmo_adapter.cpp, compiled without AVX, may include pagmo (the Eigen alignment
 # trap, optimizers/pagmo_optimizer.h).
+# The layer rule (docs/design.md section 2) for every folder: no include runs back up a layer; and
+# the check refuses a breaking include.
+add_test(NAME Layers.NoIncludeRunsBackUpALayer
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
+add_test(NAME Layers.TheCheckRefusesABreakingInclude
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DSELF_TEST=ON
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_layers.cmake)
 add_test(NAME Pagmo.OnlyTheAdapterIncludesPagmo
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/pagmo/check_includes.cmake)
