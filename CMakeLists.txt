@@ -175,6 +175,7 @@ add_library(quadtune
   campaign/campaign_lock.cpp
   campaign/results_file.cpp
   problems/flight_recording.cpp
+  problems/scenario_flight.cpp
   problems/flight_conditions.cpp
   problems/flight_metrics.cpp
   ${QUADTUNE_GIT_REVISION_SOURCE})

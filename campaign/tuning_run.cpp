@@ -48,15 +48,7 @@ bool shares_lanes(std::string_view problem) {
 TuningRun run_tuning(const Optimizer& optimizer, std::string_view problem_name,
                      const ModelSettings& settings, std::size_t budget, std::uint64_t seed,
                      std::vector<Observer*> observers, SharedEvaluator* lanes) {
-  std::shared_ptr<const QuadrotorTuningProblem> quadrotor;
-  Problem problem;
-  if (is_test_function_name(problem_name)) {
-    problem = make_test_function(problem_name);
-  } else {
-    quadrotor = std::make_shared<const QuadrotorTuningProblem>(
-        make_quadrotor_problem(problem_name, settings));
-    problem = as_generic_problem(quadrotor);
-  }
+  auto [problem, quadrotor] = make_named_problem(problem_name, settings);
   // The same problem with the same settings shares lanes.
   if (lanes)
     problem = lanes->share(std::string(problem_name) + " " + to_json(settings).dump(), problem);
@@ -68,8 +60,7 @@ TuningRun run_tuning(const Optimizer& optimizer, std::string_view problem_name,
     // A run stopped by an observer is abandoned (an interrupted campaign cell, run again on
     // resume): its test would only delay the stop.
     if (run.summary.termination != Termination::kStoppedByObserver)
-      run.extras.held_out = to_json(held_out_test(quadrotor->settings(), test_set(),
-                                                  quadrotor->loop_gains(run.summary.best_x)));
+      run.extras.held_out = held_out_record(*quadrotor, run.summary.best_x);
     run.extras.best_gains = quadrotor->full_gains(run.summary.best_x);
   }
   return run;

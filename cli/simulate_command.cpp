@@ -4,25 +4,20 @@
 #include <fmt/os.h>
 
 #include <unistd.h>
-#include <array>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <memory>
-#include <optional>
-#include <span>
 #include <string>
 #include <system_error>
 #include <vector>
 
 #include "campaign/version.h"
 #include "cli/command.h"
-#include "problems/fitness.h"
-#include "problems/flight_metrics.h"
-#include "problems/flight_recording.h"
+#include "controllers/gains.h"
+#include "plant/trajectory.h"
 #include "problems/model_settings.h"
+#include "problems/scenario_flight.h"
 
 namespace quadtune::cli {
 namespace {
@@ -36,10 +31,15 @@ struct SimulateOptions {
   std::string csv_path;
 };
 
-constexpr const char* kCsvHeader =
-    "t,x,y,z,vx,vy,vz,phi,theta,psi,phi_rate,theta_rate,psi_rate,"
-    "x_d,y_d,z_d,psi_d,x_f,y_f,z_f,psi_f,phi_c,theta_c,u1,u2,u3,u4,W1,W2,W3,W4,wind_x,wind_y,"
-    "wind_z,x_m,y_m,z_m,vx_m,vy_m,vz_m,phi_m,theta_m,psi_m,phi_rate_m,theta_rate_m,psi_rate_m";
+// The --csv header: the columns of problems/scenario_flight.h.
+std::string csv_header() {
+  std::string header;
+  for (const char* column : flight_columns()) {
+    if (!header.empty()) header += ',';
+    header += column;
+  }
+  return header;
+}
 
 // Writes the CSV beside its final path and renames it into place only once complete, so that a
 // failed run never leaves a half-written file.
@@ -49,7 +49,7 @@ class CsvTimeSeries {
       : path_(std::move(path)), temporary_(path_ + ".partial." + std::to_string(::getpid())) {
     file_ = std::fopen(temporary_.c_str(), "w");
     if (!file_) throw UsageError("cannot write CSV file '" + path_ + "': " + std::strerror(errno));
-    fmt::print(file_, "{}\n", kCsvHeader);
+    fmt::print(file_, "{}\n", csv_header());
   }
   CsvTimeSeries(const CsvTimeSeries&) = delete;
   CsvTimeSeries& operator=(const CsvTimeSeries&) = delete;
@@ -62,15 +62,9 @@ class CsvTimeSeries {
 
   void write_row(const FlightSample& s) {
     try {
-      fmt::print(file_, "{}", s.t);
-      for (double v : s.state) fmt::print(file_, ",{}", v);
-      fmt::print(file_, ",{},{},{},{}", s.raw.x, s.raw.y, s.raw.z, s.raw.psi);
-      for (double v : s.filtered) fmt::print(file_, ",{}", v);
-      fmt::print(file_, ",{},{},{},{},{},{}", s.phi_command, s.theta_command, s.body.u1, s.body.u2,
-                 s.body.u3, s.body.u4);
-      for (double v : s.rotor_speeds) fmt::print(file_, ",{}", v);
-      for (double v : s.wind) fmt::print(file_, ",{}", v);
-      for (double v : s.measured) fmt::print(file_, ",{}", v);
+      const auto values = flight_column_values(s);
+      fmt::print(file_, "{}", values[0]);
+      for (std::size_t i = 1; i < values.size(); ++i) fmt::print(file_, ",{}", values[i]);
       fmt::print(file_, "\n");
     } catch (const std::system_error& e) {  // a full disk, or EFBIG
       throw UsageError("cannot write CSV file '" + path_ + "': " + e.code().message());
@@ -94,52 +88,6 @@ class CsvTimeSeries {
   std::FILE* file_ = nullptr;
 };
 
-nlohmann::json number_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nullptr;
-}
-
-// The time series of the x, y, z and psi channels, for the step metrics (MODEL.md 9.6).
-struct ChannelSeries {
-  std::vector<double> t;
-  std::array<std::vector<double>, kReferenceChannels> y;
-  RawReference target;
-
-  void add(const FlightSample& s) {
-    if (s.t == 0.0) return;  // the samples are j = 1..K
-    t.push_back(s.t);
-    const double values[kReferenceChannels] = {s.state[kX], s.state[kY], s.state[kZ],
-                                               s.state[kPsi]};
-    for (int c = 0; c < kReferenceChannels; ++c) y[c].push_back(values[c]);
-    target = s.raw;
-  }
-};
-
-nlohmann::json optional_number(const std::optional<double>& v) {
-  return v ? number_or_null(*v) : nlohmann::json(nullptr);
-}
-
-// MODEL.md 9.6: effort and saturation, and for `step` each channel's step response.
-nlohmann::ordered_json metrics_json(const SimulationResult<double>& run,
-                                    const ChannelSeries* step) {
-  nlohmann::ordered_json metrics = {{"effort", number_or_null(run.effort)},
-                                    {"saturation", run.saturation}};
-  if (!step) return metrics;
-  const char* const names[kReferenceChannels] = {"x", "y", "z", "psi"};
-  const double targets[kReferenceChannels] = {step->target.x, step->target.y, step->target.z,
-                                              step->target.psi};
-  nlohmann::ordered_json overshoot, rise, settling;
-  for (int c = 0; c < kReferenceChannels; ++c) {
-    const StepResponse r = step_response(step->t, step->y[c], 0.0, targets[c]);
-    overshoot[names[c]] = optional_number(r.overshoot_percent);
-    rise[names[c]] = optional_number(r.rise_time);
-    settling[names[c]] = optional_number(r.settling_time);
-  }
-  metrics["overshoot_percent"] = overshoot;
-  metrics["rise_time"] = rise;
-  metrics["settling_time"] = settling;
-  return metrics;
-}
-
 int run_simulate(const SimulateOptions& options) {
   ModelSettings settings;
   for (const std::string& assignment : options.settings)
@@ -148,56 +96,30 @@ int run_simulate(const SimulateOptions& options) {
   if (const std::string error = validate(settings); !error.empty())
     throw std::invalid_argument(error);
 
-  const Trajectory trajectory = make_scenario(options.scenario);
+  make_scenario(options.scenario);  // an unknown scenario is reported first
   const std::vector<double> gains = parse_gains(options.gains, GainLayout::kShared12);
-  // One flight flown once: the prefilter integrated as it goes, no table
-  // (plant/reference_stream.h).
-  const ReferenceStream references(trajectory, settings.plant.prefilter, settings.plant.dt);
-  const LoopGains<double> loop_gains =
-      expand_gains(GainLayout::kShared12, std::span<const double>(gains));
-
   std::unique_ptr<CsvTimeSeries> csv;
   if (!options.csv_path.empty()) csv = std::make_unique<CsvTimeSeries>(options.csv_path);
-  // The step metrics are for `step` (MODEL.md 9.6), whose raw references are the targets.
-  std::unique_ptr<ChannelSeries> step;
-  if (options.json && options.scenario == "step") step = std::make_unique<ChannelSeries>();
-  const SimulationResult<double> run =
-      simulate_recorded(settings, references, loop_gains, [&](const FlightSample& sample) {
+  nlohmann::ordered_json out =
+      fly_scenario(options.scenario, gains, settings, [&](const FlightSample& sample) {
         if (csv) csv->write_row(sample);
-        if (step) step->add(sample);
       });
   if (csv) csv->commit();
-  const double j =
-      fitness(run, kJointFitnessLoops, settings.divergence_penalty, settings.effort_weight);
 
   if (options.json) {
-    nlohmann::ordered_json rmse = nlohmann::ordered_json::object();
-    for (int loop = 0; loop < kLoopCount; ++loop)
-      rmse[loop_name(loop)] = run.rmse.empty() ? nullptr : number_or_null(run.rmse[loop]);
-    const nlohmann::ordered_json out = {
-        {"scenario", options.scenario},
-        {"J", j},
-        {"rmse", rmse},
-        {"diverged", run.diverged},
-        {"t_fail", run.diverged ? nlohmann::json(run.failure_time) : nlohmann::json(nullptr)},
-        {"steps", run.steps},
-        {"planned_steps", run.planned_steps},
-        {"T", run.duration},
-        {"dt", settings.plant.dt},
-        {"gains", gains},
-        {"metrics", metrics_json(run, step.get())},
-        {"version", git_revision()},
-    };
+    out["version"] = git_revision();
     fmt::print("{}\n", out.dump());
     return 0;
   }
-  if (run.diverged) {
+  const double j = out["J"].get<double>();
+  if (out["diverged"].get<bool>()) {
     fmt::print("{:<8} diverged at t = {:.3f} s of {} s: J = {:.6g}\n", options.scenario,
-               run.failure_time, run.duration, j);
+               out["t_fail"].get<double>(), out["T"].get<double>(), j);
   } else {
+    const nlohmann::ordered_json& rmse = out["rmse"];
     fmt::print("{:<8} J = {:.6g}  (J_x {:.6g}, J_y {:.6g}, J_z {:.6g}, J_psi {:.6g})\n",
-               options.scenario, j, run.rmse[kLoopX], run.rmse[kLoopY], run.rmse[kLoopZ],
-               run.rmse[kLoopPsi]);
+               options.scenario, j, rmse["x"].get<double>(), rmse["y"].get<double>(),
+               rmse["z"].get<double>(), rmse["psi"].get<double>());
   }
   return 0;
 }
@@ -224,7 +146,7 @@ void add_simulate_command(CLI::App& app, CommandAction& action) {
                 "rise_time, settling_time per channel x, y, z, psi}");
   sim->add_option(
       "--csv", options->csv_path,
-      std::string("Write the time series to FILE, columns: ") + kCsvHeader +
+      std::string("Write the time series to FILE, columns: ") + csv_header() +
           " (_d raw reference, _f prefiltered, _c attitude command, u acting inputs, W rotor "
           "speeds, wind the air's velocity, _m the state the controller measured)");
   sim->callback([&action, options] { action = [options] { return run_simulate(*options); }; });

@@ -145,4 +145,9 @@ nlohmann::ordered_json to_json(const HeldOut& h) {
           {"seconds", h.seconds}};
 }
 
+nlohmann::ordered_json held_out_record(const QuadrotorTuningProblem& problem,
+                                       std::span<const double> x) {
+  return to_json(held_out_test(problem.settings(), test_set(), problem.loop_gains(x)));
+}
+
 }  // namespace quadtune

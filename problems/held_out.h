@@ -21,6 +21,7 @@
 
 #include "controllers/gains.h"
 #include "problems/model_settings.h"
+#include "problems/tuning_problem.h"
 #include "problems/variants.h"
 
 namespace quadtune {
@@ -79,5 +80,10 @@ HeldOut held_out_test(const ModelSettings& base, const VariantSet& set,
 
 // The record's `held_out` object (INTERFACES.md section 2): none-valued statistics are null.
 nlohmann::ordered_json to_json(const HeldOut& held_out);
+
+// The record's `held_out` of a quadrotor problem's point x: the test set (test_set()) flown on
+// top of the problem's settings, under x completed with the untuned gains.
+nlohmann::ordered_json held_out_record(const QuadrotorTuningProblem& problem,
+                                       std::span<const double> x);
 
 }  // namespace quadtune

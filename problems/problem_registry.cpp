@@ -103,10 +103,15 @@ Problem as_generic_problem(std::shared_ptr<const QuadrotorTuningProblem> problem
   return p;
 }
 
+NamedProblem make_named_problem(std::string_view name, const ModelSettings& settings) {
+  if (is_test_function_name(name)) return {make_test_function(name), nullptr};
+  auto quadrotor =
+      std::make_shared<const QuadrotorTuningProblem>(make_quadrotor_problem(name, settings));
+  return {as_generic_problem(quadrotor), quadrotor};
+}
+
 Problem make_problem(std::string_view name, const ModelSettings& settings) {
-  if (is_test_function_name(name)) return make_test_function(name);
-  return as_generic_problem(
-      std::make_shared<const QuadrotorTuningProblem>(make_quadrotor_problem(name, settings)));
+  return make_named_problem(name, settings).problem;
 }
 
 std::vector<std::pair<std::string, double>> generalisation(

@@ -26,6 +26,14 @@ QuadrotorTuningProblem make_quadrotor_problem(std::string_view name,
 // copies of the returned Problem stay valid.
 Problem as_generic_problem(std::shared_ptr<const QuadrotorTuningProblem> problem);
 
+// A named problem as optimizers see it, and for a quadrotor problem the problem itself (null for
+// a test function), for what a result record adds: full gains, generalisation, held-out test.
+struct NamedProblem {
+  Problem problem;
+  std::shared_ptr<const QuadrotorTuningProblem> quadrotor;
+};
+NamedProblem make_named_problem(std::string_view name, const ModelSettings& settings = {});
+
 // Any named problem: a quadrotor problem or a test function such as `sphere:10`. Throws
 // std::invalid_argument, naming the valid problems, for an unknown name.
 Problem make_problem(std::string_view name, const ModelSettings& settings = {});
