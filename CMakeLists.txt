@@ -37,6 +37,11 @@ option(QUADTUNE_WITH_MPI
 # (cli/backend_modules.h): linked at start-up they cost every process about 14 ms here. Off links
 # them into the tool, as into every other program.
 option(QUADTUNE_TOOL_MODULES "The quadtune tool loads its Ceres, pagmo and MPI backends on demand" ON)
+# The Python package (python/, docs/python.md): the bindings and the python:MODULE:FUNCTION
+# optimizers. AUTO builds it when Python's headers, numpy and pybind11 are found (Debian
+# python3-dev, python3-numpy, pybind11-dev), ON requires them, OFF leaves it out.
+set(QUADTUNE_WITH_PYTHON AUTO CACHE STRING "The Python package quadtune: AUTO, ON or OFF")
+set_property(CACHE QUADTUNE_WITH_PYTHON PROPERTY STRINGS AUTO ON OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
@@ -71,6 +76,34 @@ if(QUADTUNE_WITH_MPI)
   # Only MPI's C API is used; FindMPI needs the C compiler to find it.
   enable_language(C)
   find_package(MPI REQUIRED COMPONENTS C)
+endif()
+
+set(QUADTUNE_PYTHON OFF)
+if(QUADTUNE_SANITIZE AND NOT QUADTUNE_WITH_PYTHON STREQUAL "OFF")
+  # python3 cannot load an extension built with AddressSanitizer (its runtime must come first).
+  message(STATUS "Python package: off under QUADTUNE_SANITIZE")
+elseif(NOT QUADTUNE_WITH_PYTHON STREQUAL "OFF")
+  # Debian's interpreter, whose numpy and pybind11 are Debian packages, rather than another
+  # python3 earlier on PATH (a pyenv shim); -DPython3_EXECUTABLE=... chooses another.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 3.9 COMPONENTS Interpreter Development.Module NumPy)
+  if(Python3_FOUND AND Python3_NumPy_FOUND)
+    find_package(pybind11 2.10 CONFIG)
+  endif()
+  if(Python3_FOUND AND Python3_NumPy_FOUND AND pybind11_FOUND)
+    set(QUADTUNE_PYTHON ON)
+    # The library is linked into the extension module, a shared object.
+    set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+    message(STATUS "Python package: on (${Python3_EXECUTABLE}, numpy ${Python3_NumPy_VERSION}, "
+                   "pybind11 ${pybind11_VERSION})")
+  elseif(QUADTUNE_WITH_PYTHON STREQUAL "ON")
+    message(FATAL_ERROR "QUADTUNE_WITH_PYTHON=ON needs Python 3 with its headers, numpy and "
+                        "pybind11 (Debian python3-dev python3-numpy pybind11-dev)")
+  else()
+    message(STATUS "Python package: off (needs python3-dev, python3-numpy and pybind11-dev)")
+  endif()
 endif()
 
 # Flags shared by every quadtune target.
@@ -129,6 +162,8 @@ set(QUADTUNE_OPTIMIZER_SOURCES
   optimizers/problem.cpp
   optimizers/summary.cpp
   optimizers/context.cpp
+  optimizers/external_work.cpp
+  optimizers/point_checks.cpp
   optimizers/minimize.cpp
   optimizers/registry.cpp
   optimizers/observers.cpp
@@ -231,6 +266,14 @@ if(QUADTUNE_WITH_MPI)
   target_sources(quadtune PRIVATE campaign/mpi_launcher.cpp campaign/campaign_mpi.cpp)
   target_compile_definitions(quadtune PUBLIC QUADTUNE_HAVE_MPI)
   target_link_libraries(quadtune PRIVATE MPI::MPI_C)
+endif()
+
+if(QUADTUNE_PYTHON)
+  include(python/python_paths.cmake)
+  target_sources(quadtune PRIVATE optimizers/python_optimizer.cpp optimizers/python_process.cpp)
+  target_compile_definitions(quadtune PUBLIC QUADTUNE_HAVE_PYTHON)
+  set_source_files_properties(optimizers/python_process.cpp PROPERTIES COMPILE_DEFINITIONS
+    "QUADTUNE_PYTHON_EXECUTABLE=\"${Python3_EXECUTABLE}\";QUADTUNE_PYTHON_PACKAGE_DIR=\"${QUADTUNE_PYTHON_PACKAGE_DIR}\"")
 endif()
 
 # The reference optima (configs/reference_optima.json) compiled into the report library, so that
@@ -377,6 +420,7 @@ endif()
 if(QUADTUNE_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+
 
 # Installation: the libraries, their headers under include/quadtune, the tool and its modules,
 # and a CMake package so that `find_package(quadtune CONFIG)` works from a user's own project.

@@ -30,6 +30,7 @@
 #include "campaign/tuning_run.h"
 #include "campaign/version.h"
 #include "optimizers/context.h"
+#include "optimizers/external_work.h"
 #include "optimizers/observer.h"
 #include "problems/problem_registry.h"
 #include "problems/quadrotor_batch.h"
@@ -130,6 +131,21 @@ class StopObserver : public Observer {
   explicit StopObserver(const std::atomic<bool>& stop) : stop_(stop) {}
   bool on_evaluation(std::span<const double>, double, const Progress&) override { return stop_; }
   bool on_generation(const Progress&) override { return stop_; }
+
+ private:
+  const std::atomic<bool>& stop_;
+};
+
+// The ExternalWorkHost (optimizers/external_work.h) of a cell outside the shared lanes: nothing to
+// share or bound (such cells are --jobs threads), only the campaign's stop to pass on.
+class StopHost : public ExternalWorkHost {
+ public:
+  explicit StopHost(const std::atomic<bool>& stop) : stop_(stop) {}
+  void enter_external_work() override {}
+  void leave_external_work() override {}
+  void acquire_external_process() override {}
+  void release_external_process() override {}
+  bool stop_requested() const override { return stop_; }
 
  private:
   const std::atomic<bool>& stop_;
@@ -353,6 +369,9 @@ std::exception_ptr run_cells(const CampaignConfig& config, const OptimizerRegist
         const bool shared = lanes && shares_lanes(cell.problem);
         std::optional<SharedEvaluator::Cell> in_flight;  // with lane sharing
         if (shared) in_flight.emplace(*lanes);
+        StopHost stop_host(stop);
+        std::optional<ScopedExternalWorkHost> host;  // a Cell is its thread's own
+        if (!in_flight) host.emplace(&stop_host);
         const CampaignOptimizer& o = config.optimizers[cell.optimizer];
         StopObserver stopper(stop);
         HoldCoreAtEnd extras(in_flight ? &*in_flight : nullptr);

@@ -79,7 +79,8 @@ SharedEvaluator::SharedEvaluator(std::size_t cores, std::size_t lanes,
                                  std::chrono::milliseconds patience)
     : lanes_(std::max<std::size_t>(1, lanes)),
       patience_(patience),
-      free_cores_(std::max<std::size_t>(1, cores)) {
+      free_cores_(std::max<std::size_t>(1, cores)),
+      free_processes_(free_cores_) {
   for (std::size_t i = 0; i < free_cores_; ++i) workers_.emplace_back([this] { work(); });
 }
 
@@ -117,6 +118,41 @@ void SharedEvaluator::Cell::hold_core() {
   evaluator_.acquire_core(lock);
   holds_core_ = true;
   current_holds_core = true;
+}
+
+void SharedEvaluator::Cell::enter_external_work() {
+  {
+    std::lock_guard<std::mutex> lock(evaluator_.mutex_);
+    --evaluator_.active_cells_;
+  }
+  // As when a cell ends: every remaining one may be waiting now.
+  evaluator_.work_changed_.notify_all();
+}
+
+void SharedEvaluator::Cell::leave_external_work() {
+  std::lock_guard<std::mutex> lock(evaluator_.mutex_);
+  ++evaluator_.active_cells_;
+}
+
+void SharedEvaluator::Cell::acquire_external_process() {
+  std::unique_lock<std::mutex> lock(evaluator_.mutex_);
+  evaluator_.process_freed_.wait(
+      lock, [&] { return evaluator_.free_processes_ > 0 || evaluator_.stopped_; });
+  if (evaluator_.stopped_) throw StopRequested{};
+  --evaluator_.free_processes_;
+}
+
+void SharedEvaluator::Cell::release_external_process() {
+  {
+    std::lock_guard<std::mutex> lock(evaluator_.mutex_);
+    ++evaluator_.free_processes_;
+  }
+  evaluator_.process_freed_.notify_one();
+}
+
+bool SharedEvaluator::Cell::stop_requested() const {
+  std::lock_guard<std::mutex> lock(evaluator_.mutex_);
+  return evaluator_.stopped_;
 }
 
 void SharedEvaluator::run_on_core(const std::function<void()>& compute) {
@@ -174,6 +210,7 @@ void SharedEvaluator::stop() {
     }
   }
   work_changed_.notify_all();
+  process_freed_.notify_all();
 }
 
 SharedEvaluator::Statistics SharedEvaluator::statistics() const {

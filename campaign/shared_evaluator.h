@@ -24,6 +24,11 @@
 // evaluator (on a library's lock held by a cell that waits here), a point pending longer than
 // `patience` runs in a partial batch anyway.
 //
+// External work. A cell whose optimizer waits for work outside its thread (a `python:` cell's
+// Python process, optimizers/external_work.h) is not active meanwhile, so that the partial
+// batches do not wait for it; at most `cores` such processes are alive at once (a cell waits for
+// a slot, inactive, before starting one), since each holds its interpreter and libraries.
+//
 // Failures. A batch that throws is evaluated again one point at a time, so that each cell gets
 // its own point's exception, as it would without sharing. stop() makes every pending and every
 // later evaluation throw StopRequested (optimizers/context.h), which ends the cells' runs as
@@ -44,6 +49,7 @@
 #include <thread>
 #include <vector>
 
+#include "optimizers/external_work.h"
 #include "optimizers/problem.h"
 
 namespace quadtune {
@@ -66,7 +72,8 @@ class SharedEvaluator {
 
   // One cell in flight, on the thread that constructs it (one at a time per thread); destroying
   // it counts the cell as ended.
-  class Cell {
+  // It is its thread's ExternalWorkHost.
+  class Cell : public ExternalWorkHost {
    public:
     explicit Cell(SharedEvaluator& evaluator);
     ~Cell();
@@ -76,10 +83,18 @@ class SharedEvaluator {
     // evaluation, such as the generalisation flights of the cell's record.
     void hold_core();
 
+    void enter_external_work() override;
+    void leave_external_work() override;
+    // Throws StopRequested once the evaluator is stopped.
+    void acquire_external_process() override;
+    void release_external_process() override;
+    bool stop_requested() const override;  // once the evaluator is stopped
+
    private:
     SharedEvaluator& evaluator_;
     SharedEvaluator* previous_;
     bool holds_core_ = false;
+    ScopedExternalWorkHost host_{this};
   };
 
   // `problem` with its objective and batch objective evaluated here, together with the points of
@@ -125,6 +140,8 @@ class SharedEvaluator {
   mutable std::mutex mutex_;
   std::condition_variable work_changed_;  // for the workers
   std::size_t free_cores_;
+  std::size_t free_processes_;  // external processes that may start (Cell::acquire_...)
+  std::condition_variable process_freed_;
   std::deque<Waiter*> core_waiters_;  // first come, first served
   std::size_t active_cells_ = 0;
   std::size_t waiting_cells_ = 0;  // active cells with points not yet done

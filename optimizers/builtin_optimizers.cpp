@@ -16,6 +16,9 @@
 #include "optimizers/pagmo_optimizer.h"
 #endif
 #include "optimizers/pso.h"
+#ifdef QUADTUNE_HAVE_PYTHON
+#include "optimizers/python_optimizer.h"
+#endif
 #include "optimizers/random_search.h"
 #include "optimizers/registry.h"
 
@@ -59,6 +62,15 @@ OptimizerRegistry builtin_optimizers() {
         const std::string name = pagmo.name();
         return Optimizer(std::move(pagmo), name);
       });
+#endif
+#ifdef QUADTUNE_HAVE_PYTHON
+  registry.add_family(PythonOptimizer::kPrefix,
+                      {PythonOptimizer::kName, PythonOptimizer::kDescription, {}},
+                      [](std::string_view member, std::span<const OptionAssignment> assignments) {
+                        PythonOptimizer python(member, assignments);
+                        const std::string name = python.name();
+                        return Optimizer(std::move(python), name);
+                      });
 #endif
   return registry;
 }

@@ -35,6 +35,13 @@ struct ImplementationUnavailable : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// An optimizer whose own code failed outside quadtune (a Python exception or a crash in a
+// `python:` optimizer's process, optimizers/python_optimizer.h): the user's code has an error to
+// fix, not a run to record, so minimize() lets it through and a campaign stops with its line.
+struct ExternalOptimizerFailed : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // For adapters of libraries (NLopt, Ceres) whose callbacks must not be unwound by an exception:
 // guard() runs a callback body and swallows a RunInterrupted, remembering it; the callback then
 // tells the library to stop, and once the library has returned the adapter calls

@@ -33,6 +33,8 @@ Summary minimize(const Optimizer& optimizer, const Problem& problem, const RunSe
     summary.termination = Termination::kStoppedByObserver;
   } catch (const ImplementationUnavailable&) {
     throw;
+  } catch (const ExternalOptimizerFailed&) {
+    throw;
   } catch (const std::exception& e) {
     summary.termination = Termination::kFailed;
     summary.message = e.what();

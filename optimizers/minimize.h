@@ -21,7 +21,8 @@ struct RunSettings {
 
 // Never throws for a numerical failure or an algorithm's exception: the Summary says kFailed,
 // with the best point seen. Throws std::invalid_argument for an invalid problem, or one the
-// optimizer cannot run on (Optimizer::check).
+// optimizer cannot run on (Optimizer::check), and lets ImplementationUnavailable and
+// ExternalOptimizerFailed through (optimizers/context.h).
 Summary minimize(const Optimizer& optimizer, const Problem& problem, const RunSettings& settings);
 
 }  // namespace quadtune

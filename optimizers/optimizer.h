@@ -14,6 +14,8 @@
 //   std::string check(const Problem&) const;     // "" when it can run on that problem, else why
 //                                                // not (e.g. it needs a gradient the problem
 //                                                lacks)
+//   nlohmann::ordered_json options_json() const; // instead of options(), for options that are
+//                                                // not known in advance (python:)
 //
 // is wrapped by Optimizer without a base class. run() returns when the algorithm stops by itself
 // (converged or failed); running out of budget or being stopped by an observer ends it from
@@ -59,7 +61,12 @@ class Optimizer {
   template <class Algorithm>
   struct Model final : Concept {
     explicit Model(Algorithm a) : algorithm(std::move(a)) {}
-    nlohmann::ordered_json options() const override { return options_to_json(algorithm.options()); }
+    nlohmann::ordered_json options() const override {
+      if constexpr (requires { algorithm.options_json(); })
+        return algorithm.options_json();
+      else
+        return options_to_json(algorithm.options());
+    }
     Outcome run(Context& context) const override { return algorithm.run(context); }
     std::string check(const Problem& problem) const override {
       if constexpr (requires { algorithm.check(problem); }) return algorithm.check(problem);

@@ -27,6 +27,7 @@
 #include "campaign/campaign.h"
 #include "campaign/shared_evaluator.h"
 #include "optimizers/context.h"
+#include "optimizers/external_work.h"
 #include "optimizers/optimizer.h"
 #include "optimizers/registry.h"
 #include "tests/campaign_helpers.h"
@@ -342,6 +343,87 @@ TEST(SharedEvaluator, NeverSimulatesOnMoreCoresThanItHas) {
   });
   EXPECT_GE(most.load(), 1);
   EXPECT_LE(most.load(), static_cast<int>(kCores));
+}
+
+// A cell waiting for work outside its thread (a python: cell's process, optimizers/
+// external_work.h) is not active meanwhile: the other cell's partial batch runs at once, where
+// it would otherwise wait out the patience (an hour here).
+TEST(SharedEvaluator, ACellWaitingOnExternalWorkDoesNotHoldBackTheBatches) {
+  finishes_within(std::chrono::seconds(60), [&] {
+    SharedEvaluator evaluator(1, kLanes, std::chrono::hours(1));
+    const Problem shared = evaluator.share("shifted", logged_problem(std::make_shared<BatchLog>()));
+    std::promise<void> away, evaluated;
+    std::thread a([&] {
+      const SharedEvaluator::Cell cell(evaluator);
+      ASSERT_EQ(external_work_host(), &cell);
+      {
+        const ExternalWait waiting;
+        away.set_value();
+        evaluated.get_future().wait();
+      }
+      EXPECT_EQ(shared.objective(point(1, 1)), shifted(point(1, 1)));  // back, alone
+    });
+    away.get_future().wait();
+    std::thread b([&] {
+      const SharedEvaluator::Cell cell(evaluator);
+      EXPECT_EQ(shared.objective(point(2, 2)), shifted(point(2, 2)));
+      evaluated.set_value();
+    });
+    a.join();
+    b.join();
+    EXPECT_EQ(evaluator.statistics().partial_batches, 2u);
+  });
+  EXPECT_EQ(external_work_host(), nullptr);  // no Cell on this thread
+}
+
+// At most `cores` external processes at once; once stopped, a cell waiting for one is stopped.
+TEST(SharedEvaluator, ExternalProcessesAreAsManyAsCoresAndStopWithIt) {
+  finishes_within(std::chrono::seconds(60), [&] {
+    constexpr std::size_t kCores = 2;
+    SharedEvaluator evaluator(kCores, kLanes);
+    std::atomic<int> alive{0}, most{0};
+    run_cells_on_threads(evaluator, 6, [&](std::size_t, SharedEvaluator::Cell&) {
+      const ExternalWait waiting;
+      const ExternalProcessSlot slot;
+      const int now = ++alive;
+      for (int seen = most.load(); now > seen && !most.compare_exchange_weak(seen, now);) {
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      --alive;
+    });
+    EXPECT_GE(most.load(), 1);
+    EXPECT_LE(most.load(), static_cast<int>(kCores));
+
+    std::promise<void> stopped;
+    const std::shared_future<void> release = stopped.get_future().share();
+    std::atomic<std::size_t> holding{0};
+    std::atomic<int> refused{0};
+    std::vector<std::thread> cells;
+    for (std::size_t c = 0; c < kCores; ++c)
+      cells.emplace_back([&] {
+        const SharedEvaluator::Cell cell(evaluator);
+        const ExternalWait waiting;
+        const ExternalProcessSlot slot;
+        ++holding;
+        release.wait();
+      });
+    while (holding < kCores) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    // Every slot is taken: the late cell waits for one until the stop, or finds it stopped.
+    std::thread late([&] {
+      const SharedEvaluator::Cell cell(evaluator);
+      const ExternalWait waiting;
+      try {
+        const ExternalProcessSlot slot;
+      } catch (const StopRequested&) {
+        ++refused;
+      }
+    });
+    evaluator.stop();
+    late.join();
+    EXPECT_EQ(refused.load(), 1);
+    stopped.set_value();
+    for (std::thread& t : cells) t.join();
+  });
 }
 
 // --- Campaigns -----------------------------------------------------------------------------
