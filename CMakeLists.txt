@@ -420,7 +420,9 @@ endif()
 if(QUADTUNE_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
-
+if(QUADTUNE_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # Installation: the libraries, their headers under include/quadtune, the tool and its modules,
 # and a CMake package so that `find_package(quadtune CONFIG)` works from a user's own project.

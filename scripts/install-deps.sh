@@ -8,6 +8,8 @@ packages=(
   libnlopt-cxx-dev libceres-dev libpagmo-dev
   libopenmpi-dev openmpi-bin
   gnuplot-nox chromium fonts-dejavu-core
+  python3-dev python3-numpy pybind11-dev python3-pybind11 python3-pytest
+  python3-scipy python3-optuna python3-deap
   clang-14 libclang-rt-14-dev libfuzzer-14-dev
 )
 sudo_if_needed() { if [[ $(id -u) -eq 0 ]]; then "$@"; else sudo "$@"; fi; }

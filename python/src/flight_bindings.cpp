@@ -1,0 +1,111 @@
+// quadtune.simulate() and quadtune.held_out(): the flight of `quadtune simulate --json --csv`
+// (problems/scenario_flight.h) and the held-out test of a result record (problems/held_out.h),
+// from the same C++ code, so the numbers are the tool's.
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "bindings.h"
+#include "campaign/version.h"
+#include "controllers/gains.h"
+#include "conversions.h"
+#include "optimizers/point_checks.h"
+#include "plant/trajectory.h"
+#include "problems/held_out.h"
+#include "problems/scenario_flight.h"
+
+namespace quadtune::python {
+namespace {
+
+// 'paper', a comma-separated string as --gains takes, or 12 numbers.
+std::vector<double> gains_from(const py::handle& gains) {
+  if (py::isinstance<py::str>(gains))
+    return parse_gains(gains.cast<std::string>(), GainLayout::kShared12);
+  const Float64Array array = float64_array(gains, 1, "gains");
+  const std::size_t expected = static_cast<std::size_t>(gain_count(GainLayout::kShared12));
+  if (static_cast<std::size_t>(array.size()) != expected)
+    throw std::invalid_argument("expected " + std::to_string(expected) + " gains or 'paper', got " +
+                                std::to_string(array.size()));
+  const std::span<const double> values(array.data(), expected);
+  if (const std::string error = points_error(values, expected, {}, {}, "gains", true);
+      !error.empty())
+    throw std::invalid_argument(error);
+  return {values.begin(), values.end()};
+}
+
+py::dict simulate(const std::string& scenario, const py::handle& gains_value,
+                  const py::handle& settings_value) {
+  const ModelSettings settings = settings_from(settings_value);
+  make_scenario(scenario);  // an unknown scenario is reported first, as by the tool
+  const std::vector<double> gains = gains_from(gains_value);
+  std::vector<std::array<double, kFlightColumnCount>> samples;
+  nlohmann::ordered_json summary;
+  {
+    const py::gil_scoped_release release;
+    summary = fly_scenario(scenario, gains, settings, [&](const FlightSample& sample) {
+      samples.push_back(flight_column_values(sample));
+    });
+  }
+  summary["version"] = git_revision();
+  py::dict out = to_python(summary);
+  const auto& columns = flight_columns();
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    Float64Array column(static_cast<py::ssize_t>(samples.size()));
+    double* data = column.mutable_data();
+    for (std::size_t i = 0; i < samples.size(); ++i) data[i] = samples[i][c];
+    out[columns[c]] = column;
+  }
+  return out;
+}
+
+py::object held_out(const py::handle& problem, const py::handle& x_value) {
+  std::string name;
+  ModelSettings settings;
+  NamedProblem made;
+  const NamedProblem* named = named_problem_of(problem, name, settings);
+  if (!named) {
+    if (!py::isinstance<py::str>(problem))
+      throw py::type_error("problem must be a quadtune.Problem or a problem's name");
+    name = problem.cast<std::string>();
+    made = make_named_problem(name);
+    named = &made;
+  }
+  if (!named->quadrotor)
+    throw std::invalid_argument("held_out needs a quadrotor problem; " + name +
+                                " is a test function");
+  const Float64Array x = float64_array(x_value, 1, "x");
+  const std::size_t dimension = named->problem.dimension();
+  if (static_cast<std::size_t>(x.size()) != dimension)
+    throw std::invalid_argument("x must have " + std::to_string(dimension) + " coordinates, got " +
+                                std::to_string(x.size()));
+  const std::span<const double> point(x.data(), dimension);
+  if (const std::string error = points_error(point, dimension, {}, {}, "x", true); !error.empty())
+    throw std::invalid_argument(error);
+  nlohmann::ordered_json record;
+  {
+    const py::gil_scoped_release release;
+    record = held_out_record(*named->quadrotor, point);
+  }
+  return to_python(record);
+}
+
+}  // namespace
+
+void bind_flights(py::module_& m) {
+  m.def("simulate", &simulate, py::arg("scenario"), py::arg("gains") = "paper",
+        py::arg("settings") = py::none(), R"doc(
+One flight of `scenario` under the 12 shared-layout gains ('paper', a comma-separated str as
+--gains takes, or 12 numbers) with model settings {name: value}: the fields of
+`quadtune simulate --json` (scenario, J, rmse, diverged, t_fail, steps, planned_steps, T, dt,
+gains, metrics, version) and each column of its --csv (t, x, y, z, ..., psi_rate_m) as a float64
+array, one value per sample.)doc");
+  m.def("held_out", &held_out, py::arg("problem"), py::arg("x"), R"doc(
+The held-out test of the point x of a quadrotor problem (a quadtune.Problem, whose settings it
+flies on top of, or a name): the `held_out` field of a result record (MODEL.md section 10).)doc");
+}
+
+}  // namespace quadtune::python
