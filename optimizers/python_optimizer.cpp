@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <cstring>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -69,23 +70,25 @@ class PythonCell {
                                         {"lower", context_.lower()},
                                         {"upper", context_.upper()},
                                         {"start", context_.start()}};
-    send_text(run.dump());
+    const std::string text = run.dump();
+    send('R', text.size(), text.data(), text.size());
   }
 
   // Serves the process's requests until FUNCTION ends.
   Outcome serve() {
     for (;;) {
-      switch (const char kind = receive<char>(); kind) {
+      const auto [kind, count] = receive_header();
+      switch (kind) {
         case 'C':  // p(x)
         case 'E':  // p.evaluate(X)
-          evaluate(receive<std::uint64_t>(), kind == 'C');
+          evaluate(count, kind == 'C');
           break;
         case 'D':
           wait();
-          if (exhausted_) throw BudgetExhausted{};
+          if (exhausted_ || context_.remaining() == 0) throw BudgetExhausted{};
           return {Termination::kConverged, "the Python function returned"};
         case 'X': {
-          const std::string message = receive_text();
+          const std::string message = receive_text(count);
           wait();
           throw ExternalOptimizerFailed(name_ + ": " + message + " (Python's traceback is above)");
         }
@@ -107,41 +110,38 @@ class PythonCell {
     receive_bytes(points_.data(), points_.size() * sizeof(double));
     values_.assign(count, 0.0);
     const std::size_t fit = std::min<std::size_t>(count, context_.remaining());
-    std::uint8_t status = 0;
-    std::size_t sent = count;
     // Checked as quadtune.Problem checks its points, before anything counts.
     std::string error = points_error(points_, dimension, context_.lower(), context_.upper(),
                                      one_point ? "x" : "X", one_point);
     if (error.empty()) {
       try {
         context_.evaluate(PointSet{points_, dimension}, values_);
+        return send(0, count, values_.data(), count * sizeof(double));
       } catch (const BudgetExhausted&) {
-        status = 1;
-        sent = fit;
         exhausted_ = true;
+        return send(1, fit, values_.data(), fit * sizeof(double));
       } catch (const std::exception& e) {  // the problem refused a point
         error = e.what();
       }
     }
-    if (!error.empty()) {  // a ValueError in Python
-      status = 2;
-      send(&status, 1);
-      return send_text(error);
-    }
-    send(&status, 1);
-    const std::uint64_t k = sent;
-    send(&k, sizeof(k));
-    send(values_.data(), sent * sizeof(double));
+    send(2, error.size(), error.data(), error.size());  // a ValueError in Python
   }
 
-  template <class Value>
-  Value receive() {
-    Value value{};
-    receive_bytes(&value, sizeof(value));
-    return value;
+  // A message's first 9 bytes, both ways: its kind (or status) and a count.
+  struct Header {
+    char kind;
+    std::uint64_t count;
+  };
+  static constexpr std::size_t kHeaderBytes = 1 + sizeof(std::uint64_t);
+
+  Header receive_header() {
+    char bytes[kHeaderBytes];
+    receive_bytes(bytes, sizeof(bytes));
+    Header header{bytes[0], 0};
+    std::memcpy(&header.count, bytes + 1, sizeof(header.count));
+    return header;
   }
-  std::string receive_text() {
-    const auto length = receive<std::uint64_t>();
+  std::string receive_text(std::uint64_t length) {
     if (length > kMostMessageBytes)
       throw ExternalOptimizerFailed(name_ + ": its Python process sent a message of " +
                                     std::to_string(length) + " bytes");
@@ -157,13 +157,11 @@ class PythonCell {
       if (host && host->stop_requested()) throw StopRequested{};
     if (!process_->receive(data, bytes)) died();
   }
-  void send_text(const std::string& text) {
-    const std::uint64_t length = text.size();
-    send(&length, sizeof(length));
-    send(text.data(), text.size());
-  }
-  void send(const void* data, std::size_t bytes) {
-    if (!process_->send(data, bytes)) died();
+  void send(char kind, std::uint64_t count, const void* body, std::size_t body_bytes) {
+    char header[kHeaderBytes];
+    header[0] = kind;
+    std::memcpy(header + 1, &count, sizeof(count));
+    if (!process_->send(header, sizeof(header), body, body_bytes)) died();
   }
   void wait() {
     const ExternalWait waiting;

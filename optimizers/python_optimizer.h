@@ -22,16 +22,16 @@
 // otherwise; any key that is a Python identifier is accepted here (FUNCTION's signature says which
 // it takes).
 //
-// The protocol on the process's socket, native byte order (the process is on this machine):
-//   tool -> Python  u64 length, then the run as JSON (kProtocol, tool_pid, optimizer, module,
+// The protocol on the process's socket, native byte order (the process is on this machine): every
+// message is a kind and a u64 count n (9 bytes), then its body.
+//   tool -> Python  'R' n, the run as n bytes of JSON (kProtocol, tool_pid, optimizer, module,
 //                   function, options, seed, budget, problem, lower, upper, start); then one
-//                   reply per request:
-//                   u8 0 (values), 1 (budget exhausted) or 2 (error), then for 0 and 1 u64 k and k
-//                   doubles (1: the first k points fitted), for 2 u64 length and the message
-//   Python -> tool  'E' u64 n, n * dimension doubles: p.evaluate(X) of n points, row by row
-//                   'C' u64 1, dimension doubles: p(x) (the two differ only in error messages)
-//                   'D': FUNCTION returned
-//                   'X' u64 length, text: FUNCTION raised (the traceback went to stderr)
+//                   reply per request: 0 n, n values; 1 n, the n values of the points that
+//                   fitted in the budget; or 2 n, n bytes of a ValueError's message
+//   Python -> tool  'E' n, n * dimension doubles: p.evaluate(X) of n points, row by row
+//                   'C' 1, dimension doubles: p(x) (the two differ only in error messages)
+//                   'D' 0: FUNCTION returned
+//                   'X' n, n bytes of text: FUNCTION raised (the traceback went to stderr)
 
 #include <span>
 #include <string>

@@ -30,8 +30,9 @@ class PythonProcess {
   PythonProcess(const PythonProcess&) = delete;
   PythonProcess& operator=(const PythonProcess&) = delete;
 
-  // All `bytes`; false when the process has gone (its end is closed).
-  bool send(const void* data, std::size_t bytes);
+  // The `head` and `body` bytes, one after the other; false when the process has gone (its end
+  // is closed).
+  bool send(const void* head, std::size_t head_bytes, const void* body, std::size_t body_bytes);
   // Exactly `bytes`; false when the process has gone first.
   bool receive(void* data, std::size_t bytes);
   // Whether receive() would not wait (bytes have come, or the process has gone), waiting up to

@@ -54,7 +54,15 @@ install(DIRECTORY quadtune/ DESTINATION ${QUADTUNE_PYTHON_INSTALL_DIR}/quadtune
 if(QUADTUNE_BUILD_TESTS)
   # python/tests with pytest (Debian python3-pytest), against the built package and tool.
   add_test(NAME Python.pytest
-    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+            --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(Python.pytest PROPERTIES TIMEOUT 300
-    ENVIRONMENT "PYTHONPATH=${QUADTUNE_PYTHON_BUILD_DIR};QUADTUNE_CLI=$<TARGET_FILE:quadtune_cli>;QUADTUNE_TEST_WORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/pytest;PYTHONDONTWRITEBYTECODE=1")
+    ENVIRONMENT "PYTHONPATH=${QUADTUNE_PYTHON_BUILD_DIR};QUADTUNE_CLI=$<TARGET_FILE:quadtune_cli>;PYTHONDONTWRITEBYTECODE=1")
+  # The installed package and tool (python/tests/run_installed.cmake).
+  add_test(NAME Python.Installed
+    COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DPYTHON=${Python3_EXECUTABLE}
+            -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/installed
+            -DPACKAGE_DIR=${QUADTUNE_PYTHON_INSTALL_DIR}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_installed.cmake)
+  set_tests_properties(Python.Installed PROPERTIES TIMEOUT 300)
 endif()

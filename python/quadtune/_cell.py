@@ -20,6 +20,7 @@ from ._errors import BudgetExhausted
 
 PROTOCOL = 1
 _SOCKET = 3
+_HEADER = struct.Struct("=BQ")  # every message: its kind or status, and a count
 _VALUES, _EXHAUSTED, _ERROR = 0, 1, 2
 
 
@@ -45,22 +46,21 @@ class _Channel:
             got += n
         return buffer
 
-    def receive_u64(self):
-        return struct.unpack("=Q", self.receive(8))[0]
+    def receive_header(self):
+        """A message's kind (or status) and its count, the 9 bytes every message starts with."""
+        return _HEADER.unpack(self.receive(_HEADER.size))
 
-    def receive_text(self):
-        return self.receive(self.receive_u64()).decode()
-
-    def send(self, *parts):
+    def send(self, kind, count, body=b""):
+        head, body = _HEADER.pack(kind, count), memoryview(body).cast("B")
         try:
-            for part in parts:
-                self._socket.sendall(part)
+            sent = self._socket.sendmsg([head, body])
+            if sent < len(head):
+                self._socket.sendall(head[sent:])
+                sent = len(head)
+            if sent - len(head) < len(body):
+                self._socket.sendall(body[sent - len(head):])
         except OSError as error:
             raise _ToolGone(error) from None
-
-    def send_text(self, kind, text):
-        data = text.encode()
-        self.send(kind, struct.pack("=Q", len(data)), data)
 
 
 def _points(values, dimensions, what, dimension):
@@ -116,22 +116,21 @@ class CellProblem:
 
     def __call__(self, x):
         point = _points(x, 1, "x", self.dimension)
-        return float(self._evaluate(b"C", point.reshape(1, -1))[0])
+        return float(self._evaluate(ord("C"), point.reshape(1, -1))[0])
 
     def evaluate(self, X, threads=1):
         """f at every row of X, shape (n, dimension). `threads` is accepted for quadtune.Problem's
         signature; here quadtune's --jobs cores evaluate."""
-        return self._evaluate(b"E", _points(X, 2, "X", self.dimension))
+        return self._evaluate(ord("E"), _points(X, 2, "X", self.dimension))
 
     def _evaluate(self, kind, points):
         count = points.shape[0]
         if count == 0:
             return np.empty(0)
-        self._channel.send(kind, struct.pack("=Q", count), memoryview(points).cast("B"))
-        status = self._channel.receive(1)[0]
+        self._channel.send(kind, count, points)
+        status, k = self._channel.receive_header()
         if status == _ERROR:
-            raise ValueError(self._channel.receive_text())
-        k = self._channel.receive_u64()
+            raise ValueError(self._channel.receive(k).decode())
         values = np.frombuffer(self._channel.receive(8 * k), dtype=np.float64)
         self.evaluations += k
         if status == _EXHAUSTED:
@@ -141,6 +140,11 @@ class CellProblem:
 
     def __repr__(self):
         return f"quadtune cell problem '{self.name}' (dimension {self.dimension}, budget {self.budget})"
+
+
+def _text(message):
+    data = message.encode()
+    return len(data), data
 
 
 def _run(channel, run):
@@ -174,7 +178,8 @@ def main():
     channel = _Channel(_SOCKET)
     status = 0
     try:
-        run = json.loads(channel.receive_text())
+        kind, length = channel.receive_header()
+        run = json.loads(channel.receive(length).decode())
         _die_with_the_tool(run.get("tool_pid"))
         try:
             if run.get("protocol") != PROTOCOL:
@@ -182,7 +187,7 @@ def main():
                                    f"this package ({__file__}) protocol {PROTOCOL}: use the "
                                    f"package built with the tool")
             _run(channel, run)
-            channel.send(b"D")
+            channel.send(ord("D"), 0)
         except _ToolGone:
             raise
         except BaseException as error:  # SystemExit and KeyboardInterrupt too: the run failed
@@ -190,7 +195,7 @@ def main():
             print(f"quadtune: {run['optimizer']} on {run['problem']} (seed {run['seed']}) raised:",
                   file=sys.stderr)
             traceback.print_exc()
-            channel.send_text(b"X", f"{type(error).__name__}: {error}")
+            channel.send(ord("X"), *_text(f"{type(error).__name__}: {error}"))
     except _ToolGone:
         status = 1  # quadtune has gone or stopped the run: nothing to report to
     sys.stdout.flush()

@@ -8,6 +8,10 @@
 namespace quadtune::python {
 namespace {
 
+bool aligned(const py::array& array) {
+  return (array.flags() & py::detail::npy_api::NPY_ARRAY_ALIGNED_) != 0;
+}
+
 std::string shape_text(const py::array& array) {
   std::string text = "(";
   for (py::ssize_t i = 0; i < array.ndim(); ++i)
@@ -75,6 +79,11 @@ py::object to_python(const nlohmann::ordered_json& value) {
 }
 
 Float64Array float64_array(const py::handle& values, int dimensions, const char* what) {
+  // The common case first, without numpy's conversion machinery (most of p(x)'s overhead).
+  if (py::isinstance<Float64Array>(values)) {
+    auto array = py::reinterpret_borrow<Float64Array>(values);
+    if (array.ndim() == dimensions && aligned(array)) return array;
+  }
   const py::array array = py::array::ensure(values);
   if (!array)
     throw py::type_error(std::string(what) + " must be an array of numbers, got " +
@@ -88,8 +97,7 @@ Float64Array float64_array(const py::handle& values, int dimensions, const char*
         std::string(what) + " must have " +
         (dimensions == 1 ? "1 dimension (one point)" : "2 dimensions (one point per row)") +
         ", got shape " + shape_text(array));
-  const bool aligned = (array.flags() & py::detail::npy_api::NPY_ARRAY_ALIGNED_) != 0;
-  if (aligned && py::isinstance<Float64Array>(array))
+  if (aligned(array) && py::isinstance<Float64Array>(array))
     return py::reinterpret_borrow<Float64Array>(array);
   auto converted = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(array);
   if (!converted) throw py::type_error(std::string(what) + " does not convert to float64");

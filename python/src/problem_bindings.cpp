@@ -91,10 +91,10 @@ class PythonProblem {
     const std::span<const double> coordinates(points.data(), count * dimension());
     const std::size_t fit = reserve(count);
     Float64Array values(static_cast<py::ssize_t>(fit));
+    const std::span<double> out(values.mutable_data(), fit);  // with the GIL
     try {
       const py::gil_scoped_release release;
-      evaluate_rows(problem(), PointSet{coordinates.first(fit * dimension()), dimension()},
-                    std::span<double>(values.mutable_data(), fit),
+      evaluate_rows(problem(), PointSet{coordinates.first(fit * dimension()), dimension()}, out,
                     static_cast<std::size_t>(threads));
     } catch (...) {
       evaluations_ -= fit;

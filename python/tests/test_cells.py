@@ -72,6 +72,16 @@ def test_a_quadrotor_cell_shares_the_lanes_and_is_the_run_alone(work_dir):
     assert comparable(alone) == comparable(record)
 
 
+def test_minimize_runs_a_python_cell_as_tune_does():
+    import quadtune
+
+    ours = quadtune.minimize(EXAMPLES[0], "sphere:3", 30, 5, options={"popsize": 2})
+    theirs = tune_record("--optimizer", EXAMPLES[0], "--problem", "sphere:3", "--budget", "30",
+                         "--seed", "5", "--option", f"{EXAMPLES[0]}.popsize=2")
+    assert comparable(ours) == comparable(theirs)
+    assert ours["evaluations"] == 30
+
+
 def cell(function, *args, check=False):
     return run_cli("tune", "--optimizer", f"python:cell_optimizers:{function}", "--json", *args,
                    check=check, extra_path=CELLS)

@@ -1,12 +1,8 @@
 # CTest script: install quadtune into a staging prefix, build tests/out_of_tree against it with
 # find_package(quadtune CONFIG), and run its optimizer on sphere:5.
 #   cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK_DIR=... -P run_test.cmake
-file(REMOVE_RECURSE ${WORK_DIR})
-execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK_DIR}/stage
-                RESULT_VARIABLE status OUTPUT_QUIET)
-if(NOT status EQUAL 0)
-  message(FATAL_ERROR "cmake --install failed")
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/../stage_install.cmake)
+quadtune_stage_install(${BUILD_DIR} ${WORK_DIR})
 # A sanitized quadtune needs its runtime linked into the user's program too.
 set(link_flags "")
 if(SANITIZE)
