@@ -141,11 +141,15 @@ CampaignConfig parse_campaign_config(const std::string& text, const OptimizerReg
     throw std::invalid_argument(std::string("campaign config is not valid JSON: ") + e.what());
   }
   if (!doc.is_object()) throw std::invalid_argument("campaign config must be a JSON object");
-  only_keys(doc, "", {"optimizers", "problems", "seeds", "budget", "seed"});
+  only_keys(doc, "", {"name", "optimizers", "problems", "seeds", "budget", "seed"});
   for (const char* required : {"optimizers", "problems"})
     if (!doc.contains(required)) fail(required, "is missing");
 
   CampaignConfig config;
+  if (doc.contains("name")) {
+    if (!doc["name"].is_string()) fail("name", "must be a string, got " + shown(doc["name"]));
+    config.name = doc["name"].get<std::string>();
+  }
   const nlohmann::json& optimizers = doc["optimizers"];
   if (!optimizers.is_array() || optimizers.empty())
     fail("optimizers", "must be a non-empty list, got " + shown(optimizers));
@@ -244,11 +248,15 @@ nlohmann::ordered_json to_json(const CampaignConfig& config) {
       entry["seeds"] = *o->seed_count;
     problems.push_back(entry);
   }
-  return {{"optimizers", optimizers},
-          {"problems", problems},
-          {"seeds", seeds},
-          {"budget", config.budget},
-          {"seed", config.seed}};
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  // Written only when given, so that a campaign of an older config resumes with it unchanged.
+  if (!config.name.empty()) out["name"] = config.name;
+  out["optimizers"] = optimizers;
+  out["problems"] = problems;
+  out["seeds"] = seeds;
+  out["budget"] = config.budget;
+  out["seed"] = config.seed;
+  return out;
 }
 
 std::vector<CampaignCell> campaign_cells(const CampaignConfig& config) {

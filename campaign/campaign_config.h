@@ -10,6 +10,8 @@
 // stream; a list gives the run seeds themselves, so any cell can be rerun with `quadtune tune
 // --seed S`.
 //
+// An optional `name` (a string) titles the campaign's report; it does not change any cell.
+//
 // A problem may also be an object, {"name": "robust:step", "budget": 300, "seeds": 5}, whose
 // `budget` and `seeds` (each optional, `seeds` a count or a list as above) replace the campaign's
 // for that problem's cells.
@@ -42,6 +44,7 @@ struct ProblemOverrides {
 };
 
 struct CampaignConfig {
+  std::string name;  // optional: the report's title; empty when not given
   std::vector<CampaignOptimizer> optimizers;
   std::vector<std::string> problems;
   std::size_t seed_count = 10;           // used when seed_list is empty

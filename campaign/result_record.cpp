@@ -13,6 +13,18 @@ nlohmann::ordered_json finite_or_null(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
 }
 
+nlohmann::ordered_json cost_json(const OptimizerCost& c) {
+  return {{"optimizer_cpu_s", c.optimizer_cpu_s},
+          {"clock", "thread CPU time outside the problem's callbacks"},
+          {"calls",
+           {{"objective", c.objective_calls},
+            {"batch", c.batch_calls},
+            {"batch_points", c.batch_points},
+            {"residuals", c.residual_calls},
+            {"residual_jacobian", c.jacobian_calls},
+            {"gradient", c.gradient_calls}}}};
+}
+
 }  // namespace
 
 std::string host_name() {
@@ -33,12 +45,14 @@ nlohmann::ordered_json result_record(const Summary& s, const RecordExtras& extra
       {"budget", s.budget},
       {"evaluations", s.evaluations},
       {"gradient_evaluations", s.gradient_evaluations},
-      {"best_f", finite_or_null(s.best_f)},
-      {"best_x", s.best_x},
-      {"termination", termination_name(s.termination)},
-      {"wall_s", s.wall_seconds},
-      {"history", history},
   };
+  // The cost next to the evaluation counts, for a person reading the line.
+  if (extras.cost) r["cost"] = cost_json(*extras.cost);
+  r["best_f"] = finite_or_null(s.best_f);
+  r["best_x"] = s.best_x;
+  r["termination"] = termination_name(s.termination);
+  r["wall_s"] = s.wall_seconds;
+  r["history"] = history;
   if (!extras.generalisation.empty()) {
     nlohmann::ordered_json g = nlohmann::ordered_json::object();
     for (const auto& [scenario, j] : extras.generalisation) g[scenario] = finite_or_null(j);

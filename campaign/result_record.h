@@ -5,7 +5,10 @@
 //   optimizer, options, problem, seed, budget, evaluations, gradient_evaluations, best_f, best_x,
 //   termination, wall_s, history, generalisation (quadrotor problems only), version, host;
 // quadrotor problems also have held_out (their best point on the test set, MODEL.md section 10).
+// Runs through run_tuning (campaign/tuning_run.h) also have cost: the optimizer's own CPU time
+// outside evaluations, and the calls of each evaluation path, next to the evaluation counts.
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -18,12 +21,27 @@ namespace quadtune {
 
 using ScenarioScores = std::vector<std::pair<std::string, double>>;
 
+// What a run cost its optimizer, as DESIGN.md section 6 "cost" asks: the CPU time of the run's
+// thread outside the problem's callbacks (so not the evaluations, nor the waits inside them for
+// lanes shared with other cells), and how many points went through each evaluation path, so that
+// a reader can add the problem's own cost per evaluation on each path.
+struct OptimizerCost {
+  double optimizer_cpu_s = 0.0;
+  std::size_t objective_calls = 0;  // the scalar path, one point a call
+  std::size_t batch_calls = 0;      // the batch path, and the points it evaluated
+  std::size_t batch_points = 0;
+  std::size_t residual_calls = 0;  // residuals (the scalar path, in residual form)
+  std::size_t jacobian_calls = 0;  // residuals with their exact Jacobian (autodiff)
+  std::size_t gradient_calls = 0;  // the objective with its exact gradient (autodiff)
+};
+
 struct RecordExtras {
   ScenarioScores generalisation;  // empty for test functions: the field is then omitted
   // The held-out test of the best point (problems/held_out.h, INTERFACES.md section 2); null for
   // test functions: the field is then omitted.
   nlohmann::ordered_json held_out;
-  std::vector<double> best_gains;  // the full gain vector, for quadrotor problems
+  std::vector<double> best_gains;     // the full gain vector, for quadrotor problems
+  std::optional<OptimizerCost> cost;  // the field is omitted without it
 };
 
 nlohmann::ordered_json result_record(const Summary& summary, const RecordExtras& extras = {});

@@ -1,8 +1,13 @@
 #include "campaign/tuning_run.h"
 
+#include <time.h>
+
+#include <algorithm>
 #include <iterator>
 #include <memory>
 #include <string>
+#include <thread>
+#include <type_traits>
 #include <utility>
 
 #include "campaign/shared_evaluator.h"
@@ -39,6 +44,132 @@ std::vector<std::pair<std::string, double>> generalisation_in_lanes(
   return out;
 }
 
+// This thread's CPU time in seconds (CLOCK_THREAD_CPUTIME_ID): what the thread ran, whatever else
+// the machine ran beside it, so that a cell's cost does not depend on its neighbours.
+double thread_cpu_seconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// The cost of one reading of the clock (a system call, not the vDSO): the least of a few
+// back-to-back differences. Each stretch between two evaluations holds about one reading, which
+// is the meter's cost, not the optimizer's.
+double clock_reading_seconds() {
+  double least = 1.0;
+  double last = thread_cpu_seconds();
+  for (int i = 0; i < 32; ++i) {
+    const double now = thread_cpu_seconds();
+    least = std::min(least, now - last);
+    last = now;
+  }
+  return std::max(0.0, least);
+}
+
+// The optimizer's own CPU time (DESIGN.md section 6 "cost"): the run's thread CPU time outside
+// the problem's callbacks. Every callback of the Problem (objective, batch, residuals, Jacobian,
+// gradient) is wrapped to stop the optimizer's clock on entry and restart it on exit; with lane
+// sharing the cell's thread waits inside the objective for its points, and that wait is the
+// evaluation's, not the optimizer's. A callback that calls another (a batch made of objective
+// calls) is counted once, on the outer path; a call from another thread than the run's (none of
+// the built-in optimizers makes one) is counted but not timed. The meter is the run's first
+// observer, its clock running from on_begin to on_end, and every other observer's on_begin and
+// on_end are called with the clock stopped (the campaign waits in on_end for a core to fly the
+// record's flights, which is not the optimizer's). Their per-evaluation hooks stay on the clock:
+// pausing it costs two readings each, more than what the campaign's observers do there.
+class CostMeter : public Observer {
+ public:
+  CostMeter() : reading_(clock_reading_seconds()) {}
+
+  Problem metered(Problem p) {
+    const auto wrap = [this](auto callback, std::size_t OptimizerCost::*calls, auto points) {
+      using Callback = decltype(callback);
+      return Callback([this, callback, calls, points](auto&&... args) {
+        Inside inside(*this);
+        ++(cost_.*calls);
+        if constexpr (!std::is_same_v<decltype(points), std::nullptr_t>)
+          cost_.batch_points += points(args...);
+        return callback(std::forward<decltype(args)>(args)...);
+      });
+    };
+    if (p.objective) p.objective = wrap(p.objective, &OptimizerCost::objective_calls, nullptr);
+    if (p.batch_objective)
+      p.batch_objective =
+          wrap(p.batch_objective, &OptimizerCost::batch_calls,
+               [](const PointSet& points, std::span<double>) { return points.size(); });
+    if (p.residuals) p.residuals = wrap(p.residuals, &OptimizerCost::residual_calls, nullptr);
+    if (p.residual_jacobian)
+      p.residual_jacobian = wrap(p.residual_jacobian, &OptimizerCost::jacobian_calls, nullptr);
+    if (p.gradient) p.gradient = wrap(p.gradient, &OptimizerCost::gradient_calls, nullptr);
+    return p;
+  }
+
+  void on_begin(const RunInfo&) override {
+    owner_ = std::this_thread::get_id();
+    outside_since_ = thread_cpu_seconds();
+    running_ = true;
+  }
+  void on_end(const Summary&) override {
+    if (running_ && on_owner()) close_stretch();
+    running_ = false;
+  }
+  const OptimizerCost& cost() const { return cost_; }
+
+ public:
+  // Keeps the optimizer's clock stopped while a callback runs.
+  class Inside {
+   public:
+    explicit Inside(CostMeter& m) : m_(m), timed_(m.depth_++ == 0 && m.running_ && m.on_owner()) {
+      if (timed_) m_.close_stretch();
+    }
+    ~Inside() {
+      --m_.depth_;
+      if (timed_) m_.outside_since_ = thread_cpu_seconds();
+    }
+    Inside(const Inside&) = delete;
+    Inside& operator=(const Inside&) = delete;
+
+   private:
+    CostMeter& m_;
+    bool timed_;
+  };
+
+ private:
+  bool on_owner() const { return std::this_thread::get_id() == owner_; }
+  void close_stretch() {
+    cost_.optimizer_cpu_s += std::max(0.0, thread_cpu_seconds() - outside_since_ - reading_);
+  }
+
+  double reading_;
+  std::thread::id owner_;
+  double outside_since_ = 0.0;
+  int depth_ = 0;
+  bool running_ = false;
+  OptimizerCost cost_;
+};
+
+// Another observer of the run, its on_begin and on_end called with the meter's clock stopped.
+class UnmeteredObserver : public Observer {
+ public:
+  UnmeteredObserver(Observer& inner, CostMeter& meter) : inner_(inner), meter_(meter) {}
+  void on_begin(const RunInfo& info) override {
+    CostMeter::Inside paused(meter_);
+    inner_.on_begin(info);
+  }
+  bool on_evaluation(std::span<const double> x, double f, const Progress& p) override {
+    return inner_.on_evaluation(x, f, p);
+  }
+  bool on_generation(const Progress& p) override { return inner_.on_generation(p); }
+  void on_end(const Summary& summary) override {
+    CostMeter::Inside paused(meter_);
+    inner_.on_end(summary);
+  }
+
+ private:
+  Observer& inner_;
+  CostMeter& meter_;
+};
+
 }  // namespace
 
 bool shares_lanes(std::string_view problem) {
@@ -60,7 +191,14 @@ TuningRun run_tuning(const Optimizer& optimizer, std::string_view problem_name,
   // The same problem with the same settings shares lanes.
   if (lanes)
     problem = lanes->share(std::string(problem_name) + " " + to_json(settings).dump(), problem);
-  TuningRun run{minimize(optimizer, problem, {budget, seed, std::move(observers)}), {}};
+  CostMeter meter;
+  problem = meter.metered(std::move(problem));
+  std::vector<UnmeteredObserver> unmetered;
+  unmetered.reserve(observers.size());
+  std::vector<Observer*> all = {&meter};
+  for (Observer* o : observers) all.push_back(&unmetered.emplace_back(*o, meter));
+  TuningRun run{minimize(optimizer, problem, {budget, seed, std::move(all)}), {}};
+  run.extras.cost = meter.cost();
   if (quadrotor && !run.summary.best_x.empty()) {
     run.extras.generalisation =
         lanes ? generalisation_in_lanes(*lanes, *quadrotor, run.summary.best_x)

@@ -326,6 +326,7 @@ TEST(HeldOut, InCampaignRecordsAtAnyThreadCount) {
     for (std::string line; std::getline(in, line);) {
       nlohmann::json record = nlohmann::json::parse(line);
       record.erase("wall_s");
+      if (record.contains("cost")) record["cost"].erase("optimizer_cpu_s");  // CPU time, as wall_s
       if (record["problem"] == "loop:yaw") {
         EXPECT_EQ(record["held_out"]["flights"], 128);
         record["held_out"].erase("seconds");

@@ -361,6 +361,7 @@ std::vector<std::string> canonical_records(const fs::path& results) {
   for (std::string line; std::getline(in, line);) {
     nlohmann::json record = nlohmann::json::parse(line);
     record.erase("wall_s");
+    if (record.contains("cost")) record["cost"].erase("optimizer_cpu_s");  // CPU time, as wall_s
     if (record.contains("held_out")) record["held_out"].erase("seconds");
     records.push_back(record.dump());
   }

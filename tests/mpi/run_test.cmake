@@ -54,6 +54,8 @@ function(canonical_records results out)
   set(records "")
   foreach(line IN LISTS lines)
     string(JSON record REMOVE "${line}" wall_s)
+    # and the optimizer's CPU time (cost.optimizer_cpu_s), which is a time as well.
+    string(JSON record REMOVE "${record}" cost optimizer_cpu_s)
     # Quadrotor records: the held-out test of all 128 flights, less its wall time.
     string(JSON problem GET "${record}" problem)
     if(problem STREQUAL "loop:yaw")
