@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -113,6 +114,42 @@ double exact_rank_sum_p_value(double u, std::size_t m, std::size_t n) {
   return std::min(1.0, 2.0 * std::min(at_most, at_least) / total);
 }
 
+// The exact two-sided p of a rank sum under ties (the permutation distribution given the pooled
+// midranks, as coin's exact wilcox_test): midranks are multiples of 1/2, so with s_i = 2 r_i
+// integers, ways[j][t] counts the subsets of j values with sum t. p = 2 min(P(S <= s), P(S >= s)).
+double exact_tied_rank_sum_p_value(const std::vector<double>& pooled_ranks, std::size_t m) {
+  std::vector<std::size_t> doubled;
+  std::size_t top = 0;  // the largest sum of m doubled ranks
+  for (double r : pooled_ranks) doubled.push_back(static_cast<std::size_t>(std::llround(2.0 * r)));
+  std::vector<std::size_t> sorted = doubled;
+  std::sort(sorted.rbegin(), sorted.rend());
+  for (std::size_t i = 0; i < m; ++i) top += sorted[i];
+  std::vector<std::vector<double>> ways(m + 1, std::vector<double>(top + 1, 0.0));
+  ways[0][0] = 1.0;
+  for (std::size_t seen = 0; seen < doubled.size(); ++seen) {
+    const std::size_t s = doubled[seen];
+    for (std::size_t j = std::min(seen, m - 1) + 1; j-- > 0;)
+      for (std::size_t t = top + 1; t-- > s;) ways[j + 1][t] += ways[j][t - s];
+  }
+  std::size_t observed = 0;
+  for (std::size_t i = 0; i < m; ++i) observed += doubled[i];
+  double total = 0.0, at_most = 0.0, at_least = 0.0;
+  for (std::size_t t = 0; t <= top; ++t) {
+    total += ways[m][t];
+    if (t <= observed) at_most += ways[m][t];
+    if (t >= observed) at_least += ways[m][t];
+  }
+  return std::min(1.0, 2.0 * std::min(at_most, at_least) / total);
+}
+
+// splitmix64 (Steele, Lea & Flood 2014): the bootstrap's generator, the same on every platform.
+std::uint64_t splitmix64(std::uint64_t& state) {
+  std::uint64_t z = (state += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
 }  // namespace
 
 double quantile(std::span<const double> values, double p) {
@@ -172,9 +209,10 @@ RankSumResult rank_sum_test(std::span<const double> a, std::span<const double> b
   result.direction = centred < 0.0 ? -1 : (centred > 0.0 ? 1 : 0);
 
   const double ties = tie_correction(pooled);
-  result.exact = ties == 0.0 && a.size() <= 50 && b.size() <= 50;
+  result.exact = a.size() <= kExactRankSumLimit && b.size() <= kExactRankSumLimit;
   if (result.exact) {
-    result.p_value = exact_rank_sum_p_value(result.u, a.size(), b.size());
+    result.p_value = ties == 0.0 ? exact_rank_sum_p_value(result.u, a.size(), b.size())
+                                 : exact_tied_rank_sum_p_value(ranks, a.size());
     return result;
   }
   // R's wilcox.test: sigma^2 = m n / 12 ((N + 1) - sum(t^3 - t) / (N (N - 1))), N = m + n,
@@ -188,6 +226,41 @@ RankSumResult rank_sum_test(std::span<const double> a, std::span<const double> b
   const double z = (centred - 0.5 * result.direction) / std::sqrt(variance);
   result.p_value = std::min(1.0, 2.0 * normal_survival(std::abs(z)));
   return result;
+}
+
+double smallest_rank_sum_p(std::size_t m, std::size_t n) {
+  if (m == 0 || n == 0) return 1.0;
+  if (m > kExactRankSumLimit || n > kExactRankSumLimit) return 0.0;
+  // 2 / C(m + n, m), the product exact while it stays below 2^53 (C(100, 50) is about 1e29).
+  double choose = 1.0;
+  for (std::size_t i = 1; i <= std::min(m, n); ++i)
+    choose = choose * static_cast<double>(std::max(m, n) + i) / static_cast<double>(i);
+  return std::min(1.0, 2.0 / choose);
+}
+
+Interval bootstrap_interval(std::span<const double> values,
+                            const std::function<double(std::span<const double>)>& statistic,
+                            double level, std::size_t resamples, std::uint64_t seed) {
+  if (values.empty()) throw std::invalid_argument("bootstrap_interval: empty sample");
+  if (!(level > 0.0 && level < 1.0))
+    throw std::invalid_argument("bootstrap_interval: level outside (0, 1)");
+  if (resamples == 0) throw std::invalid_argument("bootstrap_interval: no resamples");
+  std::vector<double> estimates, resample(values.size());
+  estimates.reserve(resamples);
+  std::uint64_t state = seed;
+  const auto n = static_cast<unsigned __int128>(values.size());
+  for (std::size_t b = 0; b < resamples; ++b) {
+    // An index in [0, n) by Lemire's multiply-shift (no modulo bias worth the name at n < 2^32).
+    for (double& v : resample) v = values[static_cast<std::size_t>((splitmix64(state) * n) >> 64)];
+    estimates.push_back(statistic(resample));
+  }
+  const double tail = (1.0 - level) / 2.0;
+  return {quantile(estimates, tail), quantile(estimates, 1.0 - tail)};
+}
+
+double mean(std::span<const double> values) {
+  if (values.empty()) throw std::invalid_argument("statistics: empty sample");
+  return std::accumulate(values.begin(), values.end(), 0.0) / static_cast<double>(values.size());
 }
 
 // Holm (1979): with p_(1) <= ... <= p_(m), adjusted p_(i) = max_{j <= i} min(1, (m - j + 1) p_(j)).

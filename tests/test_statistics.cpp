@@ -5,10 +5,12 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <numeric>
 #include <set>
+#include <span>
 #include <stdexcept>
 #include <vector>
 
@@ -203,31 +205,132 @@ TEST(StatisticsRankSum, NormalApproximationForLargeSamples) {
   EXPECT_EQ(result.direction, -1);
 }
 
-// a = {1, 2, 2}, b = {2, 3, 3}: pooled ranks 1, 3, 3, 3, 5.5, 5.5, so R_a = 7 and U = 7 - 6 = 1
-// (the two 2s of a tie the 2 of b: 1/2 each). U - 9/2 = -3.5, corrected -3. Tie groups of 3 and 2:
-// sum(t^3 - t) = 24 + 6 = 30, sigma^2 = 9/12 (7 - 30 / 30) = 4.5, z = -3 / sqrt(4.5) = -sqrt 2,
-// p = 2 Phi(-sqrt 2) = erfc(1).
-TEST(StatisticsRankSum, NormalApproximationWithTiesByHand) {
+// The permutation distribution of the rank sum with ties by brute force: every way of giving
+// a.size() of the pooled values to the first sample, each split's rank sum from the pooled
+// midranks. Returns 2 min(P(S <= s), P(S >= s)), at most 1.
+double enumerated_tied_p_value(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<double> pooled = a;
+  pooled.insert(pooled.end(), b.begin(), b.end());
+  const std::vector<double> ranks = average_ranks(pooled);
+  const int n = static_cast<int>(pooled.size()), m = static_cast<int>(a.size());
+  const double observed = std::accumulate(ranks.begin(), ranks.begin() + m, 0.0);
+  double total = 0.0, at_most = 0.0, at_least = 0.0;
+  for (unsigned mask = 0; mask < (1u << n); ++mask) {
+    if (std::popcount(mask) != m) continue;
+    double sum = 0.0;
+    for (int v = 0; v < n; ++v)
+      if (mask & (1u << v)) sum += ranks[static_cast<std::size_t>(v)];
+    total += 1.0;
+    at_most += sum <= observed + 1e-9 ? 1.0 : 0.0;
+    at_least += sum >= observed - 1e-9 ? 1.0 : 0.0;
+  }
+  return std::min(1.0, 2.0 * std::min(at_most, at_least) / total);
+}
+
+// a = {1, 2, 2}, b = {2, 3, 3}: pooled midranks 1, 3, 3, 3, 5.5, 5.5, so a's rank sum is 7 and
+// U = 7 - 6 = 1. Of the C(6, 3) = 20 splits, the 3 that take the 1 and two of the 3s sum to 7 and
+// none to less, every one to at least 7: p = 2 * 3 / 20 = 0.3 (exact, where R's normal
+// approximation would give erfc(1) = 0.157).
+TEST(StatisticsRankSum, ExactWithTiesByHand) {
   const RankSumResult result =
       rank_sum_test(std::vector<double>{1.0, 2.0, 2.0}, std::vector<double>{2.0, 3.0, 3.0});
-  EXPECT_FALSE(result.exact);
+  EXPECT_TRUE(result.exact);
   EXPECT_DOUBLE_EQ(result.u, 1.0);
-  EXPECT_NEAR(result.p_value, std::erfc(1.0), 1e-14);
+  EXPECT_NEAR(result.p_value, 0.3, 1e-14);
   EXPECT_EQ(result.direction, -1);
 }
 
-// R ?wilcox.test depression data, unpaired: wilcox.test(x, y) gives W = 58, p-value = 0.1329. y
-// has ties (1.06 and 1.29 twice), so R uses the normal approximation: U - 81/2 = 17.5, corrected
-// 17; sigma^2 = 81/12 (19 - 12 / (18 * 17)) = 127.98529; z = 1.5026882, p = 0.1329195.
-TEST(StatisticsRankSum, NormalApproximationOfTheDepressionExample) {
+// Three seeds that all fail (rate 1) against three that never do: the exact p is the floor
+// 2 / C(6, 3) = 0.1, never the 0.047 of the normal approximation, so three seeds cannot reach
+// 0.05 however the values tie.
+TEST(StatisticsRankSum, TiedSamplesCannotGoBelowTheExactFloor) {
+  const RankSumResult result =
+      rank_sum_test(std::vector<double>{0.0, 0.0, 0.0}, std::vector<double>{1.0, 1.0, 1.0});
+  EXPECT_TRUE(result.exact);
+  EXPECT_NEAR(result.p_value, 0.1, 1e-14);
+  EXPECT_DOUBLE_EQ(smallest_rank_sum_p(3, 3), 0.1);
+  EXPECT_NEAR(smallest_rank_sum_p(10, 10), 2.0 / 184756.0, 1e-18);
+  EXPECT_NEAR(smallest_rank_sum_p(2, 5), 2.0 / 21.0, 1e-15);
+  EXPECT_DOUBLE_EQ(smallest_rank_sum_p(51, 3), 0.0);  // the approximation has no floor
+  EXPECT_DOUBLE_EQ(smallest_rank_sum_p(0, 3), 1.0);
+}
+
+// Samples with ties drawn at random from few values: the dynamic programme against the
+// enumeration of every split.
+TEST(StatisticsRankSum, ExactTiedPValuesMatchBruteForceEnumeration) {
+  std::uint64_t state = 12345;
+  const auto draw = [&state](int levels) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>((state >> 33) % static_cast<std::uint64_t>(levels));
+  };
+  for (auto [m, n] : {std::pair{2, 3}, {3, 3}, {4, 5}, {5, 5}, {6, 7}, {3, 9}}) {
+    for (int trial = 0; trial < 6; ++trial) {
+      std::vector<double> a, b;
+      for (int i = 0; i < m; ++i) a.push_back(draw(4));
+      for (int i = 0; i < n; ++i) b.push_back(draw(4) + (trial % 2));
+      SCOPED_TRACE(testing::Message() << m << " x " << n << ", trial " << trial);
+      const RankSumResult result = rank_sum_test(a, b);
+      EXPECT_TRUE(result.exact);
+      EXPECT_NEAR(result.p_value, enumerated_tied_p_value(a, b), 1e-12);
+    }
+  }
+}
+
+// Past 50 values a sample, the normal approximation with R's tie correction: a = 30 ones and 30
+// twos, b = 30 twos and 30 threes. Midranks 15.5, 60.5 and 105.5, so R_a = 2280 and
+// U = 2280 - 1830 = 450; U - 1800 = -1350, corrected -1349.5; ties 2 (30^3 - 30) + (60^3 - 60)
+// = 269880; sigma^2 = 3600 / 12 (121 - 269880 / (120 * 119)).
+TEST(StatisticsRankSum, NormalApproximationWithTiesForLargeSamples) {
+  std::vector<double> a(30, 1.0), b(30, 2.0);
+  a.insert(a.end(), 30, 2.0);
+  b.insert(b.end(), 30, 3.0);
+  const RankSumResult result = rank_sum_test(a, b);
+  EXPECT_FALSE(result.exact);
+  EXPECT_DOUBLE_EQ(result.u, 450.0);
+  const double sigma = std::sqrt(300.0 * (121.0 - 269880.0 / (120.0 * 119.0)));
+  EXPECT_NEAR(result.p_value, std::erfc(1349.5 / sigma / std::sqrt(2.0)), 1e-14);
+  EXPECT_EQ(result.direction, -1);
+}
+
+// R ?wilcox.test depression data, unpaired: W = 58. y has ties (1.06 and 1.29 twice), where R
+// falls back to the normal approximation (p = 0.1329); here the exact permutation p over the
+// C(18, 9) = 48620 splits, by enumeration.
+TEST(StatisticsRankSum, ExactPValueOfTheDepressionExampleWithItsTies) {
   const std::vector<double> x = {1.83, 0.50, 1.62, 2.48, 1.68, 1.88, 1.55, 3.06, 1.30};
   const std::vector<double> y = {0.878, 0.647, 0.598, 2.05, 1.06, 1.29, 1.06, 3.14, 1.29};
   const RankSumResult result = rank_sum_test(x, y);
-  EXPECT_FALSE(result.exact);
+  EXPECT_TRUE(result.exact);
   EXPECT_DOUBLE_EQ(result.u, 58.0);
-  EXPECT_NEAR(result.p_value, 0.13291945818531886, 1e-12);
-  EXPECT_NEAR(result.p_value, 0.1329, 5e-5);
+  EXPECT_NEAR(result.p_value, enumerated_tied_p_value(x, y), 1e-12);
+  EXPECT_NEAR(result.p_value, 0.1329, 0.02);  // close to R's approximation
   EXPECT_EQ(result.direction, 1);
+}
+
+// The bootstrap interval is the same on every run (a fixed seed), lies within the sample's range
+// and holds the statistic; a constant sample has a point interval.
+TEST(StatisticsBootstrap, IsDeterministicAndBracketsTheStatistic) {
+  const std::vector<double> v = {0.0, 0.03, 0.03, 0.1, 0.2, 0.0, 0.5, 0.07, 0.0, 0.12};
+  const auto med = [](std::span<const double> s) { return median(s); };
+  const Interval a = bootstrap_interval(v, med);
+  const Interval b = bootstrap_interval(v, med);
+  EXPECT_EQ(a.low, b.low);
+  EXPECT_EQ(a.high, b.high);
+  EXPECT_LE(a.low, median(v));
+  EXPECT_GE(a.high, median(v));
+  EXPECT_GE(a.low, 0.0);
+  EXPECT_LE(a.high, 0.5);
+  EXPECT_LT(a.low, a.high);
+  // A wider level gives a wider interval; another seed another one, still around the median.
+  const Interval wide = bootstrap_interval(v, med, 0.99);
+  EXPECT_LE(wide.low, a.low);
+  EXPECT_GE(wide.high, a.high);
+  const std::vector<double> constant(5, 0.25);
+  const Interval point = bootstrap_interval(constant, med);
+  EXPECT_EQ(point.low, 0.25);
+  EXPECT_EQ(point.high, 0.25);
+  EXPECT_THROW(bootstrap_interval(std::vector<double>{}, med), std::invalid_argument);
+  EXPECT_THROW(bootstrap_interval(v, med, 1.0), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(mean(v), 1.05 / 10.0);
 }
 
 TEST(StatisticsRankSum, AllValuesEqualAndEmptySamples) {
