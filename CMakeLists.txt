@@ -247,6 +247,10 @@ configure_file(reports/reference_optima_data.cpp.in ${QUADTUNE_REFERENCE_OPTIMA_
 # cli/report_flights.cpp.
 add_library(quadtune_reports STATIC
   reports/statistics.cpp
+  reports/significance.cpp
+  reports/costs.cpp
+  reports/document.cpp
+  reports/first_screen.cpp
   reports/runtime_profiles.cpp
   reports/campaign_data.cpp
   reports/held_out.cpp

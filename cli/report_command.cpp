@@ -1,5 +1,6 @@
-// `quadtune report DIR [--out REPORTDIR] [--bench BENCH.json]` (DESIGN.md sections 5 and 7): the
-// comparison report of a campaign directory, REPORTDIR defaulting to DIR/report.
+// `quadtune report DIR [--out REPORTDIR] [--bench BENCH.json] [--baseline NAME] [--all-pairs]`
+// (DESIGN.md sections 5 and 7): the comparison report of a campaign directory, REPORTDIR
+// defaulting to DIR/report.
 
 #include <fmt/core.h>
 
@@ -16,7 +17,8 @@ namespace {
 
 int run_report(const reports::ReportOptions& options) {
   const QuadrotorFlights flights;
-  const reports::ReportOutcome outcome = reports::write_report(options, flights);
+  const ProblemTimer timer;
+  const reports::ReportOutcome outcome = reports::write_report(options, flights, &timer);
   for (const std::string& warning : outcome.warnings)
     std::cerr << "quadtune report: warning: " << warning << '\n';
   // The one line on stdout, so that scripts can open it: the report's page.
@@ -39,7 +41,13 @@ void add_report_command(CLI::App& app, CommandAction& action) {
   report->add_option("--out", options->out_dir, "Report directory (default: DIR/report)");
   report->add_option("--bench", options->bench_path,
                      "Google Benchmark JSON from quadtune-bench --benchmark_out=F "
-                     "--benchmark_out_format=json, for the cost table");
+                     "--benchmark_out_format=json: the problems' cost per evaluation on each "
+                     "path, where it measured them (else the report times them)");
+  report->add_option("--baseline", options->baseline,
+                     "Optimizer every other is tested against (default: fpa where it ran, else "
+                     "the one with the lowest median final J)");
+  report->add_flag("--all-pairs", options->all_pairs,
+                   "Also test every pair of optimizers (Holm over all pairs), as a compact matrix");
   report->callback([&action, options] { action = [options] { return run_report(*options); }; });
 }
 

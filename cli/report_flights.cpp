@@ -1,20 +1,120 @@
 #include "cli/report_flights.h"
 
+#include <time.h>
+
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <memory>
 #include <stdexcept>
 
+#include "optimizers/test_functions.h"
 #include "problems/fitness.h"
 #include "problems/flight_recording.h"
 #include "problems/problem_registry.h"
+#include "problems/quadrotor_batch.h"
 
 namespace quadtune {
+
+namespace {
+
+double thread_cpu_seconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// CPU seconds per call of `call`, after one call to warm up.
+template <class Call>
+double seconds_per_call(double at_least, Call&& call) {
+  call();
+  const double start = thread_cpu_seconds();
+  double elapsed = 0.0;
+  int calls = 0;
+  while (calls < 2 || elapsed < at_least) {
+    call();
+    ++calls;
+    elapsed = thread_cpu_seconds() - start;
+  }
+  return elapsed / calls;
+}
+
+}  // namespace
 
 reports::FlightTrace QuadrotorFlights::fly(const std::string& problem,
                                            std::span<const double> best_gains,
                                            const std::string& scenario) const {
-  for (const TuningProblemDefinition& d : quadrotor_problem_definitions())
-    if (d.name == problem) return fly_layout(d.layout, best_gains, scenario);
-  throw std::invalid_argument("problem '" + problem + "' is not a quadrotor problem");
+  GainLayout layout{};
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto it = layouts_.find(problem);
+    if (it == layouts_.end()) {
+      // Any quadrotor problem the registry makes (robust:S1+S2+... included); a test function or
+      // an unknown name is not one.
+      try {
+        if (is_test_function_name(problem)) throw std::invalid_argument("a test function");
+        it = layouts_
+                 .emplace(problem, make_quadrotor_problem(problem, settings_).definition().layout)
+                 .first;
+      } catch (const std::invalid_argument&) {
+        throw std::invalid_argument("problem '" + problem + "' is not a quadrotor problem");
+      }
+    }
+    layout = it->second;
+  }
+  return fly_layout(layout, best_gains, scenario);
+}
+
+std::string ProblemTimer::method() const {
+  char text[96];
+  std::snprintf(text, sizeof(text), "thread CPU time over at least %.2g s a path", seconds_);
+  return text;
+}
+
+reports::PathSeconds ProblemTimer::time(const std::string& name,
+                                        const reports::EvaluationPaths& paths) const {
+  std::vector<double> point;
+  Problem problem;
+  if (is_test_function_name(name)) {
+    problem = make_test_function(name);
+    for (std::size_t i = 0; i < problem.dimension(); ++i)
+      point.push_back(0.5 * (problem.lower[i] + problem.upper[i]));
+  } else {
+    const auto quadrotor =
+        std::make_shared<const QuadrotorTuningProblem>(make_quadrotor_problem(name, settings_));
+    point = quadrotor->paper_point();
+    problem = as_generic_problem(quadrotor);
+  }
+  reports::PathSeconds out;
+  if (paths.objective && problem.objective)
+    out.objective = seconds_per_call(seconds_, [&] { return problem.objective(point); });
+  if (paths.batch && problem.batch_objective) {
+    const std::size_t width = batch_lane_count();
+    std::vector<double> points;
+    for (std::size_t k = 0; k < width; ++k)
+      for (std::size_t i = 0; i < point.size(); ++i) {
+        const double scale = 0.9 + 0.2 * static_cast<double>(k) / static_cast<double>(width);
+        points.push_back(std::clamp(point[i] * scale, problem.lower[i], problem.upper[i]));
+      }
+    std::vector<double> values(width);
+    out.batch = seconds_per_call(seconds_,
+                                 [&] {
+                                   problem.batch_objective(PointSet{points, point.size()}, values);
+                                 }) /
+                static_cast<double>(width);
+    out.batch_points = width;
+  }
+  if (paths.residual_jacobian && problem.residual_jacobian) {
+    std::vector<double> r(problem.residual_count), jacobian(problem.residual_count * point.size());
+    double f = 0.0;
+    out.residual_jacobian = seconds_per_call(
+        seconds_, [&] { return problem.residual_jacobian(point, r, jacobian, f); });
+  }
+  if (paths.gradient && problem.gradient) {
+    std::vector<double> g(point.size());
+    out.gradient = seconds_per_call(seconds_, [&] { return problem.gradient(point, g); });
+  }
+  return out;
 }
 
 reports::FlightTrace QuadrotorFlights::fly_paper_gains(const std::string& scenario) const {

@@ -2,9 +2,14 @@
 
 // The report's FlightSimulator (reports/flight_simulator.h) on the quadtune model: a record's best
 // gains, in its problem's gain layout, flown on a scenario with the simulation the tuning problems
-// use, J the joint fitness of MODEL.md section 7.
+// use, J the joint fitness of MODEL.md section 7. And its EvaluationTimer
+// (reports/evaluation_timer.h): a problem's own cost per evaluation on each path, timed here.
+
+#include <map>
+#include <mutex>
 
 #include "problems/model_settings.h"
+#include "reports/evaluation_timer.h"
 #include "reports/flight_simulator.h"
 
 namespace quadtune {
@@ -21,6 +26,25 @@ class QuadrotorFlights : public reports::FlightSimulator {
   reports::FlightTrace fly_layout(GainLayout layout, std::span<const double> gains,
                                   const std::string& scenario) const;
 
+  ModelSettings settings_;
+  mutable std::mutex mutex_;
+  mutable std::map<std::string, GainLayout> layouts_;  // by problem, made once each
+};
+
+// Times each asked-for path of a problem (any make_problem name) on this thread: thread CPU time
+// over repeated calls at a stable point (a quadrotor problem's paper gains, scaled by up to +-10%
+// across a batch; a test function's box centre), after one call to warm up, until at least
+// `seconds` have passed and at least two calls were made.
+class ProblemTimer : public reports::EvaluationTimer {
+ public:
+  explicit ProblemTimer(double seconds = 0.2, ModelSettings settings = {})
+      : seconds_(seconds), settings_(std::move(settings)) {}
+  reports::PathSeconds time(const std::string& problem,
+                            const reports::EvaluationPaths& paths) const override;
+  std::string method() const override;
+
+ private:
+  double seconds_;
   ModelSettings settings_;
 };
 

@@ -3,17 +3,18 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "reports/statistics.h"
 
 namespace quadtune::reports {
 namespace {
 
-RunHistory history_of(const RunRecord& record) {
+RunHistory history_of(const RunRecord& record, const ProblemCosts& costs) {
   RunHistory run;
   run.improvements = record.history;
   run.evaluations = record.evaluations;
-  run.seconds = record.wall_s;
+  run.seconds = modelled_run_seconds(record, costs).value_or(record.wall_s);
   return run;
 }
 
@@ -31,68 +32,26 @@ AccuracySummary accuracy_of(const std::vector<const RunRecord*>& records,
   return a;
 }
 
-CostSummary cost_of(const std::vector<const RunRecord*>& records) {
-  std::vector<double> run_s, evaluation_s;
-  double evaluations = 0.0;
-  for (const RunRecord* r : records) {
-    run_s.push_back(r->wall_s);
-    if (r->evaluations > 0) evaluation_s.push_back(r->wall_s / r->evaluations);
-    evaluations += r->evaluations;
-  }
-  CostSummary c;
-  c.median_run_s = median(run_s);
-  c.median_evaluation_s = evaluation_s.empty() ? 0.0 : median(evaluation_s);
-  c.mean_evaluations = evaluations / static_cast<double>(records.size());
-  return c;
-}
-
-void compare_with_reference(ProblemAnalysis& analysis) {
-  const OptimizerResults* reference = analysis.find(kReferenceOptimizer);
-  analysis.has_reference = reference != nullptr;
-  if (!reference) return;
+void compare_with_baseline(ProblemAnalysis& analysis, const AnalysisOptions& options) {
+  if (analysis.optimizers.size() < 2) return;
+  std::vector<std::string> ran;
+  for (const OptimizerResults& o : analysis.optimizers) ran.push_back(o.optimizer);
+  std::tie(analysis.baseline, analysis.baseline_reason) =
+      choose_baseline(options.baseline, ran, analysis.by_median().front()->optimizer);
+  const OptimizerResults* baseline = analysis.find(analysis.baseline);
   std::vector<PairedSamples> tests;
   for (const OptimizerResults& o : analysis.optimizers)
-    if (o.optimizer != kReferenceOptimizer)
-      tests.push_back({o.optimizer, o.final_j, reference->final_j});
+    if (&o != baseline)
+      tests.push_back({o.optimizer, baseline->optimizer, o.final_j, baseline->final_j});
   analysis.comparisons = rank_sum_comparisons(tests);
-}
-
-}  // namespace
-
-std::vector<Comparison> rank_sum_comparisons(const std::vector<PairedSamples>& tests) {
-  std::vector<Comparison> out;
-  std::vector<double> p_values;
-  for (const PairedSamples& t : tests) {
-    const RankSumResult test = rank_sum_test(t.a, t.b);
-    Comparison c;
-    c.optimizer = t.name;
-    c.u = test.u;
-    c.p_value = test.p_value;
-    c.verdict = test.direction < 0   ? Verdict::won
-                : test.direction > 0 ? Verdict::lost
-                                     : Verdict::tie;
-    out.push_back(c);
-    p_values.push_back(test.p_value);
+  analysis.floor = rank_sum_floor(tests);
+  if (options.all_pairs) {
+    std::vector<std::pair<std::string, std::vector<double>>> samples;
+    for (const OptimizerResults* o : analysis.by_median())
+      samples.emplace_back(o->optimizer, o->final_j);
+    analysis.pairs = all_pairs(samples);
   }
-  const std::vector<double> adjusted = holm_adjust(p_values);
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    out[i].p_holm = adjusted[i];
-    if (out[i].p_holm >= kSignificance) out[i].verdict = Verdict::tie;
-  }
-  return out;
 }
-
-double rankable(double final_j) {
-  return std::isfinite(final_j) ? final_j : kDivergencePenalty + 2.0;
-}
-
-const OptimizerResults* ProblemAnalysis::find(const std::string& optimizer) const {
-  for (const OptimizerResults& o : optimizers)
-    if (o.optimizer == optimizer) return &o;
-  return nullptr;
-}
-
-namespace {
 
 void set_targets(ProblemAnalysis& analysis, const CampaignData& data,
                  const ReferenceOptima& optima) {
@@ -119,14 +78,76 @@ void set_targets(ProblemAnalysis& analysis, const CampaignData& data,
 
 }  // namespace
 
+double rankable(double final_j) {
+  return std::isfinite(final_j) ? final_j : kDivergencePenalty + 2.0;
+}
+
+const OptimizerResults* ProblemAnalysis::find(const std::string& optimizer) const {
+  for (const OptimizerResults& o : optimizers)
+    if (o.optimizer == optimizer) return &o;
+  return nullptr;
+}
+
+std::vector<const OptimizerResults*> ProblemAnalysis::by_median() const {
+  std::vector<const OptimizerResults*> out;
+  for (const OptimizerResults& o : optimizers) out.push_back(&o);
+  std::stable_sort(out.begin(), out.end(), [](const auto* x, const auto* y) {
+    return x->accuracy.median < y->accuracy.median;
+  });
+  return out;
+}
+
+const Comparison* ProblemAnalysis::comparison_of(const std::string& optimizer) const {
+  for (const Comparison& c : comparisons)
+    if (c.optimizer == optimizer) return &c;
+  return nullptr;
+}
+
+std::pair<std::string, std::string> choose_baseline(const std::string& requested,
+                                                    const std::vector<std::string>& ran,
+                                                    const std::string& best_by_median) {
+  const auto has = [&](const std::string& name) {
+    return std::find(ran.begin(), ran.end(), name) != ran.end();
+  };
+  if (!requested.empty() && has(requested)) return {requested, "chosen with --baseline"};
+  const std::string missing =
+      requested.empty() ? "" : requested + " (--baseline) did not run on this problem; ";
+  if (has(kPaperOptimizer))
+    return {kPaperOptimizer, missing + "the seed paper's optimizer, the default baseline"};
+  return {best_by_median, missing + "the lowest median final J, since " +
+                              std::string(kPaperOptimizer) + " did not run"};
+}
+
+std::string baseline_error(const CampaignData& data, const std::string& requested) {
+  if (requested.empty()) return "";
+  for (const std::string& o : data.optimizers)
+    if (o == requested) return "";
+  std::string known;
+  for (const std::string& o : data.optimizers) known += (known.empty() ? "" : ", ") + o;
+  return "--baseline " + requested + " did not run in this campaign (its optimizers: " + known +
+         ")";
+}
+
 ProblemAnalysis analyse_problem(const CampaignData& data, const std::string& problem,
-                                const ReferenceOptima& optima) {
+                                const AnalysisOptions& options, const ReferenceOptima& optima) {
+  if (const std::string error = baseline_error(data, options.baseline); !error.empty())
+    throw std::invalid_argument(error);
   ProblemAnalysis analysis;
   analysis.problem = problem;
   analysis.f_star = std::numeric_limits<double>::infinity();
+  std::vector<const RunRecord*> all;
   for (const RunRecord& r : data.records)
-    if (r.problem == problem && r.best_f) analysis.f_star = std::min(analysis.f_star, *r.best_f);
+    if (r.problem == problem) {
+      all.push_back(&r);
+      if (r.best_f) analysis.f_star = std::min(analysis.f_star, *r.best_f);
+      analysis.max_budget = std::max(analysis.max_budget, r.budget);
+    }
   set_targets(analysis, data, optima);
+  analysis.problem_costs = problem_costs(problem, paths_used(all), options.bench, options.timer);
+  analysis.modelled_seconds = !all.empty();
+  for (const RunRecord* r : all)
+    analysis.modelled_seconds =
+        analysis.modelled_seconds && modelled_run_seconds(*r, analysis.problem_costs);
 
   for (const std::string& optimizer : data.optimizers) {
     const std::vector<const RunRecord*> records = data.runs(optimizer, problem);
@@ -134,49 +155,64 @@ ProblemAnalysis analyse_problem(const CampaignData& data, const std::string& pro
     OptimizerResults o;
     o.optimizer = optimizer;
     for (const RunRecord* r : records) {
-      o.runs.push_back(history_of(*r));
+      RunHistory run = history_of(*r, analysis.problem_costs);
+      // One unit for every run of the problem: modelled seconds only where all runs have them.
+      if (!analysis.modelled_seconds) run.seconds = r->wall_s;
+      analysis.max_seconds = std::max(analysis.max_seconds, run.seconds);
+      o.runs.push_back(std::move(run));
       o.final_j.push_back(rankable(r->final_j()));
       if (!o.best_record || r->final_j() < o.best_record->final_j()) o.best_record = r;
       analysis.max_evaluations = std::max(analysis.max_evaluations, r->evaluations);
-      analysis.max_seconds = std::max(analysis.max_seconds, r->wall_s);
     }
+    analysis.seeds = std::max(analysis.seeds, records.size());
     o.accuracy = accuracy_of(records, o.final_j);
     for (int k = 0; k < kTargetCount; ++k)
       o.targets[static_cast<std::size_t>(k)] =
           target_outcome(o.runs, analysis.targets[static_cast<std::size_t>(k)]);
     o.ecdf_evaluations = runtime_ecdf(o.runs, analysis.targets, RuntimeUnit::evaluations);
     o.ecdf_seconds = runtime_ecdf(o.runs, analysis.targets, RuntimeUnit::seconds);
-    o.cost = cost_of(records);
+    o.cost = optimizer_costs(records, analysis.problem_costs);
     analysis.optimizers.push_back(std::move(o));
   }
-  const std::vector<double> grid = log_grid(std::max(1.0, analysis.max_evaluations), 10);
+  const double grid_end = std::max({1.0, analysis.max_evaluations, analysis.max_budget});
+  const std::vector<double> grid = log_grid(grid_end, 10);
   for (OptimizerResults& o : analysis.optimizers) o.convergence = convergence_band(o.runs, grid);
-  compare_with_reference(analysis);
+  compare_with_baseline(analysis, options);
   return analysis;
 }
 
 std::optional<CrossProblemRanking> rank_across_problems(const std::vector<ProblemAnalysis>& all) {
   if (all.size() < 2) return std::nullopt;
-  CrossProblemRanking ranking;
+  std::vector<std::string> names;
   for (const OptimizerResults& o : all.front().optimizers) {
     const bool everywhere = std::all_of(all.begin(), all.end(), [&](const ProblemAnalysis& p) {
       return p.find(o.optimizer) != nullptr;
     });
-    if (everywhere) ranking.optimizers.push_back(o.optimizer);
+    if (everywhere) names.push_back(o.optimizer);
   }
-  if (ranking.optimizers.size() < 2) return std::nullopt;
+  if (names.size() < 2) return std::nullopt;
   std::vector<std::vector<double>> blocks;
   for (const ProblemAnalysis& p : all) {
     std::vector<double> block;
-    for (const std::string& name : ranking.optimizers)
-      block.push_back(p.find(name)->accuracy.median);
+    for (const std::string& name : names) block.push_back(p.find(name)->accuracy.median);
     blocks.push_back(std::move(block));
   }
   const FriedmanResult friedman = friedman_test(blocks);
-  ranking.mean_ranks = friedman.mean_ranks;
+  CrossProblemRanking ranking;
   ranking.statistic = friedman.statistic;
   ranking.p_value = friedman.p_value;
   ranking.problems = friedman.blocks;
+  ranking.smallest_p = friedman_smallest_p(friedman.blocks, names.size());
+  // Best mean rank first; the campaign's order between equals.
+  std::vector<std::size_t> order(names.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return friedman.mean_ranks[a] < friedman.mean_ranks[b];
+  });
+  for (std::size_t i : order) {
+    ranking.optimizers.push_back(names[i]);
+    ranking.mean_ranks.push_back(friedman.mean_ranks[i]);
+  }
   return ranking;
 }
 

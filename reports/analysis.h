@@ -1,8 +1,8 @@
 #pragma once
 
 // The numbers of the report for one problem (DESIGN.md section 7), computed from the records with
-// the statistics of reports/statistics.h and reports/runtime_profiles.h. The tables, figures and
-// findings are all drawn from these.
+// the statistics of reports/statistics.h, reports/significance.h and reports/runtime_profiles.h.
+// The tables, figures and findings are all drawn from these.
 
 #include <array>
 #include <map>
@@ -10,9 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "reports/benchmark_data.h"
 #include "reports/campaign_data.h"
+#include "reports/costs.h"
+#include "reports/evaluation_timer.h"
 #include "reports/reference_optima.h"
 #include "reports/runtime_profiles.h"
+#include "reports/significance.h"
 
 namespace quadtune::reports {
 
@@ -21,41 +25,21 @@ namespace quadtune::reports {
 // are absolute, f_ref + 10^-k. A problem without a reference uses the campaign's best J instead.
 inline constexpr int kTargetCount = 4;
 
-// The significance level of the rank-sum tests, after Holm's correction.
-inline constexpr double kSignificance = 0.05;
+// The default baseline, where it ran: the seed paper's optimizer.
+inline constexpr const char* kPaperOptimizer = "fpa";
 
-// The optimizer every other is tested against (the seed paper's).
-inline constexpr const char* kReferenceOptimizer = "fpa";
+// How the report chooses what to test against, and what else it computes.
+struct AnalysisOptions {
+  std::string baseline;    // empty: kPaperOptimizer where it ran, else the best by median J
+  bool all_pairs = false;  // also every pair, Holm over all pairs
+  const BenchmarkFile* bench = nullptr;
+  const EvaluationTimer* timer = nullptr;
+};
 
 struct AccuracySummary {
   std::size_t runs = 0;
   double median = 0.0, iqr = 0.0, best = 0.0, worst = 0.0;  // final J over seeds
   double diverged_rate = 0.0;  // fraction of runs whose best point diverged
-};
-
-enum class Verdict { won, lost, tie };
-
-struct Comparison {
-  std::string optimizer;  // tested against kReferenceOptimizer
-  double u = 0.0;
-  double p_value = 1.0;
-  double p_holm = 1.0;
-  Verdict verdict = Verdict::tie;
-};
-
-// One rank-sum test to run: sample a (named) against sample b.
-struct PairedSamples {
-  std::string name;
-  std::vector<double> a, b;
-};
-// The two-sided rank-sum test of each a against its b, Holm-corrected over all of them; won (a
-// lower) or lost at kSignificance after the correction, otherwise tie. In the order given.
-std::vector<Comparison> rank_sum_comparisons(const std::vector<PairedSamples>& tests);
-
-struct CostSummary {
-  double median_run_s = 0.0;         // wall time per run
-  double median_evaluation_s = 0.0;  // wall time per evaluation, run by run
-  double mean_evaluations = 0.0;
 };
 
 struct OptimizerResults {
@@ -66,7 +50,7 @@ struct OptimizerResults {
   std::array<TargetOutcome, kTargetCount> targets;
   std::vector<EcdfPoint> ecdf_evaluations, ecdf_seconds;
   std::vector<ConvergencePoint> convergence;
-  CostSummary cost;
+  OptimizerCosts cost;
   const RunRecord* best_record = nullptr;  // lowest final J over seeds
 };
 
@@ -87,23 +71,49 @@ struct ProblemAnalysis {
   std::array<std::string, kTargetCount> target_names;  // e.g. "f_ref(1+10^-2)"
   std::vector<BelowReference> below_reference;         // best first; never for an analytic f_ref
   double max_evaluations = 0.0;
-  double max_seconds = 0.0;
+  double max_budget = 0.0;   // the largest budget of the problem's records: the figures' x range
+  double max_seconds = 0.0;  // of the runs' seconds (modelled where the records have a cost)
+  bool modelled_seconds = false;             // every run's seconds are modelled, not wall_s
+  std::size_t seeds = 0;                     // the most runs any optimizer has
   std::vector<OptimizerResults> optimizers;  // in the campaign's order
-  bool has_reference = false;                // kReferenceOptimizer ran on this problem
-  std::vector<Comparison> comparisons;       // every other optimizer against it
+  ProblemCosts problem_costs;
+
+  // The baseline every other optimizer is tested against, and why it is the one; empty with a
+  // single optimizer.
+  std::string baseline, baseline_reason;
+  std::vector<Comparison> comparisons;  // every other optimizer against the baseline
+  SignificanceFloor floor;              // what those comparisons can show
+  std::optional<PairwiseMatrix> pairs;  // with AnalysisOptions::all_pairs
 
   const OptimizerResults* find(const std::string& optimizer) const;
+  // The optimizers from the lowest median final J to the highest (the campaign's order on ties).
+  std::vector<const OptimizerResults*> by_median() const;
+  // The comparison of `optimizer` against the baseline, where there is one.
+  const Comparison* comparison_of(const std::string& optimizer) const;
 };
 
+// Throws std::invalid_argument when options.baseline names an optimizer without a single record
+// in the campaign.
 ProblemAnalysis analyse_problem(const CampaignData& data, const std::string& problem,
+                                const AnalysisOptions& options = {},
                                 const ReferenceOptima& optima = ReferenceOptima::builtin());
 
+// The baseline rule on its own: `requested` where it ran on the problem, else kPaperOptimizer
+// where it ran, else the first of `by_median`; with the sentence saying which rule chose it.
+std::pair<std::string, std::string> choose_baseline(const std::string& requested,
+                                                    const std::vector<std::string>& ran,
+                                                    const std::string& best_by_median);
+
+// One line for a --baseline that ran nowhere in the campaign, else "".
+std::string baseline_error(const CampaignData& data, const std::string& requested);
+
 // Friedman mean ranks of the optimizers over the problems (blocks), on the median final J; only the
-// optimizers that ran on every problem take part.
+// optimizers that ran on every problem take part. Sorted by mean rank, best first.
 struct CrossProblemRanking {
   std::vector<std::string> optimizers;
   std::vector<double> mean_ranks;
   double statistic = 0.0, p_value = 1.0;
+  double smallest_p = 1.0;  // the least p so few problems allow (friedman_smallest_p)
   std::size_t problems = 0;
 };
 std::optional<CrossProblemRanking> rank_across_problems(const std::vector<ProblemAnalysis>& all);

@@ -21,8 +21,8 @@ double seconds_per_unit(const std::string& unit) {
   throw std::invalid_argument("unknown time_unit '" + unit + "'");
 }
 
-std::optional<double> counter(const BenchmarkFile& file, const std::string& name,
-                              const std::string& key) {
+std::optional<double> counter_of(const BenchmarkFile& file, const std::string& name,
+                                 const std::string& key) {
   const auto it = file.entries.find(name);
   if (it == file.entries.end()) return std::nullopt;
   const auto c = it->second.counters.find(key);
@@ -50,6 +50,11 @@ std::string family_and_arguments(const std::string& name) {
 
 }  // namespace
 
+std::optional<double> BenchmarkFile::counter(const std::string& name,
+                                             const std::string& key) const {
+  return counter_of(*this, name, key);
+}
+
 std::optional<double> BenchmarkFile::tune_seconds_per_run(const std::string& optimizer) const {
   const auto it = entries.find("BM_TuneStep/" + optimizer);
   if (it == entries.end()) return std::nullopt;
@@ -57,7 +62,7 @@ std::optional<double> BenchmarkFile::tune_seconds_per_run(const std::string& opt
 }
 
 std::optional<double> BenchmarkFile::tune_evaluations(const std::string& optimizer) const {
-  return counter(*this, "BM_TuneStep/" + optimizer, "evaluations");
+  return counter_of(*this, "BM_TuneStep/" + optimizer, "evaluations");
 }
 
 std::optional<double> BenchmarkFile::tune_seconds_per_evaluation(
@@ -71,14 +76,14 @@ std::optional<double> BenchmarkFile::tune_seconds_per_evaluation(
 std::optional<double> BenchmarkFile::overhead_seconds_per_evaluation(
     const std::string& optimizer) const {
   const std::optional<double> whole =
-      counter(*this, "BM_OptimizerOverhead/" + optimizer, "s_per_eval");
-  const std::optional<double> objective = counter(*this, "BM_Sphere12Objective", "s_per_eval");
+      counter_of(*this, "BM_OptimizerOverhead/" + optimizer, "s_per_eval");
+  const std::optional<double> objective = counter_of(*this, "BM_Sphere12Objective", "s_per_eval");
   if (!whole || !objective) return std::nullopt;
   return *whole - *objective;
 }
 
 std::optional<double> BenchmarkFile::step_evaluation_seconds() const {
-  return counter(*this, "BM_StepEvaluation", "s_per_eval");
+  return counter_of(*this, "BM_StepEvaluation", "s_per_eval");
 }
 
 BenchmarkFile load_benchmark_file(const std::filesystem::path& path) {

@@ -30,6 +30,8 @@ struct BenchmarkFile {
   std::optional<double> overhead_seconds_per_evaluation(const std::string& optimizer) const;
   // BM_StepEvaluation's seconds per `step` evaluation.
   std::optional<double> step_evaluation_seconds() const;
+  // A counter of the named benchmark (its name less the run options), nullopt where absent.
+  std::optional<double> counter(const std::string& name, const std::string& key) const;
 };
 
 // Throws std::invalid_argument with one line for a missing file, malformed JSON or a file without

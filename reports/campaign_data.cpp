@@ -55,6 +55,34 @@ double number(const nlohmann::json& record, const char* key) {
   return v.get<double>();
 }
 
+// A non-negative finite number of a cost object, 0 where absent.
+double cost_number(const nlohmann::json& object, const char* key) {
+  const auto it = object.find(key);
+  if (it == object.end()) return 0.0;
+  if (!it->is_number() || !std::isfinite(it->get<double>()) || it->get<double>() < 0)
+    throw std::invalid_argument(std::string("'cost' ") + key + " is not a non-negative number");
+  return it->get<double>();
+}
+
+std::optional<RecordCost> parse_cost(const nlohmann::json& record) {
+  const auto it = record.find("cost");
+  if (it == record.end() || it->is_null()) return std::nullopt;
+  if (!it->is_object() || !it->contains("optimizer_cpu_s"))
+    throw std::invalid_argument("'cost' has no optimizer_cpu_s");
+  RecordCost c;
+  c.optimizer_cpu_s = cost_number(*it, "optimizer_cpu_s");
+  if (const auto calls = it->find("calls"); calls != it->end()) {
+    if (!calls->is_object()) throw std::invalid_argument("'cost' calls is not an object");
+    c.objective = cost_number(*calls, "objective");
+    c.batch_points = cost_number(*calls, "batch_points");
+    c.batch_calls = cost_number(*calls, "batch");
+    c.residuals = cost_number(*calls, "residuals");
+    c.residual_jacobian = cost_number(*calls, "residual_jacobian");
+    c.gradient = cost_number(*calls, "gradient");
+  }
+  return c;
+}
+
 // Parses one record; throws for a line that is not one.
 RunRecord parse_record(const nlohmann::json& j) {
   if (!j.is_object()) throw std::invalid_argument("not a JSON object");
@@ -90,6 +118,7 @@ RunRecord parse_record(const nlohmann::json& j) {
       r.generalisation[scenario] =
           value.is_number() ? value.get<double>() : std::numeric_limits<double>::infinity();
   r.held_out = parse_held_out(j);
+  r.cost = parse_cost(j);
   return r;
 }
 
@@ -132,6 +161,7 @@ void read_manifest(CampaignData& data, const std::string& text, const std::strin
   if (!manifest.is_object() || !manifest.contains("config") || !manifest["config"].is_object())
     throw std::invalid_argument(where + " has no \"config\" object");
   data.config = manifest["config"];
+  data.name = string_or_empty(data.config, "name");
   data.provenance = parse_provenance(manifest);
   data.optimizers.clear();
   for (const ConfiguredOptimizer& o : configured_optimizers(data.config))
@@ -197,8 +227,12 @@ void read_results(CampaignData& data, const std::string& text, const std::string
   // Problems in the config's order, then any only the records name.
   std::vector<std::string> order;
   if (const auto it = data.config.find("problems"); it != data.config.end() && it->is_array())
-    for (const auto& p : *it)
+    for (const auto& p : *it) {
+      // A name, or a problem with its own budget and seeds: {"name": ..., ...}.
       if (p.is_string()) order.push_back(p.get<std::string>());
+      if (p.is_object() && p.contains("name") && p["name"].is_string())
+        order.push_back(p["name"].get<std::string>());
+    }
   for (const RunRecord& r : data.records) order.push_back(r.problem);
   for (const std::string& p : order) {
     bool seen = false;

@@ -21,6 +21,14 @@ namespace quadtune::reports {
 // it marks a diverged point.
 inline constexpr double kDivergencePenalty = 1e3;
 
+// A record's cost (campaign/result_record.h): the optimizer's own CPU time outside evaluations and
+// the points it sent down each evaluation path. Absent in records of older campaigns.
+struct RecordCost {
+  double optimizer_cpu_s = 0.0;
+  double objective = 0.0, batch_points = 0.0, batch_calls = 0.0, residuals = 0.0,
+         residual_jacobian = 0.0, gradient = 0.0;
+};
+
 struct RunRecord {
   std::string optimizer;  // the report's label for the optimizer (see CampaignData::optimizers)
   nlohmann::json options = nlohmann::json::object();  // the resolved options, as recorded
@@ -37,6 +45,7 @@ struct RunRecord {
   std::string termination;
   std::map<std::string, double> generalisation;
   std::optional<HeldOut> held_out;  // the test set (reports/held_out.h); absent in older records
+  std::optional<RecordCost> cost;   // absent in older records
 
   // The run's best point is diverged: no finite J, or J at the divergence penalty.
   bool diverged() const;
@@ -51,6 +60,7 @@ struct Provenance {
 struct CampaignData {
   std::filesystem::path directory;
   nlohmann::ordered_json config;  // campaign.json's "config"
+  std::string name;               // the config's optional "name", else empty
   Provenance provenance;
   std::vector<std::string> optimizers;  // labels in the config's order
   std::vector<std::string> problems;    // in the config's order, those with records

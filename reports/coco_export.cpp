@@ -4,10 +4,13 @@
 //   <optimizer>/data_f<id>/bbobexp_f<id>_DIM<n>.dat     target-triggered: here every improvement
 //   <optimizer>/data_f<id>/bbobexp_f<id>_DIM<n>.tdat    at the evaluations floor(10^(i/20)) and
 //                                                       {1,2,5} n 10^k, and the last one
-// Every run is instance 1 repeated (cocopp accepts repeated instances without a warning), and the
-// third column is the best-so-far f - f_opt with f_opt the problem's f_ref. The records keep the
-// best-so-far only, so the "measured fitness" column holds it too: at an improvement the two are
-// equal, elsewhere the evaluation's own value is not recorded.
+//   README.md                                           the funcId of every problem
+// The funcIds lie in 1-92, which cocopp files as noiseless (it reads 101-130 as the noisy suite
+// and drops any other id): coco_ids (reports/reference_optima.h). Every run is instance 1 repeated
+// (cocopp accepts repeated instances without a warning), and the third column is the best-so-far f
+// - f_opt with f_opt the problem's f_ref. The records keep the best-so-far only, so the "measured
+// fitness" column holds it too: at an improvement the two are equal, elsewhere the evaluation's own
+// value is not recorded.
 
 #include <cmath>
 #include <cstdio>
@@ -93,6 +96,35 @@ std::string quoted(std::string text) {
   return text + '\'';
 }
 
+// The funcId of each problem, and how it was given, for a person loading the export in cocopp.
+std::string readme(const CampaignData& data, const ExportCatalogue& catalogue) {
+  std::string text =
+      "# COCO export of a quadtune campaign\n\n"
+      "One folder per optimizer in cocopp's bbob-new2 format (suite 'quadtune'). cocopp 2.7 files "
+      "a run by its funcId: 1-92 as noiseless, 101-130 as the noisy suite, any other id is "
+      "dropped, so every problem has an id in 1-92. A catalogued quadrotor problem's id is its "
+      "function_id in configs/reference_optima.json (1-40), a test-function family's its "
+      "coco_function_id (41-50; every dimension of a family shares it, DIM tells them apart), "
+      "and any other problem's FNV-1a (64-bit) hash of its name into 51-92 (see the file's "
+      "\"coco\" object). The ids are stable across exports. f_opt is the problem's f_ref where "
+      "the file lists one, else the campaign's best J.\n\n"
+      "| funcId | problem | f_opt | f_opt from | id from |\n| ---: | --- | ---: | --- | --- |\n";
+  for (const std::string& problem : data.problems) {
+    const ExportFunction& f = catalogue.functions.at(problem);
+    char fopt[64];
+    std::snprintf(fopt, sizeof(fopt), "%.10g", f.f_opt);
+    text +=
+        "| " + std::to_string(f.coco_id) + " | " + problem + " | " + fopt + " | " +
+        (f.analytic        ? "analytic minimum"
+         : f.has_reference ? "reference optimum"
+                           : "campaign's best J") +
+        " | " +
+        (f.has_reference ? (f.analytic ? "coco_function_id" : "function_id") : "hash of the name") +
+        " |\n";
+  }
+  return text;
+}
+
 }  // namespace
 
 std::size_t write_coco(const CampaignData& data, const ExportCatalogue& catalogue,
@@ -100,7 +132,7 @@ std::size_t write_coco(const CampaignData& data, const ExportCatalogue& catalogu
   std::size_t files = 0;
   for (const OptimizerRuns& o : runs_by_optimizer(data)) {
     const std::string options = o.records.empty() ? "{}" : o.records.front()->options.dump();
-    for (const auto& [id, runs] : runs_by_function(o, catalogue)) {
+    for (const auto& [id, runs] : runs_by_function(o, catalogue, true)) {
       const ExportFunction& f = *runs.function;
       const auto& by_dimension = runs.by_dimension;
       std::string fid = std::to_string(id);
@@ -132,7 +164,8 @@ std::size_t write_coco(const CampaignData& data, const ExportCatalogue& catalogu
       ++files;
     }
   }
-  return files;
+  write_export_file(dir / "README.md", readme(data, catalogue));
+  return files + 1;
 }
 
 }  // namespace quadtune::reports

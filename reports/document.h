@@ -1,8 +1,8 @@
 #pragma once
 
 // The report as data, before it is written as HTML (html_writer.h) or Markdown
-// (markdown_writer.h): sections whose headings open with a finding computed from the results,
-// with their tables and figures.
+// (markdown_writer.h): a first screen that answers per problem, then sections whose headings open
+// with a finding computed from the results, with their tables and figures.
 
 #include <string>
 #include <utility>
@@ -37,11 +37,27 @@ struct Section {
   }
 };
 
+// What the page shows before its contents: per problem who is best, by how much, whether it is
+// significant, at what cost and whether its gains survive the test set; then one short sentence
+// per finding.
+struct FirstScreen {
+  std::vector<std::string> lead;  // what was run, and any warning
+  Table answers;                  // a row per problem
+  std::vector<std::string> headlines;
+};
+
 struct Document {
   std::string title;
+  FirstScreen first;
   std::vector<Section> sections;
   std::vector<std::pair<std::string, std::string>> provenance;  // (what, value)
   std::string config_json;                                      // campaign.json's config
 };
+
+// Each section's anchor: its topic as letters, digits and '-', made unique by a number.
+std::vector<std::string> section_anchors(const Document& document);
+// The part of a level-3 topic after its problem ("accuracy" of "step: accuracy"), for the
+// contents.
+std::string short_topic(const Section& section);
 
 }  // namespace quadtune::reports

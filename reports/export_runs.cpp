@@ -27,9 +27,11 @@ std::string file_slug(const std::string& name) {
 
 ExportCatalogue export_catalogue(const CampaignData& data, const ReferenceOptima& optima) {
   ExportCatalogue c;
+  const std::map<std::string, int> coco = coco_ids(data.problems, optima);
   for (std::size_t i = 0; i < data.problems.size(); ++i) {
     const std::string& problem = data.problems[i];
     ExportFunction f;
+    f.coco_id = coco.at(problem);
     double best = std::numeric_limits<double>::infinity();
     for (const RunRecord& r : data.records)
       if (r.problem == problem && r.best_f) best = std::min(best, *r.best_f);
@@ -54,7 +56,8 @@ ExportCatalogue export_catalogue(const CampaignData& data, const ReferenceOptima
       c.without_reference.push_back(
           problem + " has no reference optimum in " + kReferenceOptimaFile +
           ": its f_opt is the campaign's best J, " + format_number(best, 10) +
-          ", and its function id " + std::to_string(f.id));
+          ", its IOHprofiler id " + std::to_string(f.id) + " and its COCO funcId " +
+          std::to_string(f.coco_id));
     }
     f.slug = file_slug(f.name);
     c.functions[problem] = f;
@@ -79,12 +82,12 @@ std::vector<OptimizerRuns> runs_by_optimizer(const CampaignData& data) {
 }
 
 std::map<int, FunctionRuns> runs_by_function(const OptimizerRuns& optimizer,
-                                             const ExportCatalogue& catalogue) {
+                                             const ExportCatalogue& catalogue, bool coco) {
   std::map<int, FunctionRuns> out;
   for (const RunRecord* r : optimizer.records) {
     if (!r->best_f || r->history.empty()) continue;
     const ExportFunction& f = catalogue.functions.at(r->problem);
-    FunctionRuns& runs = out[f.id];
+    FunctionRuns& runs = out[coco ? f.coco_id : f.id];
     runs.function = &f;
     runs.by_dimension[dimension_of(*r)].push_back(r);
   }

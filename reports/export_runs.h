@@ -17,6 +17,7 @@ namespace quadtune::reports {
 
 struct ExportFunction {
   int id = 0;          // from the reference file, or 1000 + the problem's place in the campaign
+  int coco_id = 0;     // the COCO funcId, 1-92 (coco_ids, reports/reference_optima.h)
   std::string name;    // the family: "sphere" for "sphere:5", else the problem
   std::string slug;    // the name as a file name: letters, digits, '-' and '_'
   double f_opt = 0.0;  // f_ref, or the campaign's best J where the file lists none
@@ -48,8 +49,9 @@ struct FunctionRuns {
   const ExportFunction* function = nullptr;
   std::map<std::size_t, std::vector<const RunRecord*>> by_dimension;
 };
+// Keyed by the IOHprofiler id, or with `coco` by the COCO funcId.
 std::map<int, FunctionRuns> runs_by_function(const OptimizerRuns& optimizer,
-                                             const ExportCatalogue& catalogue);
+                                             const ExportCatalogue& catalogue, bool coco = false);
 
 // A record's dimension: the length of its best point.
 std::size_t dimension_of(const RunRecord& record);

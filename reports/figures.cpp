@@ -19,6 +19,15 @@ std::ostringstream numbers() {
   return s;
 }
 
+// A round step (1, 2 or 5 times a power of ten) near span / 5.
+double round_step(double span) {
+  const double raw = span / 5.0;
+  const double power = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * power >= raw) return m * power;
+  return 10.0 * power;
+}
+
 std::string axes(const Labels& labels) {
   return "set title " + gnuplot_quote(labels.title) + "\nset xlabel " + gnuplot_quote(labels.x) +
          "\nset ylabel " + gnuplot_quote(labels.y) + "\n";
@@ -81,42 +90,6 @@ GnuplotFigure flight_figure_base(const std::vector<FlightSeries>& series) {
   return figure;
 }
 
-// The legend of a flight figure: in a strip of its own along the bottom of the canvas, which the
-// panels leave free (kKeyStrip), so that it never covers or squeezes a plot.
-constexpr double kKeyStrip = 0.1;
-std::string bottom_key() {
-  return "set key at screen 0.5, screen 0.01 center bottom horizontal samplen 3 width 1\n";
-}
-
-// One panel of a multiplot: each series' column, optionally with its command dashed (the
-// panel's title says so; the legend names each series once).
-std::string trace_panel(const std::vector<FlightSeries>& series, const std::string& ylabel,
-                        int column, int command_column, bool key) {
-  std::string out =
-      "set ylabel " + gnuplot_quote(ylabel) + "\n" + (key ? bottom_key() : "unset key\n");
-  std::vector<std::string> items;
-  for (std::size_t i = 0; i < series.size(); ++i) {
-    const std::string file = gnuplot_quote(data_name(i));
-    items.push_back(file + " using 1:" + std::to_string(column) + " with lines " +
-                    line_style(series[i].colour, "lw 1.5") + " title " +
-                    gnuplot_quote(series[i].label));
-    if (command_column > 0)
-      items.push_back(file + " using 1:" + std::to_string(command_column) + " with lines " +
-                      line_style(series[i].colour, "lw 1 dt 2") + " notitle");
-  }
-  return out + plot_command("plot", items);
-}
-
-// A multiplot grid that leaves the bottom strip to the legend; row_spacing (a share of the
-// canvas) keeps a row's x label clear of the next row's title.
-std::string panel_grid(int rows, int columns, const std::string& title, double row_spacing) {
-  std::ostringstream s = numbers();
-  s << "set multiplot layout " << rows << "," << columns << " title " << gnuplot_quote(title)
-    << " margins 0.08, 0.98, " << kKeyStrip + 0.05 << ", 0.92 spacing 0.08, " << row_spacing
-    << "\n";
-  return s.str();
-}
-
 // Step curves from (x_min, 0) through every point to the end of the axis, one data file each.
 std::vector<std::string> step_items(GnuplotFigure& figure, const std::vector<EcdfSeries>& series,
                                     double x_min, double x_max, const std::string& prefix,
@@ -139,7 +112,38 @@ std::vector<std::string> step_items(GnuplotFigure& figure, const std::vector<Ecd
   return items;
 }
 
+// The positive values' range of a set of curves, padded by a twentieth of a decade each way; a
+// single value gets a range around it.
+std::pair<double, double> padded_log_range(double low, double high) {
+  if (!(low > 0) || !std::isfinite(high)) return {1.0, 10.0};
+  if (high <= low) return {low / 1.5, low * 1.5};
+  const double pad = std::pow(high / low, 0.05);
+  return {low / pad, high * pad};
+}
+
 }  // namespace
+
+std::string log_axis(const std::string& axis, double low, double high) {
+  std::ostringstream s = numbers();
+  s << "set logscale " << axis << "\nset " << axis << "range [" << low << ":" << high << "]\n";
+  if (high / low >= 10.0) {
+    s << "set format " << axis << " '%g'\nset " << axis << "tics\nset m" << axis << "tics 10\n";
+    return s.str();
+  }
+  // Inside one decade: round linear steps, halved until there are at least three ticks.
+  double step = round_step(high - low);
+  std::vector<double> ticks;
+  for (int attempt = 0; attempt < 4; ++attempt, step /= 2.0) {
+    ticks.clear();
+    for (double v = std::ceil(low / step) * step; v <= high * (1 + 1e-12); v += step)
+      if (v > 0) ticks.push_back(v);
+    if (ticks.size() >= 3) break;
+  }
+  s << "set format " << axis << " '%g'\nset " << axis << "tics (";
+  for (std::size_t i = 0; i < ticks.size(); ++i) s << (i ? ", " : "") << ticks[i];
+  s << ")\nunset m" << axis << "tics\n";
+  return s.str();
+}
 
 std::string optimizer_colour(std::size_t index) {
   return kPalette[index % (sizeof(kPalette) / sizeof(kPalette[0]))];
@@ -149,8 +153,8 @@ GnuplotFigure ecdf_figure(const Labels& labels, const std::vector<EcdfSeries>& s
                           double x_max) {
   GnuplotFigure figure;
   std::ostringstream script = numbers();
-  script << gnuplot_preamble(900, 480) << axes(labels) << "set logscale x\nset xrange [" << x_min
-         << ":" << x_max << "]\nset yrange [0:1.02]\n";
+  script << gnuplot_preamble(900, 480) << axes(labels) << log_axis("x", x_min, x_max)
+         << "set yrange [0:1.02]\nset ytics 0.2\n";
   figure.script =
       script.str() + plot_command("plot", step_items(figure, series, x_min, x_max, "", true));
   return figure;
@@ -166,12 +170,16 @@ GnuplotFigure profile_figure(const std::string& title, const std::vector<Profile
   constexpr double kStrip = 0.16;
   const double width = 1.0 / static_cast<double>(std::max<std::size_t>(panels.size(), 1));
   script << gnuplot_preamble(1200, 560) << "set multiplot title " << gnuplot_quote(title)
-         << "\nset logscale x " << log_base << "\nset yrange [0:1.02]\nunset key\n";
+         << "\nset yrange [0:1.02]\nset ytics 0.2\nunset key\n";
   for (std::size_t k = 0; k < panels.size(); ++k) {
     const ProfilePanel& panel = panels[k];
     script << "set origin " << width * static_cast<double>(k) << ", " << kStrip << "\nset size "
            << width << ", " << 0.92 - kStrip << "\n"
-           << axes(panel.labels) << "set xrange [" << panel.x_min << ":" << panel.x_max << "]\n";
+           << axes(panel.labels)
+           << (log_base == 2 && panel.x_max / panel.x_min >= 10.0
+                   ? "set logscale x 2\nset xrange [" + std::to_string(panel.x_min) + ":" +
+                         std::to_string(panel.x_max) + "]\nset format x '%g'\nset xtics\n"
+                   : log_axis("x", panel.x_min, panel.x_max));
     // Each panel's data files are named apart (GCC 12 warns falsely on "p" + to_string(k)).
     std::string prefix = std::to_string(k);
     prefix.insert(0, 1, 'p');
@@ -193,29 +201,54 @@ GnuplotFigure profile_figure(const std::string& title, const std::vector<Profile
   return figure;
 }
 
-GnuplotFigure convergence_figure(const Labels& labels, const std::vector<BandSeries>& series) {
+GnuplotFigure convergence_figure(const Labels& labels, const std::vector<BandSeries>& series,
+                                 double budget) {
   GnuplotFigure figure;
-  std::string script = gnuplot_preamble(900, 520) + axes(labels) +
-                       "set logscale x\nset logscale y\nset format y '%g'\n";
+  double low = std::numeric_limits<double>::infinity(), high = 0.0;
   std::vector<std::string> items;
   for (std::size_t i = 0; i < series.size(); ++i) {
+    const BandSeries& b = series[i];
+    const std::string file = gnuplot_quote(data_name(i));
     std::ostringstream data = numbers();
+    if (b.runs.size() < kBandSeeds) {
+      // Each run's best-so-far J as steps from its first finite value to its last evaluation,
+      // a blank line between runs; the legend names the optimizer once.
+      for (const RunHistory& run : b.runs) {
+        for (const auto& [evaluations, j] : run.improvements) {
+          if (!(j > 0) || !std::isfinite(j)) continue;
+          data << std::max(1.0, evaluations) << ' ' << j << '\n';
+          low = std::min(low, j);
+          high = std::max(high, j);
+        }
+        if (!run.improvements.empty() && run.improvements.back().second > 0)
+          data << std::min(budget, std::max(1.0, run.evaluations)) << ' '
+               << run.improvements.back().second << '\n';
+        data << "\n\n";  // a new data set: no step joins two runs
+      }
+      figure.data_files.emplace_back(data_name(i), data.str());
+      items.push_back(file + " using 1:2 with steps " + line_style(b.colour, "lw 1.5") + " title " +
+                      gnuplot_quote(b.label));
+      continue;
+    }
     std::size_t rows = 0;
-    for (const ConvergencePoint& p : series[i].points) {
+    for (const ConvergencePoint& p : b.points) {
       if (!(p.q1 > 0) || !std::isfinite(p.q3)) continue;  // a log axis shows positive J only
       data << p.evaluations << ' ' << p.q1 << ' ' << p.median << ' ' << p.q3 << '\n';
+      low = std::min(low, p.q1);
+      high = std::max(high, p.q3);
       ++rows;
     }
     if (rows == 0) continue;
     figure.data_files.emplace_back(data_name(i), data.str());
-    const std::string file = gnuplot_quote(data_name(i));
-    items.push_back(file + " using 1:2:4 with filledcurves fc rgb " +
-                    gnuplot_quote(series[i].colour) +
+    items.push_back(file + " using 1:2:4 with filledcurves fc rgb " + gnuplot_quote(b.colour) +
                     " fs transparent solid 0.18 noborder notitle");
-    items.push_back(file + " using 1:3 with lines " + line_style(series[i].colour) + " title " +
-                    gnuplot_quote(series[i].label));
+    items.push_back(file + " using 1:3 with lines " + line_style(b.colour) + " title " +
+                    gnuplot_quote(b.label));
   }
-  figure.script = script + plot_command("plot", items);
+  const auto [y_low, y_high] = padded_log_range(low, high);
+  figure.script = gnuplot_preamble(900, 520) + axes(labels) +
+                  log_axis("x", 1.0, std::max(2.0, budget)) + log_axis("y", y_low, y_high) +
+                  plot_command("plot", items);
   return figure;
 }
 
@@ -232,16 +265,14 @@ GnuplotFigure box_figure(const Labels& labels, const std::vector<BoxSeries>& ser
   std::ostringstream script = numbers();
   script << gnuplot_preamble(900, 520) << axes(labels);
   // A range fitted to the values, so that boxes of close values do not shrink to lines.
-  if (positive) {
-    script << "set logscale y\n";
-    if (low < high)
-      script << "set yrange [" << low / std::pow(high / low, 0.1) << ":"
-             << high * std::pow(high / low, 0.1) << "]\n";
+  if (positive && std::isfinite(low)) {
+    const auto [y_low, y_high] = padded_log_range(low, high);
+    script << log_axis("y", y_low, y_high);
   } else if (low < high) {
     script << "set yrange [" << low - 0.1 * (high - low) << ":" << high + 0.1 * (high - low)
-           << "]\n";
+           << "]\nset format y '%g'\n";
   }
-  script << "set format y '%g'\nset style fill solid 0.35 border -1\n"
+  script << "set style fill solid 0.35 border -1\n"
          << "set style boxplot outliers pointtype 7\nset boxwidth 0.5\nunset key\n"
          << "set xrange [0.3:" << static_cast<double>(series.size()) + 0.7 << "]\nset xtics (";
   for (std::size_t i = 0; i < series.size(); ++i)
@@ -278,62 +309,89 @@ FlightTrace thin_trace(const FlightTrace& trace, std::size_t max_points) {
   return out;
 }
 
-GnuplotFigure inputs_figure(const std::string& title, const std::vector<FlightSeries>& series) {
+namespace {
+
+// One quantity of a small-multiples figure: its column, the column of its command (0: none),
+// its name and unit.
+struct Quantity {
+  int column, command;
+  std::string name;
+};
+
+// Rows of panels, one row per series, a panel per quantity: each panel one series (and its
+// command dashed, in grey), titled with the series and the quantity.
+GnuplotFigure small_multiples(const std::string& title, const std::vector<FlightSeries>& series,
+                              const std::vector<Quantity>& quantities) {
   GnuplotFigure figure = flight_figure_base(series);
-  figure.script = gnuplot_preamble(1100, 800) + "set xlabel 'time t (s)'\n" +
-                  panel_grid(2, 2, title, 0.13) + "set title 'u1, total thrust'\n" +
-                  trace_panel(series, "u1 (N)", kU1, 0, true) + "set title 'u2, roll input'\n" +
-                  trace_panel(series, "u2 (N)", kU2, 0, false) + "set title 'u3, pitch input'\n" +
-                  trace_panel(series, "u3 (N)", kU3, 0, false) + "set title 'u4, yaw moment'\n" +
-                  trace_panel(series, "u4 (N m)", kU4, 0, false) + "unset multiplot\n";
+  const int rows = static_cast<int>(std::max<std::size_t>(series.size(), 1));
+  const int columns = static_cast<int>(quantities.size());
+  std::ostringstream script = numbers();
+  script << gnuplot_preamble(1200, 110 + 190 * rows) << "unset key\nset xlabel 'time t (s)'\n"
+         << "set format y '%g'\nset title font ',10'\n"
+         << "set multiplot layout " << rows << "," << columns << " title " << gnuplot_quote(title)
+         << " margins 0.07, 0.99, " << 60.0 / (110 + 190 * rows) << ", "
+         << 1.0 - 50.0 / (110 + 190 * rows) << " spacing 0.05, " << 70.0 / (110 + 190 * rows)
+         << "\n";
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    const std::string file = gnuplot_quote(data_name(i));
+    for (const Quantity& q : quantities) {
+      script << "set title " << gnuplot_quote(series[i].label + ": " + q.name) << "\nset ylabel "
+             << gnuplot_quote(q.name) << "\n";
+      std::vector<std::string> items = {file + " using 1:" + std::to_string(q.column) +
+                                        " with lines " + line_style(series[i].colour, "lw 1.2") +
+                                        " notitle"};
+      if (q.command > 0)
+        items.push_back(file + " using 1:" + std::to_string(q.command) + " with lines " +
+                        line_style(kReferenceColour, "lw 1 dt 2") + " notitle");
+      script << plot_command("plot", items);
+    }
+  }
+  if (series.empty()) script << plot_command("plot", {});
+  figure.script = script.str() + "unset multiplot\n";
   return figure;
 }
 
+}  // namespace
+
+GnuplotFigure inputs_figure(const std::string& title, const std::vector<FlightSeries>& series) {
+  return small_multiples(title, series,
+                         {{kU1, 0, "u1, thrust (N)"},
+                          {kU2, 0, "u2, roll (N)"},
+                          {kU3, 0, "u3, pitch (N)"},
+                          {kU4, 0, "u4, yaw (N m)"}});
+}
+
 GnuplotFigure attitude_figure(const std::string& title, const std::vector<FlightSeries>& series) {
-  GnuplotFigure figure = flight_figure_base(series);
-  figure.script = gnuplot_preamble(1100, 960) + "set xlabel 'time t (s)'\n" +
-                  panel_grid(3, 1, title, 0.1) +
-                  "set title 'roll phi (solid) and its command phi_d (dashed)'\n" +
-                  trace_panel(series, "phi (rad)", kPhi, kPhiC, true) +
-                  "set title 'pitch theta (solid) and its command theta_d (dashed)'\n" +
-                  trace_panel(series, "theta (rad)", kTheta, kThetaC, false) +
-                  "set title 'yaw psi (solid) and its prefiltered reference (dashed)'\n" +
-                  trace_panel(series, "psi (rad)", kPsi, kPsiRef, false) + "unset multiplot\n";
-  return figure;
+  return small_multiples(title + " (solid; command dashed grey)", series,
+                         {{kPhi, kPhiC, "roll phi (rad)"},
+                          {kTheta, kThetaC, "pitch theta (rad)"},
+                          {kPsi, kPsiRef, "yaw psi (rad)"}});
 }
 
 GnuplotFigure path_figure(const std::string& title, const std::vector<FlightSeries>& series) {
   GnuplotFigure figure = flight_figure_base(series);
+  const int panels = static_cast<int>(std::max<std::size_t>(series.size(), 1));
+  const int columns = std::min(panels, 2);
+  const int rows = (panels + columns - 1) / columns;
   std::ostringstream script = numbers();
-  // The 3D box above the legend's strip; a 3D plot clips a key placed outside its own area, so
-  // the legend is a key-only 2D plot in the strip (its series are NaN, drawn in the same styles).
-  script << gnuplot_preamble(1000, 820) << "set multiplot\nset origin 0, " << kKeyStrip
-         << "\nset size 1, " << 1.0 - kKeyStrip << "\nset title " << gnuplot_quote(title)
+  // One 3D panel per series, each with the prefiltered reference dashed grey.
+  script << gnuplot_preamble(1100, 80 + 440 * rows) << "unset key\nset multiplot layout " << rows
+         << "," << columns << " title " << gnuplot_quote(title + " (reference dashed grey)")
          << "\nset xlabel 'x (m)'\nset ylabel 'y (m)'\nset zlabel 'z (m)' rotate parallel\n"
-         << "set view 60, 35\nset ticslevel 0\nunset key\n";
-  std::vector<std::pair<std::string, std::string>> lines;  // (style, title)
-  std::vector<std::string> items;
-  if (!series.empty()) {
-    lines.emplace_back(line_style(kReferenceColour, "lw 2.5 dt 2"), "reference (prefiltered)");
-    items.push_back(gnuplot_quote(data_name(0)) + " using " + std::to_string(kXRef) + ":" +
-                    std::to_string(kYRef) + ":" + std::to_string(kZRef) + " with lines " +
-                    lines.back().first + " notitle");
-  }
+         << "set view 60, 35\nset ticslevel 0\nset format x '%g'\nset format y '%g'\n"
+         << "set format z '%g'\n";
   for (std::size_t i = 0; i < series.size(); ++i) {
-    lines.emplace_back(line_style(series[i].colour, "lw 1.5"), series[i].label);
-    items.push_back(gnuplot_quote(data_name(i)) + " using " + std::to_string(kX) + ":" +
-                    std::to_string(kY) + ":" + std::to_string(kZ) + " with lines " +
-                    lines.back().first + " notitle");
+    const std::string file = gnuplot_quote(data_name(i));
+    script << "set title " << gnuplot_quote(series[i].label) << "\n";
+    script << plot_command(
+        "splot", {file + " using " + std::to_string(kXRef) + ":" + std::to_string(kYRef) + ":" +
+                      std::to_string(kZRef) + " with lines " +
+                      line_style(kReferenceColour, "lw 2 dt 2") + " notitle",
+                  file + " using " + std::to_string(kX) + ":" + std::to_string(kY) + ":" +
+                      std::to_string(kZ) + " with lines " + line_style(series[i].colour, "lw 1.5") +
+                      " notitle"});
   }
-  script << plot_command("splot", items);
-  script << "set origin 0, 0\nset size 1, " << kKeyStrip
-         << "\nunset title\nunset border\nunset tics\nunset xlabel\nunset ylabel\n"
-         << "set xrange [0:1]\nset yrange [0:1]\n"
-         << "set key center center horizontal samplen 3 width 1\n";
-  std::vector<std::string> key;
-  for (const auto& [style, label] : lines)
-    key.push_back("NaN with lines " + style + " title " + gnuplot_quote(label));
-  if (!key.empty()) script << plot_command("plot", key);
+  if (series.empty()) script << plot_command("plot", {});
   figure.script = script.str() + "unset multiplot\n";
   return figure;
 }

@@ -24,6 +24,11 @@ struct Labels {
   std::string title, x, y;  // axis labels with their units
 };
 
+// The commands of a log axis ("x" or "y") over [low, high], low > 0, with labelled ticks: gnuplot's
+// decades (with minor ticks) where the range spans a decade or more, else ticks at round linear
+// steps, since a log axis inside one decade would have at most one label.
+std::string log_axis(const std::string& axis, double low, double high);
+
 struct EcdfSeries {
   std::string label, colour;
   std::vector<EcdfPoint> points;
@@ -46,9 +51,14 @@ GnuplotFigure profile_figure(const std::string& title, const std::vector<Profile
 struct BandSeries {
   std::string label, colour;
   std::vector<ConvergencePoint> points;
+  std::vector<RunHistory> runs;  // drawn themselves where there are fewer than kBandSeeds
 };
-// Median lines with interquartile bands, log x and log y.
-GnuplotFigure convergence_figure(const Labels& labels, const std::vector<BandSeries>& series);
+// Below this many runs a median and its quartiles say little: the runs are drawn instead.
+inline constexpr std::size_t kBandSeeds = 5;
+// Median lines with interquartile bands (or, with fewer than kBandSeeds runs, each run's
+// best-so-far J), log x from 1 to `budget` and log y.
+GnuplotFigure convergence_figure(const Labels& labels, const std::vector<BandSeries>& series,
+                                 double budget);
 
 struct BoxSeries {
   std::string label, colour;
@@ -64,6 +74,9 @@ struct FlightSeries {
 // At most about max_points samples of a trace, evenly spaced, the last one kept.
 FlightTrace thin_trace(const FlightTrace& trace, std::size_t max_points);
 
+// Small multiples, one row (or, for the path, one panel) per series, so that a few sets of gains
+// stay apart however they oscillate: the four inputs, the three angles each against its command,
+// and the 3D path against the reference.
 GnuplotFigure inputs_figure(const std::string& title, const std::vector<FlightSeries>& series);
 GnuplotFigure attitude_figure(const std::string& title, const std::vector<FlightSeries>& series);
 GnuplotFigure path_figure(const std::string& title, const std::vector<FlightSeries>& series);

@@ -11,13 +11,6 @@
 namespace quadtune::reports {
 namespace {
 
-std::string list_names(const std::vector<std::string>& names) {
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i)
-    out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
-  return out;
-}
-
 // The optimizers that reached target k, lowest ERT first.
 std::vector<const OptimizerResults*> by_ert(const ProblemAnalysis& a, int k) {
   std::vector<const OptimizerResults*> out;
@@ -39,47 +32,57 @@ std::string ert_comparison(const ProblemAnalysis& problem, const OptimizerResult
          format_number(a, 4) + " against " + format_number(b, 4) + ")";
 }
 
+// "pso and ga", or "4 optimizers" when the list is long.
+std::string few_names(const std::vector<std::string>& names) {
+  if (names.size() > 3) return std::to_string(names.size()) + " optimizers";
+  return list_names(names);
+}
+
 }  // namespace
 
-std::vector<const OptimizerResults*> by_median_j(const ProblemAnalysis& a) {
-  std::vector<const OptimizerResults*> out;
-  for (const OptimizerResults& o : a.optimizers) out.push_back(&o);
-  std::stable_sort(out.begin(), out.end(), [](const auto* x, const auto* y) {
-    return x->accuracy.median < y->accuracy.median;
-  });
+std::string list_names(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
   return out;
 }
 
+std::string seeds_phrase(const ProblemAnalysis& a) {
+  std::size_t least = a.seeds;
+  for (const OptimizerResults& o : a.optimizers) least = std::min(least, o.accuracy.runs);
+  const std::string most = std::to_string(a.seeds) + (a.seeds == 1 ? " seed" : " seeds");
+  return least == a.seeds ? most : std::to_string(least) + " to " + most;
+}
+
 std::string accuracy_finding(const ProblemAnalysis& a) {
-  const std::vector<const OptimizerResults*> ranked = by_median_j(a);
+  const std::vector<const OptimizerResults*> ranked = a.by_median();
   const OptimizerResults& best = *ranked.front();
-  std::string s =
-      best.optimizer + " has the lowest median final J, " + format_j(best.accuracy.median);
-  const OptimizerResults* reference = a.find(kReferenceOptimizer);
-  if (reference && reference != &best && best.accuracy.median > 0)
-    s += ", " + format_ratio(reference->accuracy.median / best.accuracy.median) + " below " +
-         kReferenceOptimizer + "'s " + format_j(reference->accuracy.median);
-  else if (ranked.size() > 1)
-    s += ", against " + format_j(ranked[1]->accuracy.median) + " for " + ranked[1]->optimizer;
-  std::vector<std::string> diverging;
-  for (const OptimizerResults& o : a.optimizers)
-    if (o.accuracy.diverged_rate > 0) diverging.push_back(o.optimizer);
-  if (!diverging.empty()) s += "; diverged best points: " + list_names(diverging);
-  return s + ".";
+  const std::string over = " over " + seeds_phrase(a);
+  if (ranked.size() == 1)
+    return best.optimizer + " has a median final J of " + format_j(best.accuracy.median) + over +
+           ".";
+  if (!a.floor.can_separate())
+    return "Median final J" + over + " runs from " + format_j(best.accuracy.median) + " (" +
+           best.optimizer + ") to " + format_j(ranked.back()->accuracy.median) + " (" +
+           ranked.back()->optimizer + "); so few seeds cannot separate them.";
+  const OptimizerResults* baseline = a.find(a.baseline);
+  const OptimizerResults& other = baseline && baseline != &best ? *baseline : *ranked[1];
+  return best.optimizer + " has the lowest median final J, " + format_j(best.accuracy.median) +
+         over + ", against " + format_j(other.accuracy.median) + " for " + other.optimizer +
+         (other.optimizer == a.baseline ? " (the baseline)." : ".");
 }
 
 std::string target_finding(const ProblemAnalysis& a) {
-  // The tightest target at which fpa and another optimizer both succeed, else the tightest that two
-  // optimizers reach, else the tightest that any reaches.
+  // The tightest target at which the baseline and another optimizer both succeed, else the
+  // tightest that two optimizers reach, else the tightest that any reaches.
   for (int k = kTargetCount - 1; k >= 0; --k) {
     const auto reached = by_ert(a, k);
-    const auto reference = std::find_if(reached.begin(), reached.end(), [](const auto* o) {
-      return o->optimizer == kReferenceOptimizer;
-    });
-    if (reference == reached.end() || reached.size() < 2) continue;
-    if (reached.front() != *reference)
-      return ert_comparison(a, *reached.front(), **reference, k) + ".";
-    return ert_comparison(a, **reference, *reached[1], k) + ".";
+    const auto baseline = std::find_if(reached.begin(), reached.end(),
+                                       [&](const auto* o) { return o->optimizer == a.baseline; });
+    if (baseline == reached.end() || reached.size() < 2) continue;
+    if (reached.front() != *baseline)
+      return ert_comparison(a, *reached.front(), **baseline, k) + ".";
+    return ert_comparison(a, **baseline, *reached[1], k) + ".";
   }
   for (int k = kTargetCount - 1; k >= 0; --k) {
     const auto reached = by_ert(a, k);
@@ -124,52 +127,58 @@ std::string budget_finding(const ProblemAnalysis& a) {
 }
 
 std::string statistics_finding(const ProblemAnalysis& a) {
-  if (!a.has_reference)
-    return std::string(kReferenceOptimizer) +
-           " did not run on this problem, so no optimizer is "
-           "tested against it.";
-  if (a.comparisons.empty())
-    return std::string(kReferenceOptimizer) + " is the only optimizer on this problem.";
+  if (a.comparisons.empty()) return "Only one optimizer ran on " + a.problem + ": nothing to test.";
+  const std::string how = " (rank-sum, Holm, " + seeds_phrase(a) + ")";
+  if (!a.floor.can_separate())
+    return "So few seeds cannot separate any optimizer from " + a.baseline + how + ".";
   std::map<Verdict, std::vector<std::string>> by_verdict;
-  for (const Comparison& c : a.comparisons) by_verdict[c.verdict].push_back(c.optimizer);
+  for (const OptimizerResults* o : a.by_median())
+    if (const Comparison* c = a.comparison_of(o->optimizer))
+      by_verdict[c->verdict].push_back(o->optimizer);
   std::vector<std::string> parts;
-  const auto verb = [&](Verdict v, const char* one, const char* several) {
-    return std::string(by_verdict[v].size() == 1 ? one : several);
-  };
+  const auto are = [](const std::vector<std::string>& v) { return v.size() == 1 ? " is" : " are"; };
   if (!by_verdict[Verdict::won].empty())
-    parts.push_back(list_names(by_verdict[Verdict::won]) + verb(Verdict::won, " beats ", " beat ") +
-                    kReferenceOptimizer);
+    parts.push_back(few_names(by_verdict[Verdict::won]) + are(by_verdict[Verdict::won]) +
+                    " significantly lower");
   if (!by_verdict[Verdict::lost].empty())
-    parts.push_back(list_names(by_verdict[Verdict::lost]) +
-                    verb(Verdict::lost, " loses to ", " lose to ") + kReferenceOptimizer);
+    parts.push_back(few_names(by_verdict[Verdict::lost]) + are(by_verdict[Verdict::lost]) +
+                    " significantly higher");
   if (!by_verdict[Verdict::tie].empty())
-    parts.push_back(list_names(by_verdict[Verdict::tie]) +
-                    (by_verdict[Verdict::tie].size() == 1 ? " is" : " are") +
-                    " not significantly different from " + kReferenceOptimizer);
-  std::string s = "At " + format_number(kSignificance) + " after Holm's correction, ";
-  for (std::size_t i = 0; i < parts.size(); ++i)
-    s += (i == 0 ? "" : i + 1 == parts.size() ? " and " : ", ") + parts[i];
-  return s + ".";
+    parts.push_back(few_names(by_verdict[Verdict::tie]) + are(by_verdict[Verdict::tie]) +
+                    " not significantly different");
+  return "Against " + a.baseline + how + ", " + list_names(parts) + ".";
 }
 
-std::string cost_finding(const ProblemAnalysis& a, const BenchmarkFile* bench) {
-  std::vector<EvaluationCost> costs = evaluation_costs(a, bench);
-  std::stable_sort(costs.begin(), costs.end(),
-                   [](const auto& x, const auto& y) { return x.seconds < y.seconds; });
-  const EvaluationCost& cheapest = costs.front();
-  const EvaluationCost& dearest = costs.back();
-  const std::string source = cheapest.from_benchmark && dearest.from_benchmark
-                                 ? "Google Benchmark"
-                                 : "the records' wall time";
-  if (costs.size() == 1)
-    return cheapest.optimizer + " costs " + format_seconds(cheapest.seconds) +
-           " per evaluation (from " + source + ").";
-  return cheapest.optimizer + " is the cheapest per evaluation at " +
-         format_seconds(cheapest.seconds) + " and " + dearest.optimizer + " the dearest at " +
-         format_seconds(dearest.seconds) + " (from " + source + ").";
+std::string cost_finding(const ProblemAnalysis& a) {
+  std::vector<const OptimizerResults*> costed;
+  for (const OptimizerResults& o : a.optimizers)
+    if (o.cost.per_run_s) costed.push_back(&o);
+  if (costed.empty()) {
+    std::vector<const OptimizerResults*> all;
+    for (const OptimizerResults& o : a.optimizers) all.push_back(&o);
+    std::stable_sort(all.begin(), all.end(), [](const auto* x, const auto* y) {
+      return x->cost.median_wall_s < y->cost.median_wall_s;
+    });
+    return "The records hold no optimizer cost (an older campaign): wall time per run, which "
+           "depends on the campaign, runs from " +
+           format_seconds(all.front()->cost.median_wall_s) + " (" + all.front()->optimizer +
+           ") to " + format_seconds(all.back()->cost.median_wall_s) + " (" + all.back()->optimizer +
+           ").";
+  }
+  std::stable_sort(costed.begin(), costed.end(), [](const auto* x, const auto* y) {
+    return *x->cost.per_run_s < *y->cost.per_run_s;
+  });
+  const OptimizerResults& cheapest = *costed.front();
+  const OptimizerResults& dearest = *costed.back();
+  if (costed.size() == 1)
+    return cheapest.optimizer + " costs " + format_seconds(*cheapest.cost.per_run_s) +
+           " a run (its own CPU time and the problem's).";
+  return cheapest.optimizer + " costs the least a run, " +
+         format_seconds(*cheapest.cost.per_run_s) + ", and " + dearest.optimizer + " the most, " +
+         format_seconds(*dearest.cost.per_run_s) + " (its own CPU time and the problem's).";
 }
 
-std::string generalisation_finding(const ProblemFlights& flights) {
+std::string nominal_flights_finding(const ProblemFlights& flights) {
   if (flights.flown.empty()) return flights.note;
   const FlownGains* best = nullptr;
   const FlownGains* paper = nullptr;
@@ -180,18 +189,15 @@ std::string generalisation_finding(const ProblemFlights& flights) {
       continue;
     }
     if (f.diverges_anywhere()) diverging.push_back(f.label);
-    if (!best || f.held_out_j() < best->held_out_j()) best = &f;
+    if (!best || f.paper_trajectories_j() < best->paper_trajectories_j()) best = &f;
   }
   if (!best) return "No optimizer recorded gains.";
-  std::string s = best->label +
-                  "'s best gains have the lowest held-out J (figure8 + helix + square), " +
-                  format_j(best->held_out_j());
-  if (paper) s += ", against " + format_j(paper->held_out_j()) + " for the paper's gains";
+  std::string s = "Flown once nominally on figure8, helix and square, " + best->label +
+                  "'s best gains have the lowest summed J, " +
+                  format_j(best->paper_trajectories_j());
+  if (paper) s += " (the paper's gains " + format_j(paper->paper_trajectories_j()) + ")";
   if (!diverging.empty())
-    s += "; " + list_names(diverging) + (diverging.size() == 1 ? " diverges" : " diverge") +
-         " on at least one trajectory";
-  else
-    s += "; no best gains diverge";
+    s += "; " + few_names(diverging) + (diverging.size() == 1 ? " diverges" : " diverge");
   return s + ".";
 }
 
@@ -209,10 +215,13 @@ std::string paper_figures_finding(const ProblemFlights& flights) {
 }
 
 std::string problem_finding(const ProblemAnalysis& a) {
-  const std::vector<const OptimizerResults*> ranked = by_median_j(a);
-  std::string s = "By median final J over seeds: ";
-  for (std::size_t i = 0; i < ranked.size(); ++i) s += (i ? " < " : "") + ranked[i]->optimizer;
-  return s;
+  const std::vector<const OptimizerResults*> ranked = a.by_median();
+  const std::string budget = "budget " + format_number(a.max_budget, 6);
+  if (ranked.size() > 1 && !a.floor.can_separate())
+    return seeds_phrase(a) + " cannot separate the " + std::to_string(ranked.size()) +
+           " optimizers on " + a.problem + " (" + budget + ")";
+  return ranked.front()->optimizer + " has the lowest median final J on " + a.problem + " (" +
+         seeds_phrase(a) + ", " + budget + ")";
 }
 
 std::string profile_finding(const ProfileSet& set) {
@@ -241,18 +250,16 @@ std::string ranking_finding(const std::vector<ProblemAnalysis>& problems,
                             const std::optional<CrossProblemRanking>& ranking) {
   if (!ranking) {
     const ProblemAnalysis& only = problems.front();
-    const auto ranked = by_median_j(only);
-    return ranked.front()->optimizer + " ranks first on " + only.problem + " by median final J (" +
-           format_j(ranked.front()->accuracy.median) + ")";
+    return "One problem, " + only.problem + ": no ranking across problems.";
   }
-  std::size_t first = 0;
-  for (std::size_t i = 1; i < ranking->mean_ranks.size(); ++i)
-    if (ranking->mean_ranks[i] < ranking->mean_ranks[first]) first = i;
-  return ranking->optimizers[first] + " has the best Friedman mean rank over " +
-         std::to_string(ranking->problems) + " problems, " +
-         format_number(ranking->mean_ranks[first], 3) + " of " +
-         std::to_string(ranking->optimizers.size()) +
-         ", Friedman p = " + format_p(ranking->p_value);
+  const std::string over = " over " + std::to_string(ranking->problems) + " problems";
+  const std::string of = std::to_string(ranking->optimizers.size()) + " optimizers";
+  if (!significant(ranking->smallest_p))
+    return "Friedman's test" + over + " cannot separate the " + of + " (its smallest p is " +
+           format_p(ranking->smallest_p) + ").";
+  return ranking->optimizers.front() + " has the best Friedman mean rank" + over + ", " +
+         format_number(ranking->mean_ranks.front(), 3) + " (1 is the lowest J, " + of + "); " +
+         p_in_words(ranking->p_value) + ".";
 }
 
 }  // namespace quadtune::reports

@@ -6,7 +6,7 @@
 
 namespace quadtune::reports {
 
-double FlownGains::held_out_j() const {
+double FlownGains::paper_trajectories_j() const {
   double sum = 0.0;
   for (const auto& [scenario, trace] : traces)
     if (scenario != "step") sum += trace.j;

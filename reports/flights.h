@@ -1,8 +1,8 @@
 #pragma once
 
 // The best gains of each optimizer on one problem (its best record over seeds), and the paper's
-// gains, flown on the training and held-out trajectories (MODEL.md section 6) for the
-// generalisation table and the paper's figures.
+// gains, flown once, nominally, on the training trajectory and the paper's others (MODEL.md
+// section 6) for the table of the paper's trajectories and the paper's figures.
 
 #include <map>
 #include <string>
@@ -25,8 +25,8 @@ struct FlownGains {
   unsigned long long seed = 0;                // of the best record
   std::map<std::string, FlightTrace> traces;  // by scenario, thinned for plotting
 
-  // J on the held-out trajectories (all but step), summed.
-  double held_out_j() const;
+  // J on the paper's trajectories (all but step), flown once nominally, summed.
+  double paper_trajectories_j() const;
   bool diverges_anywhere() const;
 };
 

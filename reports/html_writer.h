@@ -1,8 +1,8 @@
 #pragma once
 
-// index.html: one self-contained page (inline CSS, figures by relative path, no network). An inline
-// script checks on load that every image decoded and records the outcome, with any script error,
-// in #report-check's data-status ("ok" or "error: ..."), which the headless-browser test reads.
+// index.html: one self-contained page (inline CSS, figures by relative path, no script, no
+// network). The first screen answers per problem; then the contents, with an anchor per section;
+// the sections inside a problem are collapsed (<details>).
 
 #include <string>
 

@@ -38,10 +38,23 @@ void write_table(std::ostringstream& out, const Table& table) {
 }  // namespace
 
 std::string render_markdown(const Document& document) {
+  const std::vector<std::string> anchors = section_anchors(document);
   std::ostringstream out;
   out << "# " << document.title << "\n\n";
-  for (const Section& section : document.sections) {
-    out << std::string(static_cast<std::size_t>(section.level), '#') << " " << section.heading()
+  for (const std::string& line : document.first.lead) out << line << "\n\n";
+  if (!document.first.answers.rows.empty()) write_table(out, document.first.answers);
+  for (const std::string& h : document.first.headlines) out << "- " << h << "\n";
+  if (!document.first.headlines.empty()) out << "\n";
+  out << "## Contents\n\n";
+  for (std::size_t i = 0; i < document.sections.size(); ++i) {
+    const Section& s = document.sections[i];
+    out << (s.level <= 2 ? "- " : "  - ") << "[" << short_topic(s) << "](#" << anchors[i] << ")\n";
+  }
+  out << "\n";
+  for (std::size_t i = 0; i < document.sections.size(); ++i) {
+    const Section& section = document.sections[i];
+    out << "<a id=\"" << anchors[i] << "\"></a>\n\n"
+        << std::string(static_cast<std::size_t>(section.level), '#') << " " << section.heading()
         << "\n\n";
     for (const std::string& note : section.notes) out << note << "\n\n";
     for (const Table& table : section.tables) write_table(out, table);

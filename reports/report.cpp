@@ -13,6 +13,7 @@
 #include "reports/campaign_data.h"
 #include "reports/figures.h"
 #include "reports/findings.h"
+#include "reports/first_screen.h"
 #include "reports/flights.h"
 #include "reports/format.h"
 #include "reports/gnuplot.h"
@@ -51,57 +52,72 @@ void check_replaceable(const fs::path& dir) {
 class ReportBuilder {
  public:
   ReportBuilder(const CampaignData& data, const BenchmarkFile* bench,
-                const FlightSimulator& simulator, const fs::path& staging,
-                const std::string& gnuplot)
+                const FlightSimulator& simulator, const EvaluationTimer* timer,
+                const ReportOptions& options, const fs::path& staging)
       : data_(data),
         bench_(bench),
         simulator_(simulator),
+        options_{options.baseline, options.all_pairs, bench, timer},
         staging_(staging),
-        gnuplot_(staging / ".gnuplot-work", gnuplot) {
+        gnuplot_(staging / ".gnuplot-work", options.gnuplot) {
     for (std::size_t i = 0; i < data.optimizers.size(); ++i)
       colours_[data.optimizers[i]] = optimizer_colour(i);
   }
 
   Document build() {
     Document doc;
-    doc.title = "quadtune report: " + data_.directory.filename().string();
+    doc.title = "quadtune report: " +
+                (data_.name.empty() ? fs::absolute(data_.directory).lexically_normal().string()
+                                    : data_.name);
     std::vector<ProblemAnalysis> problems;
     for (const std::string& problem : data_.problems)
-      problems.push_back(analyse_problem(data_, problem));
+      problems.push_back(analyse_problem(data_, problem, options_));
     const std::optional<CrossProblemRanking> ranking = rank_across_problems(problems);
+    for (const ProblemAnalysis& a : problems)
+      if (std::optional<ProblemRobustness> r = analyse_robustness(data_, a.problem, a.baseline))
+        robustness_.emplace(a.problem, std::move(*r));
+    std::vector<const ProblemRobustness*> trained;
+    for (const std::string& problem : data_.problems)
+      if (const auto r = robustness_.find(problem);
+          r != robustness_.end() && is_training_problem(problem))
+        trained.push_back(&r->second);
+    const std::optional<TrainingComparison> training = compare_training(data_, trained);
 
-    Section overview{2, ranking_finding(problems, ranking), "overall ranking", {}, {}, {}};
-    overview.notes.push_back(std::to_string(data_.records.size()) + " runs of " +
+    doc.first.lead.push_back(std::to_string(data_.records.size()) + " runs of " +
                              std::to_string(data_.optimizers.size()) + " optimizers on " +
                              std::to_string(problems.size()) +
                              (problems.size() == 1 ? " problem" : " problems") + ", from " +
                              data_.directory.string() + ".");
-    if (ranking) overview.tables.push_back(ranking_table(*ranking));
     for (const std::string& warning : data_.warnings)
-      overview.notes.push_back("Warning: " + warning);
+      doc.first.lead.push_back("Warning: " + warning);
     for (const ProblemAnalysis& a : problems)
       if (!a.below_reference.empty())
-        overview.notes.push_back(
+        doc.first.lead.push_back(
             "Below f_ref: " + std::to_string(a.below_reference.size()) + " run(s) on " + a.problem +
             " reached a J below its reference optimum f_ref = " +
             format_number(a.reference->f_ref, 10) + ", the best " +
             format_number(a.below_reference.front().j, 10) + " by " +
             a.below_reference.front().optimizer + "; update " + kReferenceOptimaFile +
             " (see the problem's fixed-target section).");
-    doc.sections.push_back(std::move(overview));
-    for (const std::string& problem : data_.problems)
-      if (std::optional<ProblemRobustness> r = analyse_robustness(data_, problem))
-        robustness_.emplace(problem, std::move(*r));
-    // The headline: nominal against robust training, where the campaign has both.
-    const auto nominal = robustness_.find(kNominalProblem);
-    const auto robust = robustness_.find(kRobustProblem);
-    if (nominal != robustness_.end() && robust != robustness_.end())
-      doc.sections.push_back(
-          training_section(compare_training(data_, nominal->second, robust->second)));
-    if (data_.problems.size() > 1)
-      doc.sections.push_back(
-          profiles(profile_set(data_, data_.problems, "all problems"), "all", 2));
+    doc.first.answers = answers_table(problems, robustness_);
+    doc.first.headlines = headlines(problems, ranking, training);
 
+    if (training) doc.sections.push_back(training_section(*training));
+    if (problems.size() > 1) {
+      Section across{2, ranking_finding(problems, ranking), "across problems", {}, {}, {}};
+      if (ranking) {
+        if (!significant(ranking->smallest_p))
+          across.notes.push_back("Friedman's test over " + std::to_string(ranking->problems) +
+                                 " problems cannot reach " + format_number(kSignificance) +
+                                 ": its smallest p, with every problem ranking the optimizers "
+                                 "alike, is " +
+                                 format_p(ranking->smallest_p) + ".");
+        across.tables.push_back(ranking_table(*ranking));
+      }
+      doc.sections.push_back(std::move(across));
+      doc.sections.push_back(
+          profiles(profile_set(data_, data_.problems, "all problems"), "all", 3));
+    }
     for (const ProblemAnalysis& a : problems) add_problem(doc, a);
     doc.provenance = provenance();
     doc.config_json = data_.config.dump(2);
@@ -127,6 +143,24 @@ class ReportBuilder {
     Section accuracy{3, accuracy_finding(a), a.problem + ": accuracy", {}, {accuracy_table(a)}, {}};
     doc.sections.push_back(std::move(accuracy));
 
+    Section statistics{3, statistics_finding(a), a.problem + ": statistics", {}, {}, {}};
+    if (!a.baseline.empty())
+      statistics.notes.push_back("The baseline is " + a.baseline + ": " + a.baseline_reason +
+                                 " (quadtune report --baseline NAME chooses another).");
+    if (const std::string floor = a.floor.sentence("the optimizers' final J"); !floor.empty())
+      statistics.notes.push_back(floor);
+    if (!a.comparisons.empty()) statistics.tables.push_back(comparison_table(a));
+    if (a.pairs) {
+      if (const std::string floor = a.pairs->floor.sentence("any pair"); !floor.empty())
+        statistics.notes.push_back("All pairs: " + floor);
+      statistics.tables.push_back(pairwise_table(*a.pairs, "final J"));
+    }
+    doc.sections.push_back(std::move(statistics));
+
+    Section cost{3, cost_finding(a), a.problem + ": cost", {}, {cost_table(a)}, {}};
+    cost.notes.push_back(problem_cost_note(a.problem_costs));
+    doc.sections.push_back(std::move(cost));
+
     Section target{3, target_finding(a), a.problem + ": fixed target", {}, {target_table(a)}, {}};
     for (const BelowReference& b : a.below_reference)
       target.notes.push_back("Below f_ref: " + b.optimizer + " with seed " +
@@ -137,63 +171,75 @@ class ReportBuilder {
                              ") and rebuild, so that later reports measure against it.");
     std::vector<EcdfSeries> by_evaluations, by_seconds;
     double min_seconds = a.max_seconds;
-    for (const OptimizerResults& o : a.optimizers) {
-      by_evaluations.push_back({o.optimizer, colour(o.optimizer), o.ecdf_evaluations});
-      by_seconds.push_back({o.optimizer, colour(o.optimizer), o.ecdf_seconds});
-      for (const EcdfPoint& point : o.ecdf_seconds)
+    for (const OptimizerResults* o : a.by_median()) {
+      by_evaluations.push_back({o->optimizer, colour(o->optimizer), o->ecdf_evaluations});
+      by_seconds.push_back({o->optimizer, colour(o->optimizer), o->ecdf_seconds});
+      for (const EcdfPoint& point : o->ecdf_seconds)
         if (point.x > 0) min_seconds = std::min(min_seconds, point.x);
     }
     const std::string targets =
         "targets " + a.target_names.front() + " to " + a.target_names.back();
+    const double budget = std::max({2.0, a.max_budget, a.max_evaluations});
     target.figures.push_back(
         render(ecdf_figure({a.problem + ": runtime ECDF over " + targets, "evaluations (log)",
                             "fraction of (run, target) pairs solved"},
-                           by_evaluations, 1.0, std::max(2.0, a.max_evaluations)),
+                           by_evaluations, 1.0, budget),
                p + "-ecdf-evaluations",
-               "Runtime ECDF on evaluations, aggregated over the four targets (COCO)."));
+               "Runtime ECDF on evaluations, aggregated over the four targets (COCO), up to the "
+               "budget."));
     // A log axis needs a positive start: half the first hit, or a thousandth of the longest run.
     const double seconds_max = std::max(a.max_seconds, 1e-9);
     const double seconds_min =
         min_seconds > 0 && min_seconds <= seconds_max ? min_seconds / 2.0 : seconds_max / 1e3;
+    const std::string seconds_axis =
+        a.modelled_seconds ? "seconds (log): optimizer CPU + problem cost" : "wall time (s, log)";
     target.figures.push_back(
-        render(ecdf_figure({a.problem + ": runtime ECDF over " + targets, "wall time (s, log)",
+        render(ecdf_figure({a.problem + ": runtime ECDF over " + targets, seconds_axis,
                             "fraction of (run, target) pairs solved"},
                            by_seconds, seconds_min, seconds_max * 1.01),
                p + "-ecdf-seconds",
-               "Runtime ECDF on seconds, each run's hits at its mean time per evaluation."));
+               a.modelled_seconds
+                   ? "Runtime ECDF on seconds: each run's hits at its mean cost per evaluation, "
+                     "the optimizer's own CPU time plus the problem's (see the cost section)."
+                   : "Runtime ECDF on wall time (the records hold no cost), each run's hits at "
+                     "its mean time per evaluation."));
     doc.sections.push_back(std::move(target));
 
-    Section budget{3, budget_finding(a), a.problem + ": fixed budget", {}, {}, {}};
+    Section fixed_budget{3, budget_finding(a), a.problem + ": fixed budget", {}, {}, {}};
     std::vector<BandSeries> bands;
     std::vector<BoxSeries> boxes;
-    for (const OptimizerResults& o : a.optimizers) {
-      bands.push_back({o.optimizer, colour(o.optimizer), o.convergence});
-      boxes.push_back({o.optimizer, colour(o.optimizer), o.final_j});
+    for (const OptimizerResults* o : a.by_median()) {
+      bands.push_back({o->optimizer, colour(o->optimizer), o->convergence, o->runs});
+      boxes.push_back({o->optimizer, colour(o->optimizer), o->final_j});
     }
-    budget.figures.push_back(render(
-        convergence_figure({a.problem + ": median best-so-far J with interquartile band",
-                            "evaluations (log)", "best-so-far J (log)"},
-                           bands),
-        p + "-convergence", "Median best-so-far J over seeds, shaded between the quartiles."));
-    budget.figures.push_back(
-        render(box_figure({a.problem + ": final J over seeds", "optimizer", "final J"}, boxes),
-               p + "-final-j",
-               "Box plots of the final J over seeds (whiskers 1.5 IQR, outliers as dots)."));
-    doc.sections.push_back(std::move(budget));
+    const bool runs_drawn = a.seeds < kBandSeeds;
+    fixed_budget.figures.push_back(render(
+        convergence_figure(
+            {a.problem + (runs_drawn ? ": best-so-far J of every run"
+                                     : ": median best-so-far J with interquartile band"),
+             "evaluations (log)", "best-so-far J (log)"},
+            bands, budget),
+        p + "-convergence",
+        runs_drawn ? "Each run's best-so-far J (fewer than " + std::to_string(kBandSeeds) +
+                         " seeds: the runs themselves, not a median band), up to the budget."
+                   : "Median best-so-far J over seeds, shaded between the quartiles, up to the "
+                     "budget."));
+    fixed_budget.figures.push_back(render(
+        box_figure({a.problem + ": final J over seeds", "optimizer (by median)", "final J"}, boxes),
+        p + "-final-j",
+        "Box plots of the final J over seeds (whiskers 1.5 IQR, outliers as dots)."));
+    doc.sections.push_back(std::move(fixed_budget));
     doc.sections.push_back(profiles(profile_set(data_, {a.problem}, a.problem), p, 3));
 
-    Section statistics{3, statistics_finding(a), a.problem + ": statistics", {}, {}, {}};
-    if (!a.comparisons.empty()) statistics.tables.push_back(comparison_table(a));
-    doc.sections.push_back(std::move(statistics));
-
-    doc.sections.push_back(
-        {3, cost_finding(a, bench_), a.problem + ": cost", {}, {cost_table(a, bench_)}, {}});
-
     const ProblemFlights flights = fly_best_gains(a, simulator_, colours_, paper_flights_);
-    Section generalisation{
-        3, generalisation_finding(flights), a.problem + ": generalisation", {}, {}, {}};
-    if (!flights.flown.empty()) generalisation.tables.push_back(generalisation_table(flights));
-    doc.sections.push_back(std::move(generalisation));
+    Section nominal{3,
+                    nominal_flights_finding(flights),
+                    a.problem + ": the paper's trajectories, flown once, nominally",
+                    {},
+                    {},
+                    {}};
+    if (!flights.flown.empty()) nominal.tables.push_back(nominal_flights_table(flights));
+    doc.sections.push_back(std::move(nominal));
     add_robustness(doc, a.problem, !flights.flown.empty());
     if (!flights.flown.empty()) doc.sections.push_back(paper_figures(a, flights));
   }
@@ -287,10 +333,9 @@ class ReportBuilder {
     return s;
   }
 
-  // The best three plus the paper's gains, rather than small multiples: a campaign has up to a
-  // dozen optimizers, and one panel per optimizer for each of the four inputs or three angles
-  // would shrink every panel below legibility at the report's width. Four series per panel stay
-  // apart, and the generalisation table above still lists every optimizer on every trajectory.
+  // The best three plus the paper's gains, each in its own row of panels (small multiples): a
+  // campaign has up to 14 optimizers, and a row for each would make a figure several screens
+  // tall. The table of the paper's trajectories still lists every optimizer on every trajectory.
   static constexpr std::size_t kPaperFigureOptimizers = 3;
 
   // The kPaperFigureOptimizers optimizers with the lowest J on `scenario` (a diverged flight
@@ -320,7 +365,8 @@ class ReportBuilder {
         " optimizers with the lowest J on each trajectory, and the paper's gains (black) as the "
         "reference, flown on the paper's trajectories (Table II): control inputs as paper Fig. 3, "
         "6, 9, attitude against its commands as Fig. 4, 7, 10, and the 3D path against the "
-        "reference as Fig. 5, 8, 11. The generalisation table lists every optimizer.");
+        "reference as Fig. 5, 8, 11, one row or panel per set of gains. The table of the paper's "
+        "trajectories, flown once, nominally, lists every optimizer.");
     const std::string p = slug(a.problem);
     for (const std::string& scenario : kPaperTrajectories) {
       std::vector<FlightSeries> series;
@@ -369,6 +415,7 @@ class ReportBuilder {
   const CampaignData& data_;
   const BenchmarkFile* bench_;
   const FlightSimulator& simulator_;
+  AnalysisOptions options_;
   fs::path staging_;
   GnuplotRunner gnuplot_;
   std::map<std::string, std::string> colours_;
@@ -389,10 +436,13 @@ fs::path ReportOptions::report_dir() const {
   return out_dir.empty() ? campaign_dir / "report" : out_dir;
 }
 
-ReportOutcome write_report(const ReportOptions& options, const FlightSimulator& simulator) {
+ReportOutcome write_report(const ReportOptions& options, const FlightSimulator& simulator,
+                           const EvaluationTimer* timer) {
   if (const std::string error = options.validate(); !error.empty())
     throw std::invalid_argument(error);
   const CampaignData data = load_campaign(options.campaign_dir);
+  if (const std::string error = baseline_error(data, options.baseline); !error.empty())
+    throw std::invalid_argument(error);
   std::optional<BenchmarkFile> bench;
   if (!options.bench_path.empty()) bench = load_benchmark_file(options.bench_path);
   const fs::path target = normal_target(options.report_dir());
@@ -403,8 +453,8 @@ ReportOutcome write_report(const ReportOptions& options, const FlightSimulator& 
   fs::create_directories(staging.path() / "figures");
   ReportOutcome outcome;
   {
-    ReportBuilder builder(data, bench ? &*bench : nullptr, simulator, staging.path(),
-                          options.gnuplot);
+    ReportBuilder builder(data, bench ? &*bench : nullptr, simulator, timer, options,
+                          staging.path());
     const Document doc = builder.build();
     write_file_text(staging.path() / "index.html", render_html(doc));
     write_file_text(staging.path() / "report.md", render_markdown(doc));

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "reports/evaluation_timer.h"
 #include "reports/flight_simulator.h"
 
 namespace quadtune::reports {
@@ -18,6 +19,8 @@ struct ReportOptions {
   std::filesystem::path out_dir;     // empty: campaign_dir / "report"
   std::filesystem::path bench_path;  // empty: no Google Benchmark file
   std::string gnuplot = "gnuplot";   // the gnuplot executable
+  std::string baseline;              // empty: fpa where it ran, else the best by median J
+  bool all_pairs = false;            // also every pair of optimizers, Holm over all pairs
 
   // An empty string when usable, or a one-line reason why not.
   std::string validate() const;
@@ -31,8 +34,11 @@ struct ReportOutcome {
 };
 
 // Throws std::invalid_argument with one line for bad input (options, a missing or unusable
-// campaign, a bad --bench file, a REPORTDIR that holds something other than a report) and
-// std::runtime_error when gnuplot or the file system fails.
-ReportOutcome write_report(const ReportOptions& options, const FlightSimulator& simulator);
+// campaign, a bad --bench file, a --baseline that did not run, a REPORTDIR that holds something
+// other than a report) and std::runtime_error when gnuplot or the file system fails. `timer`
+// times the problems' own cost per evaluation where the --bench file does not (may be null: then
+// the cost table leaves those paths unknown).
+ReportOutcome write_report(const ReportOptions& options, const FlightSimulator& simulator,
+                           const EvaluationTimer* timer = nullptr);
 
 }  // namespace quadtune::reports

@@ -42,27 +42,67 @@ TrajectoryRobustness trajectory_over_seeds(const std::string& name,
   return t;
 }
 
-// Sets each optimizer's tests against kReferenceOptimizer, Holm over the optimizers, one family
-// per criterion.
-void compare_with_reference(ProblemRobustness& p) {
-  const OptimizerRobustness* reference = p.find(kReferenceOptimizer);
-  p.has_reference = reference != nullptr;
-  if (!reference) return;
+// The failure rates' two-sided tests and the survivors' mean J's against the baseline, Holm over
+// the optimizers, one family per criterion.
+void compare_with_baseline(ProblemRobustness& p, const std::string& requested) {
+  const OptimizerRobustness* baseline = p.find(requested);
+  if (!baseline) baseline = &p.ranked.front();
+  p.baseline = baseline->optimizer;
   std::vector<PairedSamples> failures, mean_j;
   std::vector<OptimizerRobustness*> tested;
   for (OptimizerRobustness& o : p.ranked) {
-    if (o.optimizer == kReferenceOptimizer) continue;
-    failures.push_back({o.optimizer, o.failure_rates, reference->failure_rates});
-    mean_j.push_back(
-        {o.optimizer, nulls_as_infinity(o.mean_j), nulls_as_infinity(reference->mean_j)});
+    if (&o == baseline) continue;
+    failures.push_back({o.optimizer, p.baseline, o.failure_rates, baseline->failure_rates});
+    mean_j.push_back({o.optimizer, p.baseline, nulls_as_infinity(o.mean_j),
+                      nulls_as_infinity(baseline->mean_j)});
     tested.push_back(&o);
   }
+  p.floor = rank_sum_floor(failures);
   const std::vector<Comparison> f = rank_sum_comparisons(failures);
   const std::vector<Comparison> j = rank_sum_comparisons(mean_j);
   for (std::size_t i = 0; i < tested.size(); ++i) {
     tested[i]->failure_test = f[i];
     tested[i]->mean_j_test = j[i];
   }
+}
+
+Interval median_interval(const std::vector<double>& values) {
+  return bootstrap_interval(values, [](std::span<const double> v) { return median(v); });
+}
+
+Interval mean_interval(const std::vector<double>& values) {
+  return bootstrap_interval(values, [](std::span<const double> v) { return mean(v); });
+}
+
+TrainingProblem pooled(const CampaignData& data, const ProblemRobustness& r) {
+  TrainingProblem t;
+  t.robustness = &r;
+  std::vector<std::optional<double>> mean_j;
+  for (const OptimizerRobustness& o : r.ranked) {
+    t.failure_rates.insert(t.failure_rates.end(), o.failure_rates.begin(), o.failure_rates.end());
+    mean_j.insert(mean_j.end(), o.mean_j.begin(), o.mean_j.end());
+  }
+  t.mean_failure_rate = mean(t.failure_rates);
+  t.failure_interval = mean_interval(t.failure_rates);
+  t.median_mean_j = median_nulls_last(mean_j);
+  for (const std::string& name : r.trajectories) {
+    PooledTrajectory x;
+    x.trajectory = name;
+    std::vector<double> rates;
+    std::vector<std::optional<double>> js;
+    for (const RunRecord& record : data.records)
+      if (record.problem == r.problem && record.held_out)
+        if (const HeldOutTrajectory* h = record.held_out->find(name)) {
+          rates.push_back(h->failure_rate);
+          js.push_back(h->mean_j);
+        }
+    if (rates.empty()) continue;
+    x.mean_failure_rate = mean(rates);
+    x.failure_interval = mean_interval(rates);
+    x.median_mean_j = median_nulls_last(js);
+    t.trajectories.push_back(std::move(x));
+  }
+  return t;
 }
 
 }  // namespace
@@ -103,8 +143,17 @@ bool ranks_before(const OptimizerRobustness& a, const OptimizerRobustness& b) {
   return a.median_mean_j.has_value() && !b.median_mean_j.has_value();
 }
 
+bool is_robust_problem(const std::string& problem) {
+  return problem.rfind("robust:", 0) == 0;
+}
+
+bool is_training_problem(const std::string& problem) {
+  return problem == kNominalProblem || is_robust_problem(problem);
+}
+
 std::optional<ProblemRobustness> analyse_robustness(const CampaignData& data,
-                                                    const std::string& problem) {
+                                                    const std::string& problem,
+                                                    const std::string& baseline) {
   ProblemRobustness p;
   p.problem = problem;
   for (const std::string& optimizer : data.optimizers) {
@@ -147,31 +196,52 @@ std::optional<ProblemRobustness> analyse_robustness(const CampaignData& data,
       o.trajectories.push_back(trajectory_over_seeds(t, records));
   }
   std::stable_sort(p.ranked.begin(), p.ranked.end(), ranks_before);
-  compare_with_reference(p);
+  for (OptimizerRobustness& o : p.ranked) o.failure_interval = median_interval(o.failure_rates);
+  compare_with_baseline(p, baseline);
   return p;
 }
 
-TrainingComparison compare_training(const CampaignData& data, const ProblemRobustness& nominal,
-                                    const ProblemRobustness& robust) {
+std::optional<TrainingComparison> compare_training(
+    const CampaignData& data, const std::vector<const ProblemRobustness*>& robustness) {
   TrainingComparison c;
-  c.nominal = &nominal;
-  c.robust = &robust;
-  std::vector<PairedSamples> tests;
-  std::vector<std::size_t> tested;
+  // step first, then the robust problems in the campaign's order.
+  for (const ProblemRobustness* r : robustness)
+    if (r->problem == kNominalProblem) c.problems.push_back(pooled(data, *r));
+  for (const ProblemRobustness* r : robustness)
+    if (is_robust_problem(r->problem)) c.problems.push_back(pooled(data, *r));
+  if (c.problems.size() < 2) return std::nullopt;
+  const std::size_t n = c.problems.size();
+  std::vector<PairedSamples> pooled_tests;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j)
+      pooled_tests.push_back({c.problems[j].robustness->problem, c.problems[i].robustness->problem,
+                              c.problems[j].failure_rates, c.problems[i].failure_rates});
+  c.pooled_tests = rank_sum_comparisons(pooled_tests);
+  c.pooled_floor = rank_sum_floor(pooled_tests);
+
+  std::vector<PairedSamples> row_tests;
+  std::vector<std::size_t> row_of;
   for (const std::string& optimizer : data.optimizers) {
     TrainingRow row;
     row.optimizer = optimizer;
-    row.nominal = nominal.find(optimizer);
-    row.robust = robust.find(optimizer);
-    if (!row.nominal && !row.robust) continue;
-    if (row.nominal && row.robust) {
-      tests.push_back({optimizer, row.robust->failure_rates, row.nominal->failure_rates});
-      tested.push_back(c.rows.size());
+    bool any = false;
+    for (const TrainingProblem& t : c.problems) {
+      row.by_problem.push_back(t.robustness->find(optimizer));
+      any = any || row.by_problem.back();
     }
+    if (!any) continue;
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = i + 1; j < n; ++j)
+        if (row.by_problem[i] && row.by_problem[j]) {
+          row_tests.push_back({c.problems[j].robustness->problem, c.problems[i].robustness->problem,
+                               row.by_problem[j]->failure_rates, row.by_problem[i]->failure_rates});
+          row_of.push_back(c.rows.size());
+        }
     c.rows.push_back(std::move(row));
   }
-  const std::vector<Comparison> results = rank_sum_comparisons(tests);
-  for (std::size_t i = 0; i < tested.size(); ++i) c.rows[tested[i]].failure_test = results[i];
+  c.row_floor = rank_sum_floor(row_tests);
+  const std::vector<Comparison> results = rank_sum_comparisons(row_tests);
+  for (std::size_t k = 0; k < results.size(); ++k) c.rows[row_of[k]].tests.push_back(results[k]);
   return c;
 }
 

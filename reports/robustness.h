@@ -3,21 +3,25 @@
 // The numbers of the report's robustness part (MODEL.md section 10, DESIGN.md section 7): per
 // problem, the optimizers ranked on the test set over seeds, by the median failure rate over the
 // 128 test flights first and then by the median of the survivors' mean J, each with a rank-sum
-// test against fpa, Holm-corrected; per trajectory the failure rate, J, effort and saturation;
-// and nominal (`step`) against robust (`robust:step`) training judged on the same test set.
+// test against the problem's baseline, Holm-corrected; per trajectory the failure rate, J, effort
+// and saturation; and the training problems (`step` and every `robust:...` problem) judged on the
+// same test set side by side.
 
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "reports/analysis.h"
 #include "reports/campaign_data.h"
+#include "reports/significance.h"
+#include "reports/statistics.h"
 
 namespace quadtune::reports {
 
-// The problems whose side-by-side table is the robustness headline.
+// The nominal training problem; every problem named robust:... is a robust one.
 inline constexpr const char* kNominalProblem = "step";
-inline constexpr const char* kRobustProblem = "robust:step";
+bool is_robust_problem(const std::string& problem);
+// The problems the training comparison sets side by side: step and the robust ones.
+bool is_training_problem(const std::string& problem);
 
 // The median (type 7, as reports/statistics.h) with a null (no survivor) ranking after every
 // number (INTERFACES.md section 2): nullopt where the median reaches a null; nullopt when empty.
@@ -41,10 +45,11 @@ struct OptimizerRobustness {
   std::vector<double> failure_rates;          // per record, over its 128 flights
   std::vector<std::optional<double>> mean_j;  // per record: the survivors' mean J, or null
   double median_failure_rate = 0.0;
-  std::optional<double> median_mean_j;           // nulls last
+  Interval failure_interval;            // a bootstrap interval of the median over the seeds
+  std::optional<double> median_mean_j;  // nulls last
   unsigned long long failures = 0, flights = 0;  // summed over the seeds
   std::vector<TrajectoryRobustness> trajectories;
-  // Against kReferenceOptimizer (absent for it, or when it did not run): lower is a win.
+  // Against the baseline (absent for it): lower is a win.
   std::optional<Comparison> failure_test, mean_j_test;
 };
 
@@ -54,7 +59,8 @@ struct ProblemRobustness {
   std::vector<std::string> trajectories;    // every trajectory a record holds, in its order
   std::size_t records = 0;                  // records of the problem with held_out
   std::size_t without_held_out = 0;         // records of the problem without it (not counted)
-  bool has_reference = false;               // kReferenceOptimizer has held_out records
+  std::string baseline;                     // what every other optimizer is tested against
+  SignificanceFloor floor;                  // what those tests can show
   // The test set as the first record names it (every record of a campaign flies the same one).
   std::string distribution;
   unsigned long long set_seed = 0, variants = 0;
@@ -67,24 +73,42 @@ struct ProblemRobustness {
 bool ranks_before(const OptimizerRobustness& a, const OptimizerRobustness& b);
 
 // nullopt when no record of `problem` holds held_out (an older campaign, or not a quadrotor one).
+// The tests are against `baseline` where it has held_out records, else against the leader.
 std::optional<ProblemRobustness> analyse_robustness(const CampaignData& data,
-                                                    const std::string& problem);
+                                                    const std::string& problem,
+                                                    const std::string& baseline = "");
 
-// Each optimizer trained on the nominal problem and on the robust one, judged on the same test set.
+// One training problem's gains over every optimizer and seed, on the test set.
+struct PooledTrajectory {
+  std::string trajectory;
+  double mean_failure_rate = 0.0;       // over the records
+  Interval failure_interval;            // bootstrap over the records
+  std::optional<double> median_mean_j;  // the survivors' mean J, median over records, nulls last
+};
+struct TrainingProblem {
+  const ProblemRobustness* robustness = nullptr;
+  std::vector<double> failure_rates;  // every record's, over its 128 flights
+  double mean_failure_rate = 0.0;
+  Interval failure_interval;
+  std::optional<double> median_mean_j;
+  std::vector<PooledTrajectory> trajectories;
+};
+// Each optimizer's gains from each training problem: one entry per problem (null where it did not
+// run there), and the rank-sum tests of its failure rates between every pair of problems.
 struct TrainingRow {
   std::string optimizer;
-  const OptimizerRobustness* nominal = nullptr;  // null where it did not run there
-  const OptimizerRobustness* robust = nullptr;
-  // Robust-trained failure rates against nominal-trained ones, Holm over the rows: won when robust
-  // training fails less. Only where the optimizer has both.
-  std::optional<Comparison> failure_test;
+  std::vector<const OptimizerRobustness*> by_problem;
+  std::vector<Comparison> tests;  // Comparison::optimizer and ::against name the problems
 };
 struct TrainingComparison {
-  const ProblemRobustness* nominal = nullptr;
-  const ProblemRobustness* robust = nullptr;
-  std::vector<TrainingRow> rows;  // the campaign's order
+  std::vector<TrainingProblem> problems;  // step first where present, then the robust ones
+  std::vector<Comparison> pooled_tests;   // every pair of problems, on all records; Holm
+  SignificanceFloor pooled_floor;
+  std::vector<TrainingRow> rows;  // the campaign's order; Holm over every row's tests together
+  SignificanceFloor row_floor;
 };
-TrainingComparison compare_training(const CampaignData& data, const ProblemRobustness& nominal,
-                                    const ProblemRobustness& robust);
+// nullopt with fewer than two training problems among `robustness`.
+std::optional<TrainingComparison> compare_training(
+    const CampaignData& data, const std::vector<const ProblemRobustness*>& robustness);
 
 }  // namespace quadtune::reports

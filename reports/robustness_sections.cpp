@@ -3,184 +3,197 @@
 #include <algorithm>
 #include <functional>
 
+#include "reports/findings.h"
 #include "reports/format.h"
 #include "reports/tables.h"
 
 namespace quadtune::reports {
 namespace {
 
+constexpr const char* kNoSurvivor = "no survivor";
+
 std::string j_cell(const std::optional<double>& j) {
-  return j ? format_j(*j) : "no survivor";
-}
-
-std::string optional_number_cell(const std::optional<double>& value) {
-  return value ? format_number(*value, 4) : "no survivor";
-}
-
-std::string optional_percent_cell(const std::optional<double>& value) {
-  return value ? format_percent(*value) : "no survivor";
+  return j ? format_j(*j) : kNoSurvivor;
 }
 
 std::string count_cell(unsigned long long failures, unsigned long long flights) {
   return std::to_string(failures) + "/" + std::to_string(flights);
 }
 
-// p, p (Holm) and the verdict of a test, or why there is none.
-std::vector<std::string> test_cells(const OptimizerRobustness& o,
-                                    const std::optional<Comparison>& test, bool has_reference) {
-  if (test) return {format_p(test->p_value), format_p(test->p_holm), verdict_name(test->verdict)};
-  const std::string why = o.optimizer == kReferenceOptimizer ? "reference"
-                          : has_reference                    ? "-"
-                                                             : "no fpa";
-  return {why, why, why};
-}
-
-// The median failure rate and survivors' mean J as a sentence's parenthesis.
-std::string keys(const OptimizerRobustness& o) {
-  return "median failure rate " + format_percent(o.median_failure_rate) +
-         ", median survivors' mean J " +
-         (o.median_mean_j ? format_j(*o.median_mean_j) : "undefined (no survivor on a trajectory)");
-}
-
-std::size_t rank_of(const ProblemRobustness& r, const std::string& optimizer) {
-  for (std::size_t i = 0; i < r.ranked.size(); ++i)
-    if (r.ranked[i].optimizer == optimizer) return i + 1;
-  return 0;
+// p (Holm) and the verdict of a test against the baseline in one cell, or why there is none.
+std::string test_cell(const OptimizerRobustness& o, const std::optional<Comparison>& test,
+                      const std::string& baseline) {
+  if (o.optimizer == baseline) return "baseline";
+  if (!test) return "-";
+  return format_p(test->p_holm) + ", " + verdict_name(test->verdict);
 }
 
 bool same_keys(const OptimizerRobustness& a, const OptimizerRobustness& b) {
   return !ranks_before(a, b) && !ranks_before(b, a);
 }
 
-std::string list_names(const std::vector<std::string>& names) {
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i)
-    out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
-  return out;
+std::string seeds_of(const ProblemRobustness& r) {
+  std::size_t least = r.ranked.front().seeds.size(), most = least;
+  for (const OptimizerRobustness& o : r.ranked) {
+    least = std::min(least, o.seeds.size());
+    most = std::max(most, o.seeds.size());
+  }
+  return (least == most ? "" : std::to_string(least) + " to ") + std::to_string(most) +
+         (most == 1 ? " seed" : " seeds");
 }
 
-// A column per (quantity, trajectory), the quantities' columns grouped: a row per optimizer.
-struct TrajectoryColumn {
-  std::string quantity;
-  std::function<std::string(const TrajectoryRobustness&)> cell;
-};
+std::string flights_of(const ProblemRobustness& r) {
+  const OptimizerRobustness& o = r.ranked.front();
+  const unsigned long long per_record = o.seeds.empty() ? 0 : o.flights / o.seeds.size();
+  return std::to_string(per_record) + " test flights";
+}
+
+// A column per trajectory, a row per optimizer in rank order.
 Table per_trajectory_table(const ProblemRobustness& r, const std::string& caption,
-                           const std::vector<TrajectoryColumn>& columns) {
+                           const std::function<std::string(const TrajectoryRobustness&)>& cell) {
   Table t;
   t.caption = caption;
   t.header = {"optimizer"};
-  for (const TrajectoryColumn& c : columns)
-    for (const std::string& trajectory : r.trajectories)
-      t.header.push_back(trajectory + ": " + c.quantity);
+  for (const std::string& trajectory : r.trajectories) t.header.push_back(trajectory);
   for (const OptimizerRobustness& o : r.ranked) {
     std::vector<std::string> row = {o.optimizer};
-    for (const TrajectoryColumn& c : columns)
-      for (const TrajectoryRobustness& x : o.trajectories) row.push_back(c.cell(x));
+    for (const TrajectoryRobustness& x : o.trajectories) row.push_back(cell(x));
     t.rows.push_back(std::move(row));
   }
   return t;
 }
 
+std::string problem_names(const TrainingComparison& c) {
+  std::vector<std::string> names;
+  for (const TrainingProblem& t : c.problems) names.push_back(t.robustness->problem);
+  return list_names(names);
+}
+
 }  // namespace
+
+std::string rate_with_interval(double rate, const Interval& i) {
+  return format_percent(rate) + " [" + format_percent(i.low) + ", " + format_percent(i.high) + "]";
+}
 
 Table robustness_ranking_table(const ProblemRobustness& r) {
   Table t;
   t.caption =
       "Ranked on the test set (MODEL.md section 10): the median over seeds of the failure rate "
-      "over all test flights first, then the median of the survivors' mean J over the "
-      "trajectories (a seed with no survivor on some trajectory has none, and ranks after every "
-      "number). Each criterion has its own two-sided rank-sum test against " +
-      std::string(kReferenceOptimizer) + ", Holm-corrected over the optimizers; won/lost at " +
-      format_number(kSignificance) + " after correction, otherwise tie.";
-  const std::string vs = std::string("vs ") + kReferenceOptimizer;
+      "over all test flights (with a 95% bootstrap interval over the seeds) first, then the "
+      "median of the survivors' mean J over the trajectories (a seed with no survivor on some "
+      "trajectory has none, and ranks after every number). Each criterion has its own two-sided "
+      "rank-sum test against " +
+      r.baseline + ", Holm-corrected over the optimizers: p (Holm), then lower or higher at " +
+      format_number(kSignificance) + ", otherwise not significant.";
+  const std::string vs = "against " + r.baseline;
   t.header = {"rank",
               "optimizer",
               "seeds",
-              "median failure rate",
+              "median failure rate [95%]",
               "failures (all seeds)",
-              "failure rate: p",
-              "failure rate: p (Holm)",
-              "failure rate: " + vs,
+              "failure rate " + vs,
               "median survivors' mean J",
-              "mean J: p",
-              "mean J: p (Holm)",
-              "mean J: " + vs};
+              "mean J " + vs};
   for (std::size_t i = 0; i < r.ranked.size(); ++i) {
     const OptimizerRobustness& o = r.ranked[i];
-    std::vector<std::string> row = {
-        std::to_string(i + 1), o.optimizer, std::to_string(o.seeds.size()),
-        format_percent(o.median_failure_rate), count_cell(o.failures, o.flights)};
-    for (const std::string& c : test_cells(o, o.failure_test, r.has_reference)) row.push_back(c);
-    row.push_back(j_cell(o.median_mean_j));
-    for (const std::string& c : test_cells(o, o.mean_j_test, r.has_reference)) row.push_back(c);
-    t.rows.push_back(std::move(row));
+    t.rows.push_back({std::to_string(i + 1), o.optimizer, std::to_string(o.seeds.size()),
+                      rate_with_interval(o.median_failure_rate, o.failure_interval),
+                      count_cell(o.failures, o.flights), test_cell(o, o.failure_test, r.baseline),
+                      j_cell(o.median_mean_j), test_cell(o, o.mean_j_test, r.baseline)});
   }
   return t;
 }
 
 Table failure_table(const ProblemRobustness& r) {
-  return per_trajectory_table(
+  Table t = per_trajectory_table(
       r,
       "Failure rate per test trajectory: the median over seeds of the share of the variants "
-      "that diverged, then the failures over all seeds; and the median of the survivors' CVaR "
+      "that diverged, the failures over all seeds, and the median of the survivors' CVaR "
       "(the mean of the worst ceil(0.2 n) of the n survivors' J).",
-      {{"failure rate",
-        [](const TrajectoryRobustness& x) {
-          return format_percent(x.median_failure_rate) + " (" + count_cell(x.failures, x.flights) +
-                 ")";
-        }},
-       {"CVaR J", [](const TrajectoryRobustness& x) { return j_cell(x.median_cvar_j); }}});
+      [](const TrajectoryRobustness& x) {
+        return format_percent(x.median_failure_rate) + " (" + count_cell(x.failures, x.flights) +
+               "), CVaR " + j_cell(x.median_cvar_j);
+      });
+  return t;
 }
 
 Table effort_table(const ProblemRobustness& r) {
-  return per_trajectory_table(
+  Table t = per_trajectory_table(
       r,
       "Effort (RMS of (W_i - W_h) / W_h) and saturation (the share of samples with a commanded "
       "W_i^2 outside [0, W_max^2]), MODEL.md section 9.6: each the survivors' mean, median over "
       "the seeds that have survivors on the trajectory.",
-      {{"effort",
-        [](const TrajectoryRobustness& x) { return optional_number_cell(x.median_effort); }},
-       {"saturation",
-        [](const TrajectoryRobustness& x) { return optional_percent_cell(x.median_saturation); }}});
+      [](const TrajectoryRobustness& x) -> std::string {
+        if (!x.median_effort) return kNoSurvivor;
+        return "effort " + format_number(*x.median_effort, 3) + ", saturation " +
+               format_percent(x.median_saturation.value_or(0.0));
+      });
+  drop_empty_columns(t, {kNoSurvivor});
+  return t;
 }
 
 Table training_table(const TrainingComparison& c) {
-  const std::string n = c.nominal->problem, r = c.robust->problem;
   Table t;
-  t.caption = "Each optimizer trained on " + n + " and trained on " + r +
-              ", both judged on the same test set (medians over seeds, ranks within each "
-              "problem's robustness ranking). The last two columns: the rank-sum test of the " +
-              r + "-trained failure rates against the " + n +
-              "-trained ones, Holm-corrected over the optimizers.";
-  t.header = {"optimizer",
-              n + "-trained: seeds",
-              n + "-trained: failure rate",
-              n + "-trained: mean J",
-              n + "-trained: rank",
-              r + "-trained: seeds",
-              r + "-trained: failure rate",
-              r + "-trained: mean J",
-              r + "-trained: rank",
-              "failure rate: p (Holm)",
-              "robust training"};
-  const auto side = [](const ProblemRobustness& p, const OptimizerRobustness* o) {
-    if (!o) return std::vector<std::string>{"0", "did not run", "did not run", "-"};
-    return std::vector<std::string>{
-        std::to_string(o->seeds.size()), format_percent(o->median_failure_rate),
-        j_cell(o->median_mean_j), std::to_string(rank_of(p, o->optimizer))};
-  };
+  t.caption =
+      "Every optimizer's gains, all seeds, from each training problem, on the same test set: the "
+      "mean over the records of the failure rate per trajectory and over all test flights, each "
+      "with a 95% bootstrap interval over the records; and the median of the survivors' mean J "
+      "(no survivor ranks after every number).";
+  t.header = {"trained on", "records"};
+  for (const PooledTrajectory& x : c.problems.front().trajectories)
+    t.header.push_back(x.trajectory + ": failure rate");
+  t.header.insert(t.header.end(), {"all test flights: failure rate", "survivors' mean J"});
+  for (const TrainingProblem& p : c.problems) {
+    std::vector<std::string> row = {p.robustness->problem, std::to_string(p.failure_rates.size())};
+    for (const PooledTrajectory& column : c.problems.front().trajectories) {
+      const auto x = std::find_if(
+          p.trajectories.begin(), p.trajectories.end(),
+          [&](const PooledTrajectory& y) { return y.trajectory == column.trajectory; });
+      row.push_back(x == p.trajectories.end()
+                        ? "-"
+                        : rate_with_interval(x->mean_failure_rate, x->failure_interval));
+    }
+    row.push_back(rate_with_interval(p.mean_failure_rate, p.failure_interval));
+    row.push_back(j_cell(p.median_mean_j));
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+Table training_optimizer_table(const TrainingComparison& c) {
+  Table t;
+  t.caption =
+      "Per optimizer: the median over its seeds of the failure rate over all test flights and of "
+      "the survivors' mean J, for each training problem; then the rank-sum test of its failure "
+      "rates between each pair of training problems, Holm-corrected over every optimizer's pairs "
+      "together: p (Holm), and whether the first problem's gains fail less or more.";
+  t.header = {"optimizer"};
+  for (const TrainingProblem& p : c.problems)
+    t.header.push_back(p.robustness->problem + "-trained");
+  for (std::size_t i = 0; i < c.problems.size(); ++i)
+    for (std::size_t j = i + 1; j < c.problems.size(); ++j)
+      t.header.push_back(c.problems[j].robustness->problem + " against " +
+                         c.problems[i].robustness->problem);
   for (const TrainingRow& row : c.rows) {
     std::vector<std::string> cells = {row.optimizer};
-    for (const std::string& s : side(*c.nominal, row.nominal)) cells.push_back(s);
-    for (const std::string& s : side(*c.robust, row.robust)) cells.push_back(s);
-    if (row.failure_test) {
-      cells.push_back(format_p(row.failure_test->p_holm));
-      cells.push_back(row.failure_test->verdict == Verdict::won    ? "fails less"
-                      : row.failure_test->verdict == Verdict::lost ? "fails more"
-                                                                   : "no significant change");
-    } else {
-      cells.insert(cells.end(), {"-", "-"});
-    }
+    for (const OptimizerRobustness* o : row.by_problem)
+      cells.push_back(o ? format_percent(o->median_failure_rate) + ", J " +
+                              j_cell(o->median_mean_j) + " (" + std::to_string(o->seeds.size()) +
+                              ")"
+                        : "did not run");
+    for (std::size_t i = 0; i < c.problems.size(); ++i)
+      for (std::size_t j = i + 1; j < c.problems.size(); ++j) {
+        const std::string& first = c.problems[j].robustness->problem;
+        const std::string& second = c.problems[i].robustness->problem;
+        const auto test = std::find_if(row.tests.begin(), row.tests.end(), [&](const auto& x) {
+          return x.optimizer == first && x.against == second;
+        });
+        cells.push_back(test == row.tests.end()         ? "-"
+                        : test->verdict == Verdict::won ? format_p(test->p_holm) + ", fails less"
+                        : test->verdict == Verdict::lost
+                            ? format_p(test->p_holm) + ", fails more"
+                            : format_p(test->p_holm) + ", not significant");
+      }
     t.rows.push_back(std::move(cells));
   }
   return t;
@@ -188,21 +201,22 @@ Table training_table(const TrainingComparison& c) {
 
 std::string robustness_finding(const ProblemRobustness& r) {
   const OptimizerRobustness& leader = r.ranked.front();
-  std::string s =
-      leader.optimizer + " ranks first on " + r.problem + "'s test set (" + keys(leader) + ")";
+  const std::string where = " of " + r.problem + "'s " + flights_of(r) + " (" + seeds_of(r) + ")";
+  if (r.ranked.size() > 1 && !r.floor.can_separate())
+    return "Median failure rates run from " + format_percent(leader.median_failure_rate) + " (" +
+           leader.optimizer + ") to " + format_percent(r.ranked.back().median_failure_rate) +
+           where + "; so few seeds cannot separate them.";
+  std::string s = leader.optimizer + " fails least, a median " +
+                  rate_with_interval(leader.median_failure_rate, leader.failure_interval) + where;
   std::vector<std::string> tied;
   for (std::size_t i = 1; i < r.ranked.size(); ++i)
     if (same_keys(leader, r.ranked[i])) tied.push_back(r.ranked[i].optimizer);
-  if (!tied.empty()) s += ", tied on both with " + list_names(tied);
-  const OptimizerRobustness* reference = r.find(kReferenceOptimizer);
-  if (reference && reference != &leader) {
-    s += ", against " + keys(*reference) + " for " + kReferenceOptimizer;
-    if (leader.failure_test)
-      s += leader.failure_test->verdict == Verdict::tie
-               ? " (failure rates not significantly different after Holm)"
-               : " (failure rate " + verdict_name(leader.failure_test->verdict) + " at p (Holm) " +
-                     format_p(leader.failure_test->p_holm) + ")";
-  }
+  if (!tied.empty())
+    s += ", tied with " +
+         (tied.size() > 3 ? std::to_string(tied.size()) + " others" : list_names(tied));
+  if (leader.failure_test)
+    s += "; against " + r.baseline + ", p (Holm) " + format_p(leader.failure_test->p_holm) +
+         (leader.failure_test->verdict == Verdict::tie ? ", not significant" : ", significant");
   return s + ".";
 }
 
@@ -229,17 +243,9 @@ std::string failure_finding(const ProblemRobustness& r) {
   if (all_failures == 0)
     return "No optimizer's gains fail on any of the " + std::to_string(all_flights) +
            " test flights of " + r.problem + " (all optimizers and seeds).";
-  std::vector<std::string> never;
-  for (const OptimizerRobustness& o : r.ranked)
-    if (o.failures == 0) never.push_back(o.optimizer);
-  std::string s = worst + " has the most test-set failures on " + r.problem + ", " +
-                  count_cell(worst_failures, worst_flights) +
-                  " flights over all optimizers and seeds (" +
-                  count_cell(all_failures, all_flights) + " on all trajectories)";
-  s += never.empty()
-           ? "; every optimizer fails at least once"
-           : "; " + list_names(never) + (never.size() == 1 ? " never fails" : " never fail");
-  return s + ".";
+  return worst + " has the most test-set failures of " + r.problem + "'s gains, " +
+         count_cell(worst_failures, worst_flights) + " flights (all optimizers and seeds; " +
+         count_cell(all_failures, all_flights) + " on all trajectories).";
 }
 
 std::string effort_finding(const ProblemRobustness& r) {
@@ -252,58 +258,33 @@ std::string effort_finding(const ProblemRobustness& r) {
         most_at = &x;
       }
   if (!most) return "No survivor on " + r.problem + "'s test set to measure effort and saturation.";
-  std::string s = most->optimizer + " saturates the most on " + r.problem + "'s test set, on " +
-                  most_at->trajectory + " in a median " +
-                  format_percent(*most_at->median_saturation) + " of the samples";
-  // The lowest effort on the same trajectory, for scale.
-  const OptimizerRobustness* calm = nullptr;
-  std::optional<double> calm_effort;
-  for (const OptimizerRobustness& o : r.ranked)
-    for (const TrajectoryRobustness& x : o.trajectories)
-      if (x.trajectory == most_at->trajectory && x.median_effort &&
-          (!calm_effort || *x.median_effort < *calm_effort)) {
-        calm = &o;
-        calm_effort = x.median_effort;
-      }
-  if (calm)
-    s += "; " + calm->optimizer + " has the lowest median effort there, " +
-         format_number(*calm_effort, 4);
-  return s + ".";
+  return most->optimizer + "'s gains saturate the most on " + r.problem + "'s test set, on " +
+         most_at->trajectory + " in a median " + format_percent(*most_at->median_saturation) +
+         " of the samples.";
 }
 
 std::string training_finding(const TrainingComparison& c) {
-  const OptimizerRobustness& nominal = c.nominal->ranked.front();
-  const OptimizerRobustness& robust = c.robust->ranked.front();
-  const std::string n = c.nominal->problem, r = c.robust->problem;
-  std::string s;
-  // Every nominal-trained optimizer with the same keys (say, all failing every test flight): no
-  // winner to change, and naming the first in campaign order as one would mislead.
-  const bool nominal_all_tied =
-      c.nominal->ranked.size() > 1 && same_keys(nominal, c.nominal->ranked.back());
-  if (nominal_all_tied && nominal.optimizer != robust.optimizer)
-    s = "Robust training finds a winner where nominal training has none: trained on " + n +
-        ", every optimizer ties on the test set (" + keys(nominal) + "); trained on " + r + ", " +
-        robust.optimizer + " ranks first (" + keys(robust) + ")";
-  else if (nominal.optimizer == robust.optimizer)
-    s = "Robust training does not change the winner: " + nominal.optimizer +
-        " ranks first on the test set both trained on " + n + " (" + keys(nominal) +
-        ") and trained on " + r + " (" + keys(robust) + ")";
-  else
-    s = "Robust training changes the winner: " + nominal.optimizer + " ranks first trained on " +
-        n + " (" + keys(nominal) + "), " + robust.optimizer + " trained on " + r + " (" +
-        keys(robust) + ")";
-  std::size_t both = 0, lower = 0, significant = 0;
-  for (const TrainingRow& row : c.rows) {
-    if (!row.nominal || !row.robust) continue;
-    ++both;
-    if (row.robust->median_failure_rate < row.nominal->median_failure_rate) ++lower;
-    if (row.failure_test && row.failure_test->verdict == Verdict::won) ++significant;
-  }
-  if (both > 0)
-    s += "; " + r + " training lowers the median failure rate for " + std::to_string(lower) +
-         " of " + std::to_string(both) + " optimizers (significantly for " +
-         std::to_string(significant) + " after Holm)";
-  return s + ".";
+  std::vector<const TrainingProblem*> order;
+  for (const TrainingProblem& p : c.problems) order.push_back(&p);
+  std::stable_sort(order.begin(), order.end(), [](const auto* a, const auto* b) {
+    return a->mean_failure_rate < b->mean_failure_rate;
+  });
+  std::vector<std::string> parts;
+  for (const TrainingProblem* p : order)
+    parts.push_back(rate_with_interval(p->mean_failure_rate, p->failure_interval) + " trained on " +
+                    p->robustness->problem);
+  std::size_t significant_pairs = 0;
+  for (const Comparison& t : c.pooled_tests) significant_pairs += t.verdict != Verdict::tie;
+  const std::string what =
+      "The test set's failure rate, over every optimizer and seed: " + list_names(parts);
+  if (!c.pooled_floor.can_separate()) return what + "; too few records to separate them.";
+  const std::size_t pairs = c.pooled_tests.size();
+  return what + "; " +
+         (significant_pairs == pairs
+              ? (pairs == 1 ? std::string("significant") : "every pair significant")
+              : std::to_string(significant_pairs) + " of " + std::to_string(pairs) +
+                    (pairs == 1 ? " pair" : " pairs") + " significant") +
+         " (rank-sum over records, Holm).";
 }
 
 std::vector<Section> robustness_sections(const ProblemRobustness& r) {
@@ -315,7 +296,10 @@ std::vector<Section> robustness_sections(const ProblemRobustness& r) {
       "seed " +
       std::to_string(r.set_seed) + ", on each of " + list_names(r.trajectories) +
       ". A flight fails when it diverges; J statistics are over the survivors, without the "
-      "divergence penalty.");
+      "divergence penalty. The tests are against " +
+      r.baseline + ".");
+  if (const std::string floor = r.floor.sentence("the optimizers' failure rates"); !floor.empty())
+    ranking.notes.push_back(floor);
   if (r.without_held_out > 0)
     ranking.notes.push_back(std::to_string(r.without_held_out) + " record(s) of " + r.problem +
                             " hold no held_out (written by an older quadtune) and are not "
@@ -340,20 +324,23 @@ Section no_held_out_section(const std::string& problem) {
 }
 
 Section training_section(const TrainingComparison& c) {
+  const TrainingProblem& first = c.problems.front();
   Section s{2,
             training_finding(c),
-            "nominal against robust training, " + c.nominal->problem + " and " + c.robust->problem,
+            "training problems on the same test set: " + problem_names(c),
             {},
-            {training_table(c)},
+            {training_table(c), training_optimizer_table(c)},
             {}};
   s.notes.push_back(
-      "Which optimizer finds gains that fly: " + c.robust->problem +
-      " trains on the training set of MODEL.md section 10 (16 variants of the distribution "
-      "flight, set seed 1), " +
-      c.nominal->problem + " on the idealised flight alone. Both are judged on the same " +
-      std::to_string(c.nominal->variants) + " test variants (set seed " +
-      std::to_string(c.nominal->set_seed) + ") on " + list_names(c.nominal->trajectories) +
-      ", which neither sees.");
+      "Which training finds gains that fly: the robust problems train on the training set of "
+      "MODEL.md section 10 (16 variants of the distribution flight, set seed 1) on their "
+      "scenarios, step on the idealised flight alone. All are judged on the same " +
+      std::to_string(first.robustness->variants) + " test variants (set seed " +
+      std::to_string(first.robustness->set_seed) + ") on " +
+      list_names(first.robustness->trajectories) + ", which none sees.");
+  if (const std::string floor = c.row_floor.sentence("one optimizer's training problems");
+      !floor.empty())
+    s.notes.push_back(floor);
   return s;
 }
 

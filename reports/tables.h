@@ -7,34 +7,28 @@
 #include <vector>
 
 #include "reports/analysis.h"
-#include "reports/benchmark_data.h"
 #include "reports/document.h"
 #include "reports/flights.h"
 
 namespace quadtune::reports {
 
-// The problem Google Benchmark's BM_TuneStep runs (bench/quadtune_bench.cpp).
-inline constexpr const char* kBenchmarkedProblem = "step";
-
-// Time per evaluation of each optimizer on one problem: from the Google Benchmark file where it
-// measured every one of them on this problem, otherwise from the records' wall_s.
-struct EvaluationCost {
-  std::string optimizer;
-  double seconds = 0.0;
-  bool from_benchmark = false;
-};
-std::vector<EvaluationCost> evaluation_costs(const ProblemAnalysis& analysis,
-                                             const BenchmarkFile* bench);
-
 Table accuracy_table(const ProblemAnalysis& analysis);
 Table target_table(const ProblemAnalysis& analysis);
+// Every optimizer against the problem's baseline.
 Table comparison_table(const ProblemAnalysis& analysis);
-Table cost_table(const ProblemAnalysis& analysis, const BenchmarkFile* bench);
-Table generalisation_table(const ProblemFlights& flights);
+// The --all-pairs matrix: a row and a numbered column per optimizer, by median J.
+Table pairwise_table(const PairwiseMatrix& matrix, const std::string& what);
+Table cost_table(const ProblemAnalysis& analysis);
+// The problem's own cost per evaluation on each path, and where each number came from.
+std::string problem_cost_note(const ProblemCosts& costs);
+Table nominal_flights_table(const ProblemFlights& flights);
 Table ranking_table(const CrossProblemRanking& ranking);
 
-std::string verdict_name(Verdict verdict);
 // Where the targets' base comes from: f_ref from the reference file, or the campaign's f*.
 std::string reference_sentence(const ProblemAnalysis& analysis);
+
+// Drops the columns (after the first) whose every cell is one of `empty` (e.g. "no survivor"),
+// and says which in the caption: a wide table that is mostly nothing reads better without them.
+void drop_empty_columns(Table& table, const std::vector<std::string>& empty);
 
 }  // namespace quadtune::reports

@@ -22,6 +22,9 @@ add_executable(quadtune-tests
   test_reference_table_cache.cpp
   test_single_flight.cpp
   test_statistics.cpp
+  test_significance.cpp
+  test_optimizer_cost.cpp
+  test_report_page.cpp
   test_runtime_profiles.cpp
   test_report.cpp
   test_cmaes.cpp
@@ -109,8 +112,9 @@ if(QUADTUNE_WITH_MPI)
   set_tests_properties(Mpi.CampaignOnTwoRanks PROPERTIES TIMEOUT 600)
 endif()
 
-# The report opened in headless Chromium: every figure loads, the page's script logs no error, and a
-# screenshot is kept in the build tree (tests/report-browser/screenshot.png).
+# The report opened in headless Chromium at 1400 px: every figure loads, no script error, nothing
+# wider than the window; a screenshot of the first screen is kept in the build tree
+# (tests/report-browser/first-screen.png).
 find_program(QUADTUNE_CHROMIUM NAMES chromium chromium-browser google-chrome)
 add_test(NAME Report.OpensInHeadlessChromium
   COMMAND ${CMAKE_COMMAND} -DQUADTUNE=$<TARGET_FILE:quadtune_cli> -DCHROMIUM=${QUADTUNE_CHROMIUM}

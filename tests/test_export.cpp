@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -19,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "reports/reference_optima.h"
 #include "tests/cli_runner.h"
 
 namespace {
@@ -271,6 +273,9 @@ TEST(Export, CocoFollowsTheLineRulesAndItsValuesReadBack) {
       std::smatch m;
       ASSERT_TRUE(std::regex_match(info[b], m, first_rule)) << info[b];
       const int id = std::stoi(m[1]);
+      // cocopp 2.7 reads 1-92 as noiseless and drops any id outside 1-92 and 101-130.
+      EXPECT_GE(id, 1);
+      EXPECT_LE(id, 92);
       const std::size_t dimension = std::stoul(m[2]);
       EXPECT_EQ(entry.path().filename().string(), "bbobexp_f" + std::to_string(id) + ".info");
       EXPECT_EQ(info[b + 1].substr(0, 2), "% ");
@@ -331,6 +336,101 @@ TEST(Export, CocoFollowsTheLineRulesAndItsValuesReadBack) {
     }
   }
   EXPECT_EQ(runs_seen, all.size());
+  // The README maps every problem to its funcId: loop:yaw its function_id, the sphere family its
+  // coco_function_id, both from the reference file.
+  const std::string readme = read_text(out / "README.md");
+  const nlohmann::json file = nlohmann::json::parse(
+      read_text(fs::path(QUADTUNE_SOURCE_DIR) / "configs" / "reference_optima.json"));
+  EXPECT_NE(
+      readme.find("| " + file["problems"]["loop:yaw"]["function_id"].dump() + " | loop:yaw |"),
+      std::string::npos)
+      << readme;
+  for (const char* sphere : {"sphere:3", "sphere:5"})
+    EXPECT_NE(readme.find("| " + file["test_functions"]["sphere"]["coco_function_id"].dump() +
+                          " | " + sphere + " |"),
+              std::string::npos)
+        << readme;
+  EXPECT_TRUE(fs::exists(
+      out / "pso" /
+      ("bbobexp_f" + file["test_functions"]["sphere"]["coco_function_id"].dump() + ".info")));
+}
+
+// FNV-1a (64-bit), computed here independently of the library.
+std::uint64_t fnv1a(const std::string& text) {
+  std::uint64_t h = 14695981039346656037ULL;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+// Every id of a campaign with test functions, quadrotor problems (the robust ones included) and
+// problems the reference file does not list lies in 1-92; the catalogued ones are the file's, the
+// rest the hash of their name into the file's range; no two problems share one unless they are
+// one family; and the ids do not depend on which other problems the campaign has.
+TEST(Export, CocoFunctionIdsAreInCocoppsNoiselessRangeAndStable) {
+  namespace r = quadtune::reports;
+  const nlohmann::json file = nlohmann::json::parse(
+      read_text(fs::path(QUADTUNE_SOURCE_DIR) / "configs" / "reference_optima.json"));
+  const std::vector<std::string> problems = {"step",
+                                             "step18",
+                                             "loop:position",
+                                             "loop:altitude",
+                                             "loop:attitude",
+                                             "loop:yaw",
+                                             "robust:step",
+                                             "robust:step+climb",
+                                             "robust:figure8+helix",
+                                             "sphere:3",
+                                             "sphere:10",
+                                             "rosenbrock:5",
+                                             "rastrigin:4",
+                                             "ackley:2",
+                                             "ellipsoid:6",
+                                             "ellipsoid_rotated:6",
+                                             "my:own problem"};
+  const std::map<std::string, int> ids = r::coco_ids(problems, r::ReferenceOptima::builtin());
+  ASSERT_EQ(ids.size(), problems.size());
+  const int first = file["coco"]["uncatalogued_first"], last = file["coco"]["uncatalogued_last"];
+  std::map<int, std::string> family_of_id;
+  for (const std::string& p : problems) {
+    SCOPED_TRACE(p);
+    const int id = ids.at(p);
+    EXPECT_GE(id, 1);
+    EXPECT_LE(id, 92);
+    const std::string family = p.substr(0, p.find(':'));
+    if (file["problems"].contains(p)) {
+      EXPECT_EQ(id, file["problems"][p]["function_id"].get<int>());
+    } else if (file["test_functions"].contains(family)) {
+      EXPECT_EQ(id, file["test_functions"][family]["coco_function_id"].get<int>());
+    } else {
+      // Uncatalogued: the hash, unless it collided with another name of this campaign.
+      EXPECT_GE(id, first);
+      EXPECT_LE(id, last);
+      const int hashed =
+          first + static_cast<int>(fnv1a(p) % static_cast<std::uint64_t>(last - first + 1));
+      EXPECT_EQ(id, hashed);
+    }
+    const std::string key = file["problems"].contains(p) ? p : family;
+    const auto [it, fresh] = family_of_id.emplace(id, key);
+    if (!fresh) {
+      EXPECT_EQ(it->second, key) << "id " << id << " shared";
+    }
+  }
+  // The same ids with the problems in another order or a few left out.
+  const std::map<std::string, int> fewer = r::coco_ids(
+      {"my:own problem", "robust:step+climb", "sphere:3"}, r::ReferenceOptima::builtin());
+  for (const auto& [p, id] : fewer) EXPECT_EQ(id, ids.at(p)) << p;
+  // Two names that hash alike in one export: the later (by name) takes the next free id.
+  std::vector<std::string> many;
+  for (int i = 0; i <= last - first; ++i) many.push_back("user:" + std::to_string(i));
+  const std::map<std::string, int> crowded = r::coco_ids(many, r::ReferenceOptima::builtin());
+  std::set<int> distinct;
+  for (const auto& [p, id] : crowded) distinct.insert(id);
+  EXPECT_EQ(distinct.size(), many.size());
+  many.push_back("user:one too many");
+  EXPECT_THROW(r::coco_ids(many, r::ReferenceOptima::builtin()), std::invalid_argument);
 }
 
 // A CSV line's fields, with RFC 4180 quotes.

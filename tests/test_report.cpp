@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <regex>
 #include <set>
@@ -192,7 +193,8 @@ std::string problem_of(const std::string& figure) {
 std::map<std::string, double> generalisation_j(const std::string& md, const std::string& problem,
                                                const std::string& scenario) {
   std::map<std::string, double> out;
-  const std::size_t section = md.find("(" + problem + ": generalisation)");
+  const std::size_t section =
+      md.find("(" + problem + ": the paper's trajectories, flown once, nominally)");
   const std::size_t header = md.find("| gains | seed |", section);
   if (section == std::string::npos || header == std::string::npos) return out;
   std::istringstream lines(md.substr(header));
@@ -271,14 +273,20 @@ TEST(Report, HasEveryTableAndFigureWellFormed) {
   const std::string html = read_file(report.dir / "index.html");
   EXPECT_GE(matches(html, "(<table>)").size(), 5u * kProblems.size() + 2);
   for (const char* header : {"median J", "IQR", "diverged best points", "ERT (evaluations)",
-                             "p (Holm)", "per evaluation (records)", "J on helix", "mean rank"})
+                             "p (Holm)", "optimizer overhead per evaluation", "cost per run",
+                             "wall time per run (context)", "J on helix", "mean rank"})
     EXPECT_NE(html.find(header), std::string::npos) << header;
   const std::vector<std::string> images = matches(html, "<img src=\"([^\"]+)\"");
   EXPECT_EQ(images.size(), expected.size() - 2);
   for (const std::string& image : images) EXPECT_TRUE(fs::exists(report.dir / image)) << image;
   EXPECT_EQ(html.find("http://"), std::string::npos);
   EXPECT_EQ(html.find("https://"), std::string::npos);
-  EXPECT_NE(html.find("data-status=\"pending\""), std::string::npos);
+  // No checking text in the page (tests/report/run_browser_test.cmake checks it from outside),
+  // and the title is the campaign folder's path where the config has no name.
+  EXPECT_EQ(html.find("Page check"), std::string::npos);
+  EXPECT_NE(
+      html.find("<title>quadtune report: " + fs::absolute(campaign_dir()).string() + "</title>"),
+      std::string::npos);
 
   // The Markdown: the same figures by relative link, and pipe tables.
   const std::vector<std::string> links = matches(md, R"(!\[[^\]]*\]\(([^)]+)\))");
@@ -296,6 +304,12 @@ TEST(Report, HasEveryTableAndFigureWellFormed) {
     EXPECT_NE(md.find(manifest["provenance"][key].get<std::string>()), std::string::npos) << key;
 }
 
+std::string printed(const char* format, double value) {
+  char text[64];
+  std::snprintf(text, sizeof(text), format, value);
+  return text;
+}
+
 TEST(Report, HeadingsOpenWithFindingsFromTheDataAndARerunReplacesTheReport) {
   const Report report = make_report("findings");
   ASSERT_EQ(report.cli.status, 0) << report.cli.err;
@@ -306,15 +320,27 @@ TEST(Report, HeadingsOpenWithFindingsFromTheDataAndARerunReplacesTheReport) {
     const auto best =
         std::min_element(medians.begin(), medians.end(),
                          [](const auto& a, const auto& b) { return a.second < b.second; });
-    // The accuracy heading names the optimizer with the lowest median, found here independently.
-    const std::string heading = "### " + best->first + " has the lowest median final J";
+    // Three seeds and three tests against fpa: the least Holm p is 3 * 2 / C(6, 3) = 0.3, so the
+    // accuracy heading names no winner, only the range measured from the lowest median, found
+    // here independently.
+    const std::string heading = "### Median final J over 3 seeds runs from " +
+                                printed("%.4g", best->second) + " (" + best->first + ")";
     const std::size_t at = md.find(heading);
     ASSERT_NE(at, std::string::npos) << problem << ": expected '" << heading << "'";
-    EXPECT_NE(md.find("(" + problem + ": accuracy)", at), std::string::npos);
+    EXPECT_NE(md.find("so few seeds cannot separate them (" + problem + ": accuracy)", at),
+              std::string::npos);
+    EXPECT_NE(md.find("### So few seeds cannot separate any optimizer from fpa (rank-sum, Holm, 3 "
+                      "seeds) (" +
+                      problem + ": statistics)"),
+              std::string::npos);
+    EXPECT_NE(md.find("Too few seeds to separate the optimizers' final J: with 3 seeds the "
+                      "smallest rank-sum p is 0.1, 0.3 after Holm over 3 comparisons, above 0.05; "
+                      "5 seeds could reach it."),
+              std::string::npos);
   }
   // Every heading below the title opens with a sentence, not a bare topic.
   for (const std::string& heading : matches(md, "\n#{2,3} ([^\n]+)")) {
-    if (heading == "Provenance") continue;
+    if (heading == "Provenance" || heading == "Contents") continue;
     EXPECT_GT(heading.size(), 25u) << heading;
   }
 
@@ -324,33 +350,112 @@ TEST(Report, HeadingsOpenWithFindingsFromTheDataAndARerunReplacesTheReport) {
       run_quadtune("report " + campaign_dir().string() + " --out " + report.dir.string());
   ASSERT_EQ(again.status, 0) << again.err;
   EXPECT_FALSE(fs::exists(report.dir / "figures" / "stale.svg"));
-  EXPECT_EQ(read_file(report.dir / "report.md"), md);
+  // The same but for the timed cost of the problems, which the report measures afresh.
+  const auto without_costs = [](const std::string& text) {
+    return std::regex_replace(text, std::regex("[0-9.]+ (ns|us|ms|s)\\b"), "T");
+  };
+  EXPECT_EQ(without_costs(read_file(report.dir / "report.md")), without_costs(md));
+}
+
+// A copy of the campaign whose records are rewritten by `edit`, and whose config by `manifest`.
+template <typename Edit>
+fs::path edited_campaign(const std::string& name, Edit edit,
+                         const std::function<void(nlohmann::json&)>& manifest = {}) {
+  const fs::path dir = scratch(name) / "campaign";
+  fs::create_directories(dir);
+  nlohmann::json m = nlohmann::json::parse(read_file(campaign_dir() / "campaign.json"));
+  if (manifest) manifest(m);
+  write_file(dir / "campaign.json", m.dump(2));
+  std::istringstream lines(read_file(campaign_dir() / "results.jsonl"));
+  std::string line, text;
+  while (std::getline(lines, line))
+    for (const nlohmann::json& j : edit(nlohmann::json::parse(line))) text += j.dump() + "\n";
+  write_file(dir / "results.jsonl", text);
+  return dir;
+}
+
+// Twelve seeds of step, pso always far below the rest: the finding names it, and the test
+// against fpa says it is significantly lower, with the seeds named.
+TEST(Report, EnoughSeedsNameTheWinnerAndTheTest) {
+  const fs::path campaign = edited_campaign("twelve-seeds", [](nlohmann::json j) {
+    std::vector<nlohmann::json> out;
+    if (j["problem"] != "step") return out;
+    for (int copy = 0; copy < 4; ++copy) {
+      nlohmann::json k = j;
+      k["seed"] = j["seed"].get<std::uint64_t>() + static_cast<std::uint64_t>(copy);
+      const double base = k["optimizer"] == "pso" ? 0.05 : 0.5;
+      k["best_f"] = base + 0.001 * (copy + 1) + 1e-6 * (j["seed"].get<std::uint64_t>() % 997);
+      k["history"] = nlohmann::json::array({nlohmann::json::array({1, k["best_f"]})});
+      out.push_back(k);
+    }
+    return out;
+  });
+  const CliResult r = run_quadtune("report " + campaign.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string md = read_file(campaign / "report" / "report.md");
+  EXPECT_NE(md.find("### pso has the lowest median final J, 0.05"), std::string::npos);
+  EXPECT_NE(md.find(" over 12 seeds, against 0.5"), std::string::npos);
+  EXPECT_NE(md.find("for fpa (the baseline) (step: accuracy)"), std::string::npos);
+  EXPECT_NE(md.find("### Against fpa (rank-sum, Holm, 12 seeds), pso is significantly lower"),
+            std::string::npos);
+  // The first screen says who, by how much and that it is significant.
+  const std::size_t answers = md.find("| step | 12 seeds, budget 60 | pso, median J 0.05");
+  ASSERT_NE(answers, std::string::npos);
+  EXPECT_LT(answers, md.find("## Contents"));
+  const std::string row = md.substr(answers, md.find('\n', answers) - answers);
+  EXPECT_NE(row.find("| fpa (baseline) 0.5"), std::string::npos) << row;
+  EXPECT_NE(row.find("| yes: p (Holm) "), std::string::npos) << row;
 }
 
 TEST(Report, CostsComeFromAGoogleBenchmarkFileWhenGiven) {
   const fs::path bench = scratch("bench") / "bench.json";
-  // As quadtune-bench writes it: BM_TuneStep's name with its run options, its real time per run
-  // and its evaluations counter.
+  // As quadtune-bench writes them: the problem's own cost per point on the scalar and the batch
+  // path of step.
   write_file(bench, R"({"context": {"git_revision": "abc123"}, "benchmarks": [
-    {"name": "BM_TuneStep/pso/iterations:1/real_time", "run_type": "iteration", "iterations": 1, "real_time": 750.0,
-     "cpu_time": 740.0, "time_unit": "ms", "best_J": 0.5, "evaluations": 200},
-    {"name": "BM_TuneStep/fpa/iterations:1/real_time", "run_type": "iteration", "iterations": 1, "real_time": 1500.0,
-     "cpu_time": 1490.0, "time_unit": "ms", "best_J": 0.6, "evaluations": 200},
-    {"name": "BM_TuneStep/ga/iterations:1/real_time", "run_type": "iteration", "iterations": 1, "real_time": 1000.0,
-     "cpu_time": 990.0, "time_unit": "ms", "best_J": 0.6, "evaluations": 200},
-    {"name": "BM_TuneStep/random/iterations:1/real_time", "run_type": "iteration", "iterations": 1, "real_time": 2000.0,
-     "cpu_time": 1990.0, "time_unit": "ms", "best_J": 0.9, "evaluations": 200}]})");
+    {"name": "BM_StepEvaluation", "run_type": "iteration", "iterations": 100, "real_time": 3.0,
+     "cpu_time": 3.0, "time_unit": "ms", "s_per_eval": 0.003},
+    {"name": "BM_StepBatch/8", "run_type": "iteration", "iterations": 100, "real_time": 3.2,
+     "cpu_time": 3.2, "time_unit": "ms", "s_per_eval": 0.0004}]})");
   const Report report = make_report("with-bench", "--bench " + bench.string());
   ASSERT_EQ(report.cli.status, 0) << report.cli.err;
   const std::string md = read_file(report.dir / "report.md");
-  // 750 ms / 200 evaluations and 2000 ms / 200, the cheapest and the dearest.
-  EXPECT_NE(md.find("pso is the cheapest per evaluation at 3.75 ms and random the dearest at 10 ms "
-                    "(from Google Benchmark)"),
+  // Every optimizer of this campaign sends its points down the batch path: only that one is priced.
+  EXPECT_NE(md.find("The problem's own cost per evaluation on step: batch path 400 us per point "
+                    "(8 points a call) (batch: Google Benchmark BM_StepBatch/8)."),
             std::string::npos);
-  EXPECT_NE(md.find("| pso |"), std::string::npos);
   EXPECT_NE(md.find("abc123"), std::string::npos);
-  // loop:yaw is not what BM_TuneStep measures: its costs come from the records.
-  EXPECT_NE(md.find("(from the records' wall time) (loop:yaw: cost)"), std::string::npos);
+  // Each optimizer's cost per run on step, computed here from its records and the benchmark: its
+  // own CPU time plus its points' cost on their paths, median over the seeds.
+  std::map<std::string, std::vector<double>> per_run;
+  std::istringstream lines(read_file(campaign_dir() / "results.jsonl"));
+  std::string line;
+  while (std::getline(lines, line)) {
+    const nlohmann::json rec = nlohmann::json::parse(line);
+    if (rec["problem"] != "step") continue;
+    const nlohmann::json& calls = rec["cost"]["calls"];
+    per_run[rec["optimizer"]].push_back(
+        rec["cost"]["optimizer_cpu_s"].get<double>() +
+        0.003 * (calls["objective"].get<double>() + calls["residuals"].get<double>()) +
+        0.0004 * calls["batch_points"].get<double>());
+  }
+  const std::size_t table =
+      md.find("| optimizer | evaluations (mean) | paths |", md.find("(step: cost)"));
+  ASSERT_NE(table, std::string::npos);
+  for (auto& [optimizer, v] : per_run) {
+    std::sort(v.begin(), v.end());
+    const double seconds = v[1];  // three seeds
+    const std::string cell =
+        seconds >= 1 ? printed("%.3g s", seconds) : printed("%.3g ms", seconds * 1e3);
+    const std::size_t row = md.find("| " + optimizer + " | ", table);
+    ASSERT_NE(row, std::string::npos) << optimizer;
+    EXPECT_NE(md.substr(row, md.find('\n', row) - row).find("| " + cell + " |"), std::string::npos)
+        << optimizer << ": " << cell << " in " << md.substr(row, md.find('\n', row) - row);
+  }
+  // loop:yaw is not in the benchmark: its cost is timed by the report.
+  EXPECT_NE(md.find("The problem's own cost per evaluation on loop:yaw: batch path"),
+            std::string::npos);
+  EXPECT_NE(md.find("(batch: timed by the report, thread CPU time over at least 0.2 s a path)"),
+            std::string::npos);
 }
 
 TEST(Report, ACorruptLineIsSkippedWithAWarningNamingIt) {
@@ -384,12 +489,6 @@ double reference_optimum(const std::string& problem) {
   const nlohmann::json file = nlohmann::json::parse(
       read_file(fs::path(QUADTUNE_SOURCE_DIR) / "configs" / "reference_optima.json"));
   return file["problems"][problem]["f_ref"];
-}
-
-std::string printed(const char* format, double value) {
-  char text[64];
-  std::snprintf(text, sizeof(text), format, value);
-  return text;
 }
 
 TEST(Report, FixedTargetsComeFromTheReferenceOptimaAndTheProfilesAreExplained) {
@@ -445,7 +544,7 @@ TEST(Report, ARunBelowTheReferenceOptimumIsFlagged) {
                            ". Update configs/reference_optima.json";
   EXPECT_NE(md.find(flag), std::string::npos) << flag;
   // Also in the overview, and the targets stay f_ref's.
-  EXPECT_LT(md.find("Below f_ref: 1 run(s) on step"), md.find("(step: fixed target)"));
+  EXPECT_LT(md.find("Below f_ref: 1 run(s) on step"), md.find("## Contents"));
   EXPECT_NE(md.find("f_ref(1+10^-0) = " + printed("%.5g", 2 * f_ref)), std::string::npos);
 }
 
@@ -483,6 +582,11 @@ TEST(Report, BadInputExitsWithStatusTwoAndOneLine) {
   expect_usage_error("report " + (root / "nowhere").string(), "does not exist", root / "nowhere");
   expect_usage_error("report", "dir is required", {});
   expect_usage_error("report " + campaign_dir().string() + " --colour red", "--colour", {});
+  expect_usage_error(
+      "report " + campaign_dir().string() + " --out " + out.string() + " --baseline cmaes",
+      "--baseline cmaes did not run in this campaign (its optimizers: fpa, pso, "
+      "ga, random)",
+      out);
 
   const std::string good = "report " + campaign_dir().string() + " --out " + out.string();
   expect_usage_error(good + " --bench " + (root / "missing.json").string(), "cannot read --bench",
@@ -501,6 +605,57 @@ TEST(Report, BadInputExitsWithStatusTwoAndOneLine) {
   expect_usage_error("report " + campaign_dir().string() + " --out " + occupied.string(),
                      "not a report", {});
   EXPECT_EQ(read_file(occupied / "notes.txt"), "mine");
+}
+
+// --baseline tests against the one named; --all-pairs adds the matrix; the config's name titles
+// the page.
+TEST(Report, TheBaselineIsChosenAndAllPairsAreTested) {
+  const Report report = make_report("baseline", "--baseline pso --all-pairs");
+  ASSERT_EQ(report.cli.status, 0) << report.cli.err;
+  const std::string md = read_file(report.dir / "report.md");
+  EXPECT_NE(md.find("The baseline is pso: chosen with --baseline"), std::string::npos);
+  EXPECT_NE(md.find("rank-sum test of each optimizer's final J against pso (chosen with "
+                    "--baseline), Holm-corrected over the 3 comparisons"),
+            std::string::npos);
+  EXPECT_NE(md.find("| optimizer | seeds | median J | pso median J |"), std::string::npos);
+  // The matrix: a numbered column per optimizer, Holm over all 6 pairs.
+  EXPECT_NE(md.find("Holm-corrected over all 6 pairs"), std::string::npos);
+  EXPECT_NE(md.find("| optimizer | 1 | 2 | 3 | 4 |"), std::string::npos);
+  EXPECT_NE(md.find("All pairs: Too few seeds to separate any pair"), std::string::npos);
+  // The robustness tests are against pso too.
+  EXPECT_NE(md.find("| failure rate against pso |"), std::string::npos);
+}
+
+TEST(Report, WithoutFpaTheBestByMedianIsTheBaselineAndTheConfigNamesThePage) {
+  const fs::path campaign = edited_campaign(
+      "no-fpa",
+      [](nlohmann::json j) {
+        return j["optimizer"] == "fpa" ? std::vector<nlohmann::json>{}
+                                       : std::vector<nlohmann::json>{j};
+      },
+      [](nlohmann::json& m) { m["config"]["name"] = "three optimizers, no fpa"; });
+  const CliResult r = run_quadtune("report " + campaign.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string md = read_file(campaign / "report" / "report.md");
+  const std::string html = read_file(campaign / "report" / "index.html");
+  EXPECT_EQ(md.rfind("# quadtune report: three optimizers, no fpa\n", 0), 0u);
+  EXPECT_NE(html.find("<title>quadtune report: three optimizers, no fpa</title>"),
+            std::string::npos);
+  for (const std::string& problem : kProblems) {
+    std::map<std::string, double> medians = medians_from_records(problem);
+    medians.erase("fpa");
+    const auto best =
+        std::min_element(medians.begin(), medians.end(),
+                         [](const auto& a, const auto& b) { return a.second < b.second; });
+    EXPECT_NE(md.find("The baseline is " + best->first +
+                      ": the lowest median final J, since fpa did not run"),
+              std::string::npos)
+        << problem;
+  }
+  // Two or more optimizers: tests, and never "no fpa".
+  EXPECT_NE(md.find("| optimizer | seeds | median J |"), std::string::npos);
+  EXPECT_EQ(md.find("| no fpa |"), std::string::npos);
+  EXPECT_EQ(md.find("did not run on this problem, so no optimizer is tested"), std::string::npos);
 }
 
 }  // namespace

@@ -2,13 +2,15 @@
 // its policy for malformed values, the ranking (failure rate first, then the survivors' mean J,
 // medians over seeds, a null after every number), its tables; and in the report of a campaign
 // whose records carry held_out, every table and figure, the leader the test computes itself from
-// results.jsonl, and the nominal-against-robust table exactly when step and robust:step are both
-// there. A campaign without held_out still reports, with one line saying so.
+// results.jsonl (or, with too few seeds to separate any, none named), and the training problems
+// (step and every robust:... one) side by side exactly when two of them are there. A campaign
+// without held_out still reports, with one line saying so.
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 #include <map>
@@ -128,19 +130,59 @@ std::string leader_from_records(const fs::path& campaign, const std::string& pro
   return best;
 }
 
-// The side-by-side headline that the records call for.
-std::string training_headline_from_records(const fs::path& campaign) {
-  const auto nominal_keys = keys_from_records(campaign, "step");
-  bool all_tied = nominal_keys.size() > 1;
-  for (const auto& k : nominal_keys) all_tied = all_tied && k.second == nominal_keys[0].second;
-  const std::string nominal = leader_from_records(campaign, "step");
-  const std::string robust = leader_from_records(campaign, "robust:step");
-  if (nominal == robust)
-    return "## Robust training does not change the winner: " + nominal + " ranks first";
-  if (all_tied)
-    return "## Robust training finds a winner where nominal training has none: trained on step, "
-           "every optimizer ties";
-  return "## Robust training changes the winner: " + nominal + " ranks first trained on step";
+// Each training problem's failure rate over all its records (every optimizer and seed), from
+// results.jsonl itself, lowest first.
+std::vector<std::pair<double, std::string>> pooled_rates_from_records(const fs::path& campaign) {
+  std::map<std::string, std::vector<double>> rates;
+  std::istringstream lines(read_text(campaign / "results.jsonl"));
+  std::string line;
+  while (std::getline(lines, line)) {
+    const json rec = json::parse(line);
+    const std::string problem = rec["problem"];
+    if (!rec.contains("held_out") || (problem != "step" && problem.rfind("robust:", 0) != 0))
+      continue;
+    rates[problem].push_back(rec["held_out"]["failure_rate"]);
+  }
+  std::vector<std::pair<double, std::string>> out;
+  for (const auto& [problem, v] : rates) {
+    double sum = 0.0;
+    for (double x : v) sum += x;
+    out.push_back({sum / static_cast<double>(v.size()), problem});
+  }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  return out;
+}
+
+std::string percent(double fraction) {
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.3g%%", 100.0 * fraction);
+  return text;
+}
+
+// The side-by-side headline that the records call for: the pooled failure rates, lowest first,
+// each with the problem it was trained on.
+std::vector<std::string> training_headline_parts(const fs::path& campaign) {
+  std::vector<std::string> parts = {
+      "## The test set's failure rate, over every optimizer and seed: "};
+  for (const auto& [rate, problem] : pooled_rates_from_records(campaign)) {
+    parts.push_back(percent(rate) + " [");
+    parts.push_back("] trained on " + problem);
+  }
+  return parts;
+}
+
+// The parts appear in `md` in order, on the line of the first.
+void expect_in_order(const std::string& md, const std::vector<std::string>& parts) {
+  const std::size_t start = md.find(parts.front());
+  ASSERT_NE(start, std::string::npos) << parts.front();
+  const std::string line = md.substr(start, md.find('\n', start) - start);
+  std::size_t at = 0;
+  for (const std::string& part : parts) {
+    const std::size_t found = line.find(part, at);
+    ASSERT_NE(found, std::string::npos) << part << " in " << line;
+    at = found + part.size();
+  }
 }
 
 // --- the reader, the ranking and the tables, in process -----------------------------------------
@@ -236,7 +278,7 @@ TEST(RobustnessReport, AMalformedHeldOutMakesTheLineNotARecordWithAWarning) {
       << data.warnings[0];
 }
 
-TEST(RobustnessReport, RanksByFailureRateThenMeanJWithNullsLastAndTestsAgainstFpa) {
+TEST(RobustnessReport, RanksByFailureRateThenMeanJWithNullsLastAndTestsAgainstTheBaseline) {
   // fpa fails least; pso and ga fail alike, and ga has the lower J except for a null median.
   std::vector<json> records;
   for (unsigned seed = 1; seed <= 5; ++seed) {
@@ -248,7 +290,7 @@ TEST(RobustnessReport, RanksByFailureRateThenMeanJWithNullsLastAndTestsAgainstFp
                held_out_with(0.25, seed <= 3 ? std::nullopt : std::optional<double>(0.01))));
   }
   const r::CampaignData data = campaign_of(records);
-  const std::optional<r::ProblemRobustness> p = r::analyse_robustness(data, "step");
+  const std::optional<r::ProblemRobustness> p = r::analyse_robustness(data, "step", "fpa");
   ASSERT_TRUE(p);
   ASSERT_EQ(p->ranked.size(), 3u);
   EXPECT_EQ(p->ranked[0].optimizer, "fpa");
@@ -256,13 +298,16 @@ TEST(RobustnessReport, RanksByFailureRateThenMeanJWithNullsLastAndTestsAgainstFp
   EXPECT_EQ(p->ranked[2].optimizer, "ga");
   EXPECT_FALSE(p->ranked[2].median_mean_j);
   EXPECT_NEAR(p->ranked[1].median_mean_j.value(), 0.063, 1e-12);
-  // Five seeds each, every pso rate above every fpa rate (tied within each sample, so the normal
-  // approximation: z = 12 / sqrt(25 / 12 (11 - 240 / 90)), p = 0.0040); pso and ga have the same
-  // rates, so Holm doubles both p-values, and both lose on the failure rate.
+  // Five seeds each, every pso rate above every fpa rate (tied within each sample; exact, the one
+  // split of C(10, 5) = 252 on each side: p = 2 / 252); pso and ga have the same rates, so Holm
+  // doubles both p-values, and both lose on the failure rate. The baseline is fpa (asked for).
+  EXPECT_EQ(p->baseline, "fpa");
   const r::Comparison& pso = p->find("pso")->failure_test.value();
   EXPECT_EQ(pso.verdict, r::Verdict::lost);
-  EXPECT_NEAR(pso.p_value, 0.00397, 5e-5);
+  EXPECT_EQ(pso.against, "fpa");
+  EXPECT_NEAR(pso.p_value, 2.0 / 252.0, 1e-12);
   EXPECT_DOUBLE_EQ(pso.p_holm, 2 * pso.p_value);
+  EXPECT_TRUE(p->floor.can_separate());
   EXPECT_EQ(p->find("ga")->failure_test.value().verdict, r::Verdict::lost);
   EXPECT_FALSE(p->find("fpa")->failure_test);
   // Every table has a row per optimizer and a cell per header.
@@ -271,8 +316,18 @@ TEST(RobustnessReport, RanksByFailureRateThenMeanJWithNullsLastAndTestsAgainstFp
     ASSERT_EQ(t.rows.size(), 3u) << t.caption;
     for (const auto& row : t.rows) EXPECT_EQ(row.size(), t.header.size()) << t.caption;
   }
-  EXPECT_EQ(r::robustness_ranking_table(*p).rows[2][8], "no survivor");
-  EXPECT_EQ(r::robustness_finding(*p).rfind("fpa ranks first on step's test set", 0), 0u);
+  EXPECT_EQ(r::robustness_ranking_table(*p).rows[2][6], "no survivor");
+  EXPECT_EQ(r::robustness_ranking_table(*p).rows[0][5], "baseline");
+  const std::string finding = r::robustness_finding(*p);
+  EXPECT_EQ(finding.rfind("fpa fails least, a median 0% [0%, 0%] of step's 128 test flights (5 "
+                          "seeds)",
+                          0),
+            0u)
+      << finding;
+  // Against another baseline the tests change sides; without one asked for, the leader.
+  EXPECT_EQ(r::analyse_robustness(data, "step", "pso")->find("fpa")->failure_test->verdict,
+            r::Verdict::won);
+  EXPECT_EQ(r::analyse_robustness(data, "step")->baseline, "fpa");
   // No record of robust:step, and so no side-by-side table to make.
   EXPECT_FALSE(r::analyse_robustness(data, "robust:step"));
 }
@@ -287,56 +342,64 @@ TEST(RobustnessReport, MediansPutNullsAfterEveryNumber) {
   EXPECT_EQ(r::median_of_present({O(1), O(), O()}).value(), 1.0);
 }
 
-TEST(RobustnessReport, TheTrainingTableSaysWhetherTheWinnerChanges) {
+TEST(RobustnessReport, TheTrainingProblemsStandSideBySideOnTheSameTestSet) {
+  // step fails most, robust:step less, robust:step+climb least; a problem that is neither step
+  // nor robust (loop:yaw) is not a training problem of the comparison.
   std::vector<json> records;
-  for (unsigned seed = 1; seed <= 4; ++seed) {
-    // On step pso leads; robust:step lowers ga's failures below everyone's.
-    records.push_back(record("fpa", "step", seed, held_out_with(0.5, 0.1)));
-    records.push_back(record("pso", "step", seed, held_out_with(0.25, 0.08)));
-    records.push_back(record("ga", "step", seed, held_out_with(0.75, 0.07)));
-    records.push_back(record("fpa", "robust:step", seed, held_out_with(0.25, 0.1)));
-    records.push_back(record("pso", "robust:step", seed, held_out_with(0.25, 0.09)));
-    records.push_back(record("ga", "robust:step", seed, held_out_with(0.0, 0.09)));
-  }
-  const r::CampaignData data = campaign_of(records);
-  const auto nominal = r::analyse_robustness(data, "step");
-  const auto robust = r::analyse_robustness(data, "robust:step");
-  ASSERT_TRUE(nominal && robust);
-  const r::TrainingComparison c = r::compare_training(data, *nominal, *robust);
-  ASSERT_EQ(c.rows.size(), 3u);
-  const r::Table t = r::training_table(c);
-  for (const auto& row : t.rows) EXPECT_EQ(row.size(), t.header.size());
-  EXPECT_EQ(t.rows[2][0], "ga");
-  EXPECT_EQ(t.rows[2][4], "3");  // last on step
-  EXPECT_EQ(t.rows[2][8], "1");  // first on robust:step
-  const std::string finding = r::training_finding(c);
-  EXPECT_EQ(finding.rfind("Robust training changes the winner: pso ranks first trained on step", 0),
-            0u)
-      << finding;
-  EXPECT_NE(finding.find("ga trained on robust:step"), std::string::npos) << finding;
-  EXPECT_NE(finding.find("lowers the median failure rate for 2 of 3 optimizers"), std::string::npos)
-      << finding;
-
-  // Every step-trained optimizer failing every flight: no winner on step to name.
-  std::vector<json> all_fail;
   for (unsigned seed = 1; seed <= 4; ++seed)
     for (const char* o : {"fpa", "pso", "ga"}) {
-      all_fail.push_back(record(o, "step", seed, held_out_with(1.0, std::nullopt)));
-      all_fail.push_back(
-          record(o, "robust:step", seed, held_out_with(std::string(o) == "ga" ? 0.0 : 0.5, 0.1)));
+      records.push_back(record(o, "step", seed, held_out_with(0.5 + 0.0625 * (seed % 2), 0.1)));
+      records.push_back(record(o, "robust:step", seed, held_out_with(0.25, 0.09)));
+      records.push_back(
+          record(o, "robust:step+climb", seed, held_out_with(seed == 1 ? 0.0625 : 0.0, 0.08)));
+      records.push_back(record(o, "loop:yaw", seed, held_out_with(0.9, 0.2)));
     }
-  const r::CampaignData tied = campaign_of(all_fail);
-  const auto tied_nominal = r::analyse_robustness(tied, "step");
-  const auto tied_robust = r::analyse_robustness(tied, "robust:step");
-  ASSERT_TRUE(tied_nominal && tied_robust);
-  const std::string none =
-      r::training_finding(r::compare_training(tied, *tied_nominal, *tied_robust));
-  EXPECT_EQ(none.rfind("Robust training finds a winner where nominal training has none: trained on "
-                       "step, every optimizer ties on the test set",
-                       0),
-            0u)
-      << none;
-  EXPECT_NE(none.find("ga ranks first"), std::string::npos) << none;
+  const r::CampaignData data = campaign_of(records);
+  std::vector<std::optional<r::ProblemRobustness>> all;
+  for (const char* problem : {"robust:step+climb", "loop:yaw", "step", "robust:step"})
+    all.push_back(r::analyse_robustness(data, problem));
+  std::vector<const r::ProblemRobustness*> pointers;
+  for (const auto& p : all) pointers.push_back(&*p);
+  const std::optional<r::TrainingComparison> c = r::compare_training(data, pointers);
+  ASSERT_TRUE(c);
+  // step first, then the robust ones in the order given; loop:yaw left out.
+  ASSERT_EQ(c->problems.size(), 3u);
+  EXPECT_EQ(c->problems[0].robustness->problem, "step");
+  EXPECT_EQ(c->problems[1].robustness->problem, "robust:step+climb");
+  EXPECT_EQ(c->problems[2].robustness->problem, "robust:step");
+  // Pooled over the 12 records of each: the mean failure rate, and per trajectory the same.
+  EXPECT_NEAR(c->problems[0].mean_failure_rate, 0.5 + 0.0625 / 2, 1e-12);
+  EXPECT_NEAR(c->problems[1].mean_failure_rate, 0.0625 / 4, 1e-12);
+  EXPECT_NEAR(c->problems[2].mean_failure_rate, 0.25, 1e-12);
+  EXPECT_EQ(c->problems[0].failure_rates.size(), 12u);
+  ASSERT_EQ(c->problems[0].trajectories.size(), 4u);
+  EXPECT_NEAR(c->problems[2].trajectories[2].mean_failure_rate, 0.25, 1e-12);
+  EXPECT_LE(c->problems[0].failure_interval.low, c->problems[0].mean_failure_rate);
+  EXPECT_GE(c->problems[0].failure_interval.high, c->problems[0].mean_failure_rate);
+  // Every pair of problems tested on the pooled records (12 against 12, significant), and each
+  // optimizer's pairs (4 seeds against 4, Holm over 9 tests: 9 * 2 / 70 > 0.05, so none can be).
+  EXPECT_EQ(c->pooled_tests.size(), 3u);
+  for (const r::Comparison& t : c->pooled_tests) EXPECT_NE(t.verdict, r::Verdict::tie);
+  ASSERT_EQ(c->rows.size(), 3u);
+  EXPECT_EQ(c->rows[0].tests.size(), 3u);
+  EXPECT_FALSE(c->row_floor.can_separate());
+  const r::Table pooled = r::training_table(*c);
+  ASSERT_EQ(pooled.rows.size(), 3u);
+  for (const auto& row : pooled.rows) EXPECT_EQ(row.size(), pooled.header.size());
+  EXPECT_EQ(pooled.header[2], "step: failure rate");
+  const r::Table per = r::training_optimizer_table(*c);
+  ASSERT_EQ(per.rows.size(), 3u);
+  for (const auto& row : per.rows) EXPECT_EQ(row.size(), per.header.size());
+  EXPECT_EQ(per.header.back(), "robust:step against robust:step+climb");
+  // The finding: lowest failure rate first, every pair significant.
+  const std::string finding = r::training_finding(*c);
+  const std::size_t climb = finding.find("trained on robust:step+climb");
+  const std::size_t robust = finding.find("trained on robust:step and");
+  const std::size_t nominal = finding.find("trained on step;");
+  EXPECT_TRUE(climb < robust && robust < nominal) << finding;
+  EXPECT_NE(finding.find("every pair significant"), std::string::npos) << finding;
+  // One training problem alone: nothing to set beside it.
+  EXPECT_FALSE(r::compare_training(data, {pointers[2]}));
 }
 
 // --- the report of a real small campaign
@@ -444,10 +507,12 @@ void expect_robustness_part(const Report& rep, const std::string& problem) {
   for (const char* topic : {": robustness on the test set)", ": test-set failures per trajectory)",
                             ": test-set effort and saturation)"})
     EXPECT_EQ(occurrences(rep.md, "(" + problem + topic), 1u) << problem << topic;
-  for (const char* header : {"| rank | optimizer | seeds | median failure rate |",
-                             "| optimizer | step: failure rate | figure8: failure rate |",
-                             "| optimizer | step: effort | figure8: effort |"}) {
-    const std::size_t at = rep.md.find(header, rep.md.find("(" + problem + ": robustness on"));
+  for (const auto& [topic, header] : std::vector<std::pair<std::string, std::string>>{
+           {": robustness on the test set)",
+            "| rank | optimizer | seeds | median failure rate [95%] |"},
+           {": test-set failures per trajectory)", "| optimizer | step | figure8 | helix |"},
+           {": test-set effort and saturation)", "| optimizer |"}}) {
+    const std::size_t at = rep.md.find(header, rep.md.find("(" + problem + topic));
     ASSERT_NE(at, std::string::npos) << problem << " " << header;
     // The header, the rule, then a row per optimizer.
     std::istringstream rows(rep.md.substr(at));
@@ -488,14 +553,23 @@ void expect_ranked_report(const fs::path& campaign) {
     expect_robustness_part(rep, problem);
     const std::string leader = leader_from_records(campaign, problem);
     ASSERT_FALSE(leader.empty());
-    EXPECT_NE(rep.md.find("### " + leader + " ranks first on " + problem + "'s test set ("),
-              std::string::npos)
-        << problem << ": expected " << leader;
-    EXPECT_NE(rep.html.find("<h3>" + leader + " ranks first on " + problem + "'s test set ("),
+    // Three seeds and two tests against the baseline: 2 * 2 / C(6, 3) = 0.2, so no difference can
+    // be significant and the heading names no winner, only the range measured, from the leader.
+    double leader_rate = 0.0;
+    for (const auto& [o, keys] : keys_from_records(campaign, problem))
+      if (o == leader) leader_rate = keys.first;
+    const std::string heading =
+        "Median failure rates run from " + percent(leader_rate) + " (" + leader + ") to ";
+    EXPECT_NE(rep.md.find("### " + heading), std::string::npos)
+        << problem << ": expected " << heading;
+    EXPECT_NE(rep.md.find("so few seeds cannot separate them (" + problem + ": robustness on"),
+              std::string::npos);
+    EXPECT_NE(rep.html.find("<summary>" + heading), std::string::npos);
+    EXPECT_NE(rep.md.find("Too few seeds to separate the optimizers' failure rates: with 3 seeds"),
               std::string::npos);
   }
   // Only step is in the campaign: no side-by-side table.
-  EXPECT_EQ(rep.md.find("nominal against robust training"), std::string::npos);
+  EXPECT_EQ(rep.md.find("training problems on the same test set"), std::string::npos);
   EXPECT_EQ(rep.md.find("No record of"), std::string::npos);
 }
 
@@ -522,16 +596,24 @@ TEST(RobustnessReport, TheSideBySideTableAppearsWithStepAndRobustStep) {
   const fs::path campaign = campaign_with_held_out("side-by-side", true);
   const Report rep = report_of(campaign);
   ASSERT_EQ(rep.cli.status, 0) << rep.cli.err;
-  EXPECT_EQ(occurrences(rep.md, "(nominal against robust training, step and robust:step)"), 1u);
+  EXPECT_EQ(occurrences(rep.md, "(training problems on the same test set: step and robust:step)"),
+            1u);
   expect_robustness_part(rep, "robust:step");
-  const std::string headline = training_headline_from_records(campaign);
-  EXPECT_NE(rep.md.find(headline), std::string::npos) << headline;
-  // The headline comes before every problem's sections; its table has a row per optimizer.
-  EXPECT_LT(rep.md.find(headline), rep.md.find("(problem step)"));
-  const std::size_t table = rep.md.find("| optimizer | step-trained: seeds |");
+  const std::vector<std::string> headline = training_headline_parts(campaign);
+  expect_in_order(rep.md, headline);
+  // The headline comes before every problem's sections, and on the first screen; its tables have
+  // a row per training problem and per optimizer.
+  EXPECT_LT(rep.md.find(headline.front()), rep.md.find("(problem step)"));
+  EXPECT_LT(rep.md.find("- The test set's failure rate"), rep.md.find("## Contents"));
+  EXPECT_NE(rep.md.find("| trained on | records | step: failure rate |"), std::string::npos);
+  const std::size_t table =
+      rep.md.find("| optimizer | step-trained | robust:step-trained | robust:step against step |");
   ASSERT_NE(table, std::string::npos);
-  for (const std::string& o : kOptimizers)
-    EXPECT_NE(rep.md.find("| " + o + " | 3 |", table), std::string::npos) << o;
+  for (const std::string& o : kOptimizers) {
+    const std::size_t row = rep.md.find("| " + o + " | ", table);
+    ASSERT_NE(row, std::string::npos) << o;
+    EXPECT_NE(rep.md.substr(row, rep.md.find('\n', row) - row).find(" (3) |"), std::string::npos);
+  }
 }
 
 // A real campaign on step and robust:step: the headline from the runner's own records.
@@ -547,12 +629,14 @@ TEST(RobustnessReport, TheSideBySideTableOfARealStepAndRobustStepCampaign) {
   ASSERT_EQ(rep.cli.status, 0) << rep.cli.err;
   ASSERT_FALSE(leader_from_records(campaign, "step").empty());
   ASSERT_FALSE(leader_from_records(campaign, "robust:step").empty());
-  const std::string headline = training_headline_from_records(campaign);
-  EXPECT_EQ(occurrences(rep.md, headline), 1u) << headline;
-  const std::size_t table = rep.md.find("| optimizer | step-trained: seeds |");
+  expect_in_order(rep.md, training_headline_parts(campaign));
+  const std::size_t table = rep.md.find("| optimizer | step-trained | robust:step-trained |");
   ASSERT_NE(table, std::string::npos);
-  for (const char* o : {"fpa", "random"})
-    EXPECT_NE(rep.md.find("| " + std::string(o) + " | 2 |", table), std::string::npos) << o;
+  for (const char* o : {"fpa", "random"}) {
+    const std::size_t row = rep.md.find("| " + std::string(o) + " | ", table);
+    ASSERT_NE(row, std::string::npos) << o;
+    EXPECT_NE(rep.md.substr(row, rep.md.find('\n', row) - row).find(" (2) |"), std::string::npos);
+  }
 }
 
 TEST(RobustnessReport, ACampaignWithoutHeldOutSaysSoInOneLine) {
