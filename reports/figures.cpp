@@ -5,6 +5,8 @@
 #include <limits>
 #include <sstream>
 
+#include "reports/statistics.h"
+
 namespace quadtune::reports {
 namespace {
 
@@ -125,21 +127,39 @@ std::pair<double, double> padded_log_range(double low, double high) {
 
 std::string log_axis(const std::string& axis, double low, double high) {
   std::ostringstream s = numbers();
-  s << "set logscale " << axis << "\nset " << axis << "range [" << low << ":" << high << "]\n";
-  if (high / low >= 10.0) {
-    s << "set format " << axis << " '%g'\nset " << axis << "tics\nset m" << axis << "tics 10\n";
+  s << "set logscale " << axis << "\nset " << axis << "range [" << low << ":" << high << "]\n"
+    << "set format " << axis << " '%g'\n";
+  // At least three labels: gnuplot's decades where the range holds three, else 1-2-5 (or every
+  // digit) times the powers of ten inside it, else round linear steps (a range of less than a
+  // factor of two or so).
+  const auto decade_ticks = static_cast<int>(std::floor(std::log10(high) + 1e-12) -
+                                             std::ceil(std::log10(low) - 1e-12) + 1);
+  if (decade_ticks >= 3) {
+    s << "set " << axis << "tics\nset m" << axis << "tics 10\n";
     return s.str();
   }
-  // Inside one decade: round linear steps, halved until there are at least three ticks.
-  double step = round_step(high - low);
   std::vector<double> ticks;
-  for (int attempt = 0; attempt < 4; ++attempt, step /= 2.0) {
+  for (const std::vector<double>& mantissas :
+       {std::vector<double>{1, 2, 5}, std::vector<double>{1, 2, 3, 4, 5, 6, 7, 8, 9}}) {
     ticks.clear();
-    for (double v = std::ceil(low / step) * step; v <= high * (1 + 1e-12); v += step)
-      if (v > 0) ticks.push_back(v);
+    for (int k = static_cast<int>(std::floor(std::log10(low))) - 1;
+         k <= static_cast<int>(std::ceil(std::log10(high))); ++k)
+      for (double m : mantissas) {
+        const double v = m * std::pow(10.0, k);
+        if (v >= low * (1 - 1e-12) && v <= high * (1 + 1e-12)) ticks.push_back(v);
+      }
     if (ticks.size() >= 3) break;
   }
-  s << "set format " << axis << " '%g'\nset " << axis << "tics (";
+  if (ticks.size() < 3) {
+    double step = round_step(high - low);
+    for (int attempt = 0; attempt < 4; ++attempt, step /= 2.0) {
+      ticks.clear();
+      for (double v = std::ceil(low / step) * step; v <= high * (1 + 1e-12); v += step)
+        if (v > 0) ticks.push_back(v);
+      if (ticks.size() >= 3) break;
+    }
+  }
+  s << "set " << axis << "tics (";
   for (std::size_t i = 0; i < ticks.size(); ++i) s << (i ? ", " : "") << ticks[i];
   s << ")\nunset m" << axis << "tics\n";
   return s.str();
@@ -283,8 +303,24 @@ GnuplotFigure box_figure(const Labels& labels, const std::vector<BoxSeries>& ser
     std::ostringstream data = numbers();
     for (double v : series[i].values) data << v << '\n';
     figure.data_files.emplace_back(data_name(i), data.str());
-    items.push_back(gnuplot_quote(data_name(i)) + " using (" + std::to_string(i + 1) +
-                    "):1 with boxplot " + line_style(series[i].colour, "lw 1.5") + " fc rgb " +
+    std::ostringstream position;
+    position << '(' << i + 1 << ')';  // streamed (GCC 12 warns falsely on "(" + to_string(...))
+    const std::string x = position.str();
+    // Below kBandSeeds values a box says little: the values themselves, and a bar at the median.
+    if (series[i].values.size() < kBandSeeds) {
+      std::ostringstream median = numbers();
+      median << "(" << static_cast<double>(i + 1) - 0.2 << "):(" << quantile(series[i].values, 0.5)
+             << ")";
+      items.push_back(gnuplot_quote(data_name(i)) + " using " + x + ":1 with points pt 7 ps 1.2 " +
+                      line_style(series[i].colour, "") + " title " +
+                      gnuplot_quote(series[i].label));
+      items.push_back(gnuplot_quote(data_name(i)) + " every ::0::0 using " + median.str() +
+                      ":(0.4):(0) with vectors nohead " + line_style(series[i].colour, "lw 3") +
+                      " notitle");
+      continue;
+    }
+    items.push_back(gnuplot_quote(data_name(i)) + " using " + x + ":1 with boxplot " +
+                    line_style(series[i].colour, "lw 1.5") + " fc rgb " +
                     gnuplot_quote(series[i].colour) + " title " + gnuplot_quote(series[i].label));
   }
   figure.script = script.str() + plot_command("plot", items);
@@ -319,24 +355,26 @@ struct Quantity {
 };
 
 // Rows of panels, one row per series, a panel per quantity: each panel one series (and its
-// command dashed, in grey), titled with the series and the quantity.
+// command dashed, in grey). The quantities title the top row, the series label each row's first
+// panel, and only the bottom row has the time axis's label, so that no label runs into a panel.
 GnuplotFigure small_multiples(const std::string& title, const std::vector<FlightSeries>& series,
                               const std::vector<Quantity>& quantities) {
   GnuplotFigure figure = flight_figure_base(series);
   const int rows = static_cast<int>(std::max<std::size_t>(series.size(), 1));
   const int columns = static_cast<int>(quantities.size());
+  const double height = 120.0 + 200.0 * rows;
   std::ostringstream script = numbers();
-  script << gnuplot_preamble(1200, 110 + 190 * rows) << "unset key\nset xlabel 'time t (s)'\n"
-         << "set format y '%g'\nset title font ',10'\n"
+  script << gnuplot_preamble(1200, static_cast<int>(height)) << "unset key\nset format y '%g'\n"
          << "set multiplot layout " << rows << "," << columns << " title " << gnuplot_quote(title)
-         << " margins 0.07, 0.99, " << 60.0 / (110 + 190 * rows) << ", "
-         << 1.0 - 50.0 / (110 + 190 * rows) << " spacing 0.05, " << 70.0 / (110 + 190 * rows)
-         << "\n";
+         << " margins 0.08, 0.99, " << 70.0 / height << ", " << 1.0 - 60.0 / height
+         << " spacing 0.04, " << 45.0 / height << "\n";
   for (std::size_t i = 0; i < series.size(); ++i) {
     const std::string file = gnuplot_quote(data_name(i));
-    for (const Quantity& q : quantities) {
-      script << "set title " << gnuplot_quote(series[i].label + ": " + q.name) << "\nset ylabel "
-             << gnuplot_quote(q.name) << "\n";
+    for (std::size_t c = 0; c < quantities.size(); ++c) {
+      const Quantity& q = quantities[c];
+      script << "set title " << gnuplot_quote(i == 0 ? q.name : "") << "\nset ylabel "
+             << gnuplot_quote(c == 0 ? series[i].label : "") << "\nset xlabel "
+             << gnuplot_quote(i + 1 == series.size() ? "time t (s)" : "") << "\n";
       std::vector<std::string> items = {file + " using 1:" + std::to_string(q.column) +
                                         " with lines " + line_style(series[i].colour, "lw 1.2") +
                                         " notitle"};

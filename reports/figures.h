@@ -64,7 +64,8 @@ struct BoxSeries {
   std::string label, colour;
   std::vector<double> values;
 };
-// One box per optimizer, log y where every value is positive.
+// One box per optimizer (below kBandSeeds values, the values themselves and a bar at their
+// median), log y where every value is positive.
 GnuplotFigure box_figure(const Labels& labels, const std::vector<BoxSeries>& series);
 
 struct FlightSeries {

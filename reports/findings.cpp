@@ -258,7 +258,7 @@ std::string ranking_finding(const std::vector<ProblemAnalysis>& problems,
     return "Friedman's test" + over + " cannot separate the " + of + " (its smallest p is " +
            format_p(ranking->smallest_p) + ").";
   return ranking->optimizers.front() + " has the best Friedman mean rank" + over + ", " +
-         format_number(ranking->mean_ranks.front(), 3) + " (1 is the lowest J, " + of + "); " +
+         format_number(ranking->mean_ranks.front(), 3) + " (1 is the lowest J of " + of + "); " +
          p_in_words(ranking->p_value) + ".";
 }
 

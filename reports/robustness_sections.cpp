@@ -108,11 +108,11 @@ Table failure_table(const ProblemRobustness& r) {
   Table t = per_trajectory_table(
       r,
       "Failure rate per test trajectory: the median over seeds of the share of the variants "
-      "that diverged, the failures over all seeds, and the median of the survivors' CVaR "
-      "(the mean of the worst ceil(0.2 n) of the n survivors' J).",
+      "that diverged, the failures over all seeds, and where any survived the median of the "
+      "survivors' CVaR (the mean of the worst ceil(0.2 n) of the n survivors' J).",
       [](const TrajectoryRobustness& x) {
         return format_percent(x.median_failure_rate) + " (" + count_cell(x.failures, x.flights) +
-               "), CVaR " + j_cell(x.median_cvar_j);
+               ")" + (x.median_cvar_j ? ", CVaR " + format_j(*x.median_cvar_j) : "");
       });
   return t;
 }
@@ -128,6 +128,7 @@ Table effort_table(const ProblemRobustness& r) {
         return "effort " + format_number(*x.median_effort, 3) + ", saturation " +
                format_percent(x.median_saturation.value_or(0.0));
       });
+  drop_empty_rows(t, {kNoSurvivor});
   drop_empty_columns(t, {kNoSurvivor});
   return t;
 }
@@ -135,14 +136,18 @@ Table effort_table(const ProblemRobustness& r) {
 Table training_table(const TrainingComparison& c) {
   Table t;
   t.caption =
-      "Every optimizer's gains, all seeds, from each training problem, on the same test set: the "
-      "mean over the records of the failure rate per trajectory and over all test flights, each "
-      "with a 95% bootstrap interval over the records; and the median of the survivors' mean J "
-      "(no survivor ranks after every number).";
+      "Every optimizer's gains, all seeds, from each training problem, on the same test set: per "
+      "trajectory and over all test flights, the mean over the records of the failure rate with a "
+      "95% bootstrap interval over the records, and the median of the survivors' mean J (no "
+      "survivor ranks after every number); then the rank-sum test of the records' failure rates "
+      "against each other training problem, Holm-corrected over the pairs: p (Holm), and whether "
+      "this row's gains fail less or more.";
   t.header = {"trained on", "records"};
   for (const PooledTrajectory& x : c.problems.front().trajectories)
-    t.header.push_back(x.trajectory + ": failure rate");
-  t.header.insert(t.header.end(), {"all test flights: failure rate", "survivors' mean J"});
+    t.header.push_back(x.trajectory);
+  t.header.push_back("all test flights");
+  for (const TrainingProblem& other : c.problems)
+    t.header.push_back("against " + other.robustness->problem);
   for (const TrainingProblem& p : c.problems) {
     std::vector<std::string> row = {p.robustness->problem, std::to_string(p.failure_rates.size())};
     for (const PooledTrajectory& column : c.problems.front().trajectories) {
@@ -151,10 +156,30 @@ Table training_table(const TrainingComparison& c) {
           [&](const PooledTrajectory& y) { return y.trajectory == column.trajectory; });
       row.push_back(x == p.trajectories.end()
                         ? "-"
-                        : rate_with_interval(x->mean_failure_rate, x->failure_interval));
+                        : rate_with_interval(x->mean_failure_rate, x->failure_interval) + ", J " +
+                              j_cell(x->median_mean_j));
     }
-    row.push_back(rate_with_interval(p.mean_failure_rate, p.failure_interval));
-    row.push_back(j_cell(p.median_mean_j));
+    row.push_back(rate_with_interval(p.mean_failure_rate, p.failure_interval) + ", J " +
+                  j_cell(p.median_mean_j));
+    for (const TrainingProblem& other : c.problems) {
+      const std::string& a = p.robustness->problem;
+      const std::string& b = other.robustness->problem;
+      std::string cell = "-";
+      for (const Comparison& test : c.pooled_tests) {
+        // Each pair is tested once; read from this row's side.
+        const bool forward = test.optimizer == a && test.against == b;
+        const bool backward = test.optimizer == b && test.against == a;
+        if (!forward && !backward) continue;
+        const Verdict v = forward                         ? test.verdict
+                          : test.verdict == Verdict::won  ? Verdict::lost
+                          : test.verdict == Verdict::lost ? Verdict::won
+                                                          : Verdict::tie;
+        cell = format_p(test.p_holm) + (v == Verdict::won    ? ", fails less"
+                                        : v == Verdict::lost ? ", fails more"
+                                                             : ", not significant");
+      }
+      row.push_back(cell);
+    }
     t.rows.push_back(std::move(row));
   }
   return t;
@@ -307,8 +332,12 @@ std::vector<Section> robustness_sections(const ProblemRobustness& r) {
   ranking.tables.push_back(robustness_ranking_table(r));
   Section failures{3,  failure_finding(r), r.problem + ": test-set failures per trajectory",
                    {}, {failure_table(r)}, {}};
-  Section effort{3,  effort_finding(r), r.problem + ": test-set effort and saturation",
-                 {}, {effort_table(r)}, {}};
+  Section effort{3, effort_finding(r), r.problem + ": test-set effort and saturation", {}, {}, {}};
+  // A table only where some optimizer has a survivor to measure; else its caption says why not.
+  if (Table t = effort_table(r); !t.rows.empty())
+    effort.tables.push_back(std::move(t));
+  else
+    effort.notes.push_back(t.caption);
   return {std::move(ranking), std::move(failures), std::move(effort)};
 }
 
@@ -338,6 +367,8 @@ Section training_section(const TrainingComparison& c) {
       std::to_string(first.robustness->variants) + " test variants (set seed " +
       std::to_string(first.robustness->set_seed) + ") on " +
       list_names(first.robustness->trajectories) + ", which none sees.");
+  if (const std::string floor = c.pooled_floor.sentence("the training problems"); !floor.empty())
+    s.notes.push_back(floor);
   if (const std::string floor = c.row_floor.sentence("one optimizer's training problems");
       !floor.empty())
     s.notes.push_back(floor);

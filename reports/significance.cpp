@@ -38,6 +38,8 @@ SignificanceFloor rank_sum_floor(const std::vector<PairedSamples>& tests) {
   for (const PairedSamples& t : tests) {
     f.smallest_p = std::min(f.smallest_p, smallest_rank_sum_p(t.a.size(), t.b.size()));
     f.seeds = std::max({f.seeds, t.a.size(), t.b.size()});
+    f.fewest = f.fewest == 0 ? std::min(t.a.size(), t.b.size())
+                             : std::min({f.fewest, t.a.size(), t.b.size()});
   }
   f.smallest_holm = std::min(1.0, static_cast<double>(f.comparisons) * f.smallest_p);
   for (std::size_t n = 1; n <= kExactRankSumLimit; ++n)
@@ -51,9 +53,10 @@ SignificanceFloor rank_sum_floor(const std::vector<PairedSamples>& tests) {
 std::string SignificanceFloor::sentence(const std::string& what) const {
   if (can_separate()) return "";
   const std::string k = std::to_string(comparisons);
-  return "Too few seeds to separate " + what + ": with " + std::to_string(seeds) +
-         (seeds == 1 ? " seed" : " seeds") + " the smallest rank-sum p is " +
-         format_number(smallest_p, 3) +
+  const std::string samples = (fewest == seeds ? "" : std::to_string(fewest) + " against ") +
+                              std::to_string(seeds) + (seeds == 1 ? " seed" : " seeds");
+  return "Too few seeds to separate " + what + ": with " + samples +
+         " the smallest rank-sum p is " + format_number(smallest_p, 3) +
          (comparisons > 1
               ? ", " + format_number(smallest_holm, 3) + " after Holm over " + k + " comparisons"
               : "") +

@@ -40,6 +40,7 @@ std::vector<Comparison> rank_sum_comparisons(const std::vector<PairedSamples>& t
 struct SignificanceFloor {
   std::size_t comparisons = 0;
   std::size_t seeds = 0;         // the largest sample of the family, for the sentence
+  std::size_t fewest = 0;        // and the smallest
   double smallest_p = 1.0;       // the least p any one test can give
   double smallest_holm = 1.0;    // comparisons x smallest_p, at most 1: the least corrected p
   std::size_t seeds_needed = 0;  // seeds per sample at which the family could reach kSignificance

@@ -72,6 +72,25 @@ void drop_empty_columns(Table& t, const std::vector<std::string>& empty) {
   t.caption += " Left out, the same in every row: " + list + ".";
 }
 
+void drop_empty_rows(Table& t, const std::vector<std::string>& empty) {
+  std::vector<std::vector<std::string>> kept;
+  std::vector<std::string> dropped;
+  for (auto& row : t.rows) {
+    bool all_empty = row.size() > 1;
+    for (std::size_t c = 1; c < row.size(); ++c)
+      all_empty = all_empty && std::find(empty.begin(), empty.end(), row[c]) != empty.end();
+    if (all_empty)
+      dropped.push_back(row.front());
+    else
+      kept.push_back(std::move(row));
+  }
+  t.rows = std::move(kept);
+  if (dropped.empty()) return;
+  std::string list;
+  for (std::size_t i = 0; i < dropped.size(); ++i) list += (i ? ", " : "") + dropped[i];
+  t.caption += std::string(" Rows left out, ") + empty.front() + " in every column: " + list + ".";
+}
+
 Table accuracy_table(const ProblemAnalysis& a) {
   Table t;
   t.caption = "Final J over seeds (lower is better), by median; a best point is diverged at J >= " +

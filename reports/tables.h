@@ -30,5 +30,7 @@ std::string reference_sentence(const ProblemAnalysis& analysis);
 // Drops the columns (after the first) whose every cell is one of `empty` (e.g. "no survivor"),
 // and says which in the caption: a wide table that is mostly nothing reads better without them.
 void drop_empty_columns(Table& table, const std::vector<std::string>& empty);
+// The same for rows whose every cell after the first is one of `empty`: named in the caption.
+void drop_empty_rows(Table& table, const std::vector<std::string>& empty);
 
 }  // namespace quadtune::reports

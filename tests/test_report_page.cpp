@@ -112,7 +112,10 @@ TEST(ReportFigures, FlightFiguresAreSmallMultiplesOneRowPerSetOfGains) {
        at = inputs.find("\nplot ", at + 1))
     ++plots;
   EXPECT_EQ(plots, 16u);
-  EXPECT_NE(inputs.find("'ga: u1, thrust (N)'"), std::string::npos);
+  // The quantities title the top row, the gains label each row.
+  EXPECT_NE(inputs.find("set title 'u1, thrust (N)'"), std::string::npos);
+  EXPECT_NE(inputs.find("set ylabel 'ga'"), std::string::npos);
+  EXPECT_NE(inputs.find("set ylabel 'paper gains'"), std::string::npos);
   const std::string attitude = r::attitude_figure("attitude", series).script;
   EXPECT_NE(attitude.find("set multiplot layout 4,3"), std::string::npos);
   const std::string path = r::path_figure("path", series).script;
@@ -180,6 +183,17 @@ TEST(ReportTables, ColumnsThatSayNothingInEveryRowAreLeftOutAndNamed) {
   EXPECT_EQ(t.header, (std::vector<std::string>{"optimizer", "step"}));
   EXPECT_EQ(t.rows[1], (std::vector<std::string>{"ga", "effort 0.3"}));
   EXPECT_NE(t.caption.find("Left out, the same in every row: helix (no survivor)."),
+            std::string::npos);
+  // Rows that say nothing are left out and named too.
+  r::Table rows{"Effort.",
+                {"optimizer", "step", "helix"},
+                {{"pso", "effort 0.2", "no survivor"},
+                 {"ga", "no survivor", "no survivor"},
+                 {"bat", "no survivor", "no survivor"}}};
+  r::drop_empty_rows(rows, {"no survivor"});
+  ASSERT_EQ(rows.rows.size(), 1u);
+  EXPECT_EQ(rows.rows[0][0], "pso");
+  EXPECT_NE(rows.caption.find("Rows left out, no survivor in every column: ga, bat."),
             std::string::npos);
   // A column with one number stays.
   r::Table kept{"", {"optimizer", "helix"}, {{"pso", "no survivor"}, {"ga", "effort 0.1"}}};

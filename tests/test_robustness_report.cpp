@@ -386,7 +386,12 @@ TEST(RobustnessReport, TheTrainingProblemsStandSideBySideOnTheSameTestSet) {
   const r::Table pooled = r::training_table(*c);
   ASSERT_EQ(pooled.rows.size(), 3u);
   for (const auto& row : pooled.rows) EXPECT_EQ(row.size(), pooled.header.size());
-  EXPECT_EQ(pooled.header[2], "step: failure rate");
+  EXPECT_EQ(pooled.header[2], "step");
+  EXPECT_EQ(pooled.header.back(), "against robust:step");
+  // step's row against robust:step+climb: step's gains fail more; the diagonal has no test.
+  EXPECT_EQ(pooled.rows[0][7], "-");
+  EXPECT_NE(pooled.rows[0][8].find(", fails more"), std::string::npos) << pooled.rows[0][8];
+  EXPECT_NE(pooled.rows[1][7].find(", fails less"), std::string::npos) << pooled.rows[1][7];
   const r::Table per = r::training_optimizer_table(*c);
   ASSERT_EQ(per.rows.size(), 3u);
   for (const auto& row : per.rows) EXPECT_EQ(row.size(), per.header.size());
@@ -512,20 +517,38 @@ void expect_robustness_part(const Report& rep, const std::string& problem) {
             "| rank | optimizer | seeds | median failure rate [95%] |"},
            {": test-set failures per trajectory)", "| optimizer | step | figure8 | helix |"},
            {": test-set effort and saturation)", "| optimizer |"}}) {
-    const std::size_t at = rep.md.find(header, rep.md.find("(" + problem + topic));
+    const std::size_t section = rep.md.find("(" + problem + topic);
+    const std::size_t next = rep.md.find("\n#", section);
+    const std::size_t at = rep.md.find(header, section);
+    // No optimizer with a survivor to measure: one line, no table.
+    if ((at == std::string::npos || at > next) && topic == ": test-set effort and saturation") {
+      EXPECT_NE(rep.md.substr(section, next - section)
+                    .find("Rows left out, no survivor in every column: "),
+                std::string::npos);
+      continue;
+    }
     ASSERT_NE(at, std::string::npos) << problem << " " << header;
-    // The header, the rule, then a row per optimizer.
+    // The header, the rule, then a row per optimizer, but for the effort table's optimizers
+    // without a survivor anywhere, which its caption names instead.
+    std::size_t expected_rows = kOptimizers.size();
+    const std::size_t caption = rep.md.rfind("\n*", at);
+    const std::string caption_text = rep.md.substr(caption, at - caption);
+    if (const std::size_t left = caption_text.find("Rows left out, no survivor in every column: ");
+        left != std::string::npos)
+      expected_rows -= std::count(caption_text.begin() + static_cast<std::ptrdiff_t>(left),
+                                  caption_text.end(), ',') +
+                       1;
     std::istringstream rows(rep.md.substr(at));
     std::string row;
     std::getline(rows, row);
     const auto cells = std::count(row.begin(), row.end(), '|');
     std::getline(rows, row);
-    for (std::size_t i = 0; i < kOptimizers.size(); ++i) {
+    for (std::size_t i = 0; i < expected_rows; ++i) {
       ASSERT_TRUE(std::getline(rows, row));
       EXPECT_EQ(std::count(row.begin(), row.end(), '|'), cells) << row;
     }
     ASSERT_TRUE(std::getline(rows, row));
-    EXPECT_EQ(row, "") << "more rows than optimizers under " << header;
+    EXPECT_EQ(row, "") << "more rows than expected under " << header;
   }
   std::string slug = problem;
   std::replace(slug.begin(), slug.end(), ':', '-');
@@ -605,7 +628,9 @@ TEST(RobustnessReport, TheSideBySideTableAppearsWithStepAndRobustStep) {
   // a row per training problem and per optimizer.
   EXPECT_LT(rep.md.find(headline.front()), rep.md.find("(problem step)"));
   EXPECT_LT(rep.md.find("- The test set's failure rate"), rep.md.find("## Contents"));
-  EXPECT_NE(rep.md.find("| trained on | records | step: failure rate |"), std::string::npos);
+  EXPECT_NE(rep.md.find("| trained on | records | step | figure8 | helix | square | all test "
+                        "flights | against step | against robust:step |"),
+            std::string::npos);
   const std::size_t table =
       rep.md.find("| optimizer | step-trained | robust:step-trained | robust:step against step |");
   ASSERT_NE(table, std::string::npos);
