@@ -61,6 +61,12 @@ inline std::filesystem::path shared_campaign(const std::string& name, const std:
   const int lock = ::open((root / (name + ".lock")).c_str(), O_CREAT | O_RDWR, 0644);
   ::flock(lock, LOCK_EX);
   write_text(root / (name + "-config.json"), config);
+  // A campaign left by an older build of the tool is run again: its records may lack what this
+  // build writes.
+  std::error_code ignored;
+  if (std::filesystem::last_write_time(dir / "campaign.json", ignored) <
+      std::filesystem::last_write_time(QUADTUNE_CLI, ignored))
+    std::filesystem::remove_all(dir);
   const std::string args = "campaign " + (root / (name + "-config.json")).string() + " --out " +
                            dir.string() + " --jobs 2 --quiet";
   CliRun r = run_quadtune_cli(args);

@@ -28,6 +28,7 @@ def records(directory):
 def comparable(record):
     record = {k: v for k, v in record.items() if k not in VOLATILE}
     record.get("held_out", {}).pop("seconds", None)
+    record.get("cost", {}).pop("optimizer_cpu_s", None)  # a CPU time, like wall_s
     return record
 
 

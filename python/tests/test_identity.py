@@ -58,6 +58,7 @@ def test_minimize_is_tune():
     for record in (ours, theirs):
         del record["wall_s"]
         del record["held_out"]["seconds"]
+        del record["cost"]["optimizer_cpu_s"]
     assert ours == theirs
     assert ours["evaluations"] == 60
     # held_out() gives the record's held_out for its best point.
