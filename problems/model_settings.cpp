@@ -1,5 +1,6 @@
 #include "problems/model_settings.h"
 #include "problems/flight_conditions.h"
+#include "util/closest_name.h"
 #include "util/join.h"
 
 #include <charconv>
@@ -244,9 +245,10 @@ void set_setting(ModelSettings& settings, std::string_view name, std::string_vie
     settings = candidate;
     return;
   }
-  const std::string valid =
-      join_names(settings_table(), [](const Setting& s) { return s.info.name; });
-  throw std::invalid_argument("unknown setting '" + std::string(name) + "' (valid: " + valid + ")");
+  std::vector<std::string> names;
+  for (const Setting& s : settings_table()) names.push_back(s.info.name);
+  throw std::invalid_argument("unknown setting '" + std::string(name) + "'" +
+                              did_you_mean(name, names) + " (valid: " + join_names(names) + ")");
 }
 
 void apply_setting_assignment(ModelSettings& settings, std::string_view assignment) {
@@ -262,53 +264,112 @@ nlohmann::json to_json(const ModelSettings& settings) {
   return out;
 }
 
+namespace {
+
+// A setting's range of values, with its unit for the message.
+struct Range {
+  const char* name;
+  double value;
+  double low, high;
+  bool low_open, high_open;  // (low, ...] rather than [low, ...]; [..., high) rather than ]
+  const char* unit;          // as `quadtune list` writes it; "" for a pure number
+  const char* unit_words;    // the unit in words, for the message; "" for a pure number
+  // A unit a user may have meant, and how many of this unit one of it is: 25 for a
+  // motor_tau of 25 ms is 0.025 s.
+  const char* other_unit = "";
+  double other_factor = 0.0;
+  const char* interval = "";  // the interval in words, "(0, pi/2)", where numbers would round
+};
+
+bool in_range(const Range& r, double v) {
+  return (r.low_open ? v > r.low : v >= r.low) && (r.high_open ? v < r.high : v <= r.high);
+}
+
+// "setting motor_tau must be a number in [0, 1] s, got 25: its unit is seconds (25 ms would be
+// 0.025)". A value below a lower bound of 0 is "must not be negative", and a non-positive value
+// where the bound is above 0 "must be positive".
+std::string out_of_range(const Range& r) {
+  const std::string interval = *r.interval
+                                   ? r.interval
+                                   : std::string(r.low_open ? "(" : "[") + format_number(r.low) +
+                                         ", " + format_number(r.high) + (r.high_open ? ")" : "]");
+  const std::string unit = *r.unit ? std::string(" ") + r.unit : "";
+  const std::string got = ", got " + format_number(r.value);
+  std::string message;
+  if (r.low == 0.0 && !r.low_open && r.value < 0.0)
+    message = std::string("setting ") + r.name + " must not be negative: a number in " + interval +
+              unit + got;
+  else if (r.low > 0.0 && !(r.value > 0.0))
+    message = std::string("setting ") + r.name + " must be positive: a number in " + interval +
+              unit + got;
+  else
+    message = std::string("setting ") + r.name + " must be a number in " + interval + unit + got;
+  if (*r.unit_words) message += std::string(": its unit is ") + r.unit_words;
+  if (*r.other_unit && in_range(r, r.value * r.other_factor))
+    message += " (" + format_number(r.value) + " " + r.other_unit + " would be " +
+               format_number(r.value * r.other_factor) + unit + ")";
+  return message;
+}
+
+constexpr double kPi = 3.141592653589793;
+
+}  // namespace
+
 std::string validate_values(const ModelSettings& s) {
   const QuadrotorParameters& p = s.plant.parameters;
-  // Each physical setting in (0, a bound): the bounds are far beyond any vehicle but keep a
-  // flight's squared errors finite (gravity = 1e300 gave J = inf with no divergence).
-  struct Range {
-    const char* name;
-    double value;
-    double upper;
-  };
-  const Range positives[] = {{"Ixx", p.Ixx, 1e3},
-                             {"Iyy", p.Iyy, 1e3},
-                             {"Izz", p.Izz, 1e3},
-                             {"arm_length", p.arm_length, 1e2},
-                             {"thrust_factor", p.thrust_factor, 1.0},
-                             {"drag_factor", p.drag_factor, 1.0},
-                             {"mass", p.mass, 1e4},
-                             {"gravity", p.gravity, 1e2},
-                             {"max_rotor_speed", p.max_rotor_speed, 1e5},
-                             {"prefilter_pole", s.plant.prefilter.pole, 1e4},
-                             {"dt", s.plant.dt, 1.0},
-                             {"divergence_angle", s.plant.divergence_angle, 3.141592653589793},
-                             {"kp_max", s.box.kp_max, 1e6},
-                             {"ki_max", s.box.ki_max, 1e6},
-                             {"kd_max", s.box.kd_max, 1e6},
-                             {"divergence_penalty", s.divergence_penalty, 1e12}};
-  for (const Range& r : positives)
-    if (!(r.value > 0.0 && r.value <= r.upper))
-      return std::string("setting ") + r.name + " must be a number in (0, " +
-             format_number(r.upper) + "]";
-  if (!(p.Jr >= 0.0 && p.Jr <= 1e3)) return "setting Jr must be a number in [0, 1000]";
-  if (!(s.pid.tilt_limit > 0.0 && s.pid.tilt_limit < 1.5707963267948966))
-    return "setting tilt_limit must lie in (0, pi/2)";
   const RealismSettings& r = s.plant.realism;
-  const std::pair<const char*, double> non_negatives[] = {
-      {"motor_tau", r.motor_tau},           {"control_rate", r.control_rate},
-      {"control_delay", r.control_delay},   {"noise_position", r.noise_position},
-      {"noise_velocity", r.noise_velocity}, {"noise_angle", r.noise_angle},
-      {"noise_rate", r.noise_rate},         {"drag", r.drag},
-      {"wind_speed", r.wind_speed},         {"effort_weight", s.effort_weight}};
-  for (const auto& [name, value] : non_negatives)
-    if (!(value >= 0.0)) return std::string("setting ") + name + " must not be negative";
-  const std::pair<const char*, double> scales[] = {
-      {"mass_scale", r.mass_scale},     {"Ixx_scale", r.Ixx_scale},
-      {"Iyy_scale", r.Iyy_scale},       {"Izz_scale", r.Izz_scale},
-      {"thrust_scale", r.thrust_scale}, {"torque_scale", r.torque_scale}};
-  for (const auto& [name, value] : scales)
-    if (!(value > 0.0)) return std::string("setting ") + name + " must be positive";
+  // Each from a nano quadrotor to a heavy multirotor and the weather it could fly in, with room
+  // to spare; beyond them a value is a slip of the unit (a motor_tau of 25 meant in ms), and some
+  // would overflow a flight's squared errors (gravity = 1e300 gave J = inf with no divergence).
+  // The bounds of mass (10 t) and gravity (100 m/s^2) are wider than the rest: both are pinned
+  // by the command line's contract tests.
+  constexpr double kMs = 1e-3, kMm = 1e-3, kDegree = kPi / 180, kRpm = 2 * kPi / 60;
+  const Range ranges[] = {
+      {"Ixx", p.Ixx, 0, 1e3, true, false, "kg m^2", ""},
+      {"Iyy", p.Iyy, 0, 1e3, true, false, "kg m^2", ""},
+      {"Izz", p.Izz, 0, 1e3, true, false, "kg m^2", ""},
+      {"Jr", p.Jr, 0, 10, false, false, "kg m^2", ""},
+      {"arm_length", p.arm_length, 0, 10, true, false, "m", "metres", "mm", kMm},
+      {"thrust_factor", p.thrust_factor, 0, 1, true, false, "N s^2", ""},
+      {"drag_factor", p.drag_factor, 0, 1, true, false, "N m s^2", ""},
+      {"mass", p.mass, 0, 1e4, true, false, "kg", "kilograms", "g", 1e-3},
+      {"gravity", p.gravity, 0, 100, true, false, "m/s^2", ""},
+      {"max_rotor_speed", p.max_rotor_speed, 0, 5000, true, false, "rad/s", "radians per second",
+       "rpm", kRpm},
+      {"prefilter_pole", s.plant.prefilter.pole, 0, 1000, true, false, "rad/s", ""},
+      {"prefilter_dc_gain", s.plant.prefilter.dc_gain, 0, 10, true, false, "", ""},
+      {"dt", s.plant.dt, 0, 0.1, true, false, "s", "seconds", "ms", kMs},
+      {"divergence_angle", s.plant.divergence_angle, 0, kPi, true, false, "rad", "radians",
+       "degrees", kDegree, "(0, pi]"},
+      {"tilt_limit", s.pid.tilt_limit, 0, kPi / 2, true, true, "rad", "radians", "degrees", kDegree,
+       "(0, pi/2)"},
+      {"kp_max", s.box.kp_max, 0, 1e4, true, false, "", ""},
+      {"ki_max", s.box.ki_max, 0, 1e4, true, false, "", ""},
+      {"kd_max", s.box.kd_max, 0, 1e4, true, false, "", ""},
+      {"divergence_penalty", s.divergence_penalty, 0, 1e12, true, false, "", ""},
+      {"motor_tau", r.motor_tau, 0, 1, false, false, "s", "seconds", "ms", kMs},
+      {"control_rate", r.control_rate, 0, 1e4, false, false, "Hz", "hertz"},
+      {"control_delay", r.control_delay, 0, 1, false, false, "s", "seconds", "ms", kMs},
+      {"noise_position", r.noise_position, 0, 10, false, false, "m", "metres", "mm", kMm},
+      {"noise_velocity", r.noise_velocity, 0, 10, false, false, "m/s", ""},
+      {"noise_angle", r.noise_angle, 0, 0.5, false, false, "rad", "radians", "degrees", kDegree},
+      {"noise_rate", r.noise_rate, 0, 10, false, false, "rad/s", "radians per second", "degrees/s",
+       kDegree},
+      {"drag", r.drag, 0, 100, false, false, "N s/m", ""},
+      {"wind_speed", r.wind_speed, 0, 30, false, false, "m/s", "metres per second", "km/h",
+       1 / 3.6},
+      {"wind_direction", r.wind_direction, -2 * kPi, 2 * kPi, false, false, "rad", "radians",
+       "degrees", kDegree, "[-2 pi, 2 pi]"},
+      {"mass_scale", r.mass_scale, 0.1, 10, false, false, "", ""},
+      {"Ixx_scale", r.Ixx_scale, 0.1, 10, false, false, "", ""},
+      {"Iyy_scale", r.Iyy_scale, 0.1, 10, false, false, "", ""},
+      {"Izz_scale", r.Izz_scale, 0.1, 10, false, false, "", ""},
+      {"thrust_scale", r.thrust_scale, 0.1, 10, false, false, "", ""},
+      {"torque_scale", r.torque_scale, 0.1, 10, false, false, "", ""},
+      {"effort_weight", s.effort_weight, 0, 1000, false, false, "", ""},
+  };
+  for (const Range& range : ranges)
+    if (!in_range(range, range.value)) return out_of_range(range);
   return "";
 }
 
@@ -332,6 +393,21 @@ std::string validate(const ModelSettings& s) {
       return "setting control_delay = " + format_number(r.control_delay) +
              " s is not a whole number of dt = " + format_number(dt) + " s steps";
   }
+  // A setting that the others leave without effect would be ignored silently (MODEL.md 9.1,
+  // 9.3-9.4).
+  if (s.plant.rotor_model == RotorModel::kSaturated && r.motor_tau > 0.0)
+    return "setting rotor_model=saturated has no effect with motor_tau > 0, which makes the "
+           "rotors lagged (and lagged rotors saturate too)";
+  if (!(r.drag > 0.0) && (r.wind_speed > 0.0 || r.turbulence != Turbulence::kNone))
+    return std::string("setting ") + (r.wind_speed > 0.0 ? "wind_speed" : "turbulence") +
+           " has no effect without drag: the air acts on the vehicle through the drag (set "
+           "drag, in N s/m; 0.15 suits this vehicle)";
+  if (r.wind_direction != 0.0 && !(r.wind_speed > 0.0) && r.turbulence == Turbulence::kNone)
+    return "setting wind_direction has no effect without wind_speed or turbulence";
+  if (r.disturbance_seed != RealismSettings{}.disturbance_seed && !r.has_noise() &&
+      r.turbulence == Turbulence::kNone)
+    return "setting disturbance_seed has no effect without measurement noise or turbulence, "
+           "whose draws it seeds";
   return "";
 }
 

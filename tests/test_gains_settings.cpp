@@ -17,6 +17,7 @@
 #include "problems/model_settings.h"
 #include "problems/problem_registry.h"
 #include "problems/quadrotor_simulation.h"
+#include "problems/variants.h"
 
 namespace quadtune {
 namespace {
@@ -283,6 +284,100 @@ TEST(ModelSettingsTest, DtMustDivideTheScenario) {
   EXPECT_TRUE(contains(m, "does not divide")) << m;
   set_setting(s, "dt", "0.002");
   EXPECT_EQ(make_quadrotor_problem("step", s).simulate(kPaperGains).planned_steps, 5000);
+}
+
+// Every number setting has a range: a value far beyond any vehicle (1e13) is refused, naming the
+// setting, its interval and the value; and every variant of the training and test sets (MODEL.md
+// section 10) lies inside every range.
+TEST(ModelSettingsTest, EveryNumberSettingHasARange) {
+  const nlohmann::json defaults = to_json(ModelSettings{});
+  int numbers = 0;
+  for (const SettingInfo& info : setting_infos()) {
+    const nlohmann::json& value = defaults.at(info.name);
+    if (!value.is_number_float()) continue;  // choices, flags and the seed
+    ++numbers;
+    for (const char* text : {"1e13", "-1e13"}) {
+      ModelSettings s;
+      const std::string m = invalid_argument_message([&] { set_setting(s, info.name, text); });
+      EXPECT_TRUE(contains(m, "setting " + info.name + " must")) << info.name << ": " << m;
+      EXPECT_TRUE(contains(m, " in [") || contains(m, " in (")) << m;
+      EXPECT_TRUE(contains(m, std::string("got ") + (text[0] == '-' ? "-1e+13" : "1e+13"))) << m;
+    }
+  }
+  EXPECT_GE(numbers, 35);
+  for (const VariantSet* set : {&training_set(), &test_set()})
+    for (const Variant& v : set->variants)
+      EXPECT_NO_THROW(apply_variant(ModelSettings{}, v)) << v.index;
+}
+
+// The message names the unit, and the value in the unit a user may have meant: a motor_tau of
+// 25 (ms) is refused in seconds, where the lag is at most 1 s.
+TEST(ModelSettingsTest, AnOutOfRangeValueNamesItsUnit) {
+  ModelSettings s;
+  std::string m = invalid_argument_message([&] { set_setting(s, "motor_tau", "25"); });
+  EXPECT_TRUE(contains(m, "setting motor_tau must be a number in [0, 1] s, got 25")) << m;
+  EXPECT_TRUE(contains(m, "its unit is seconds (25 ms would be 0.025 s)")) << m;
+  m = invalid_argument_message([&] { set_setting(s, "control_delay", "20"); });
+  EXPECT_TRUE(contains(m, "seconds (20 ms would be 0.02 s)")) << m;
+  m = invalid_argument_message([&] { set_setting(s, "wind_direction", "90"); });
+  EXPECT_TRUE(contains(m,
+                       "[-2 pi, 2 pi] rad, got 90: its unit is radians (90 degrees would be "
+                       "1.5708 rad)"))
+      << m;
+  m = invalid_argument_message([&] { set_setting(s, "max_rotor_speed", "6000"); });
+  EXPECT_TRUE(contains(m, "(0, 5000] rad/s, got 6000")) << m;
+  EXPECT_TRUE(contains(m, "6000 rpm would be 628.319 rad/s")) << m;
+  m = invalid_argument_message([&] { set_setting(s, "arm_length", "230"); });
+  EXPECT_TRUE(contains(m, "230 mm would be 0.23 m")) << m;
+  m = invalid_argument_message([&] { set_setting(s, "wind_speed", "36"); });
+  EXPECT_TRUE(contains(m, "[0, 30] m/s, got 36")) << m;
+  EXPECT_TRUE(contains(m, "36 km/h would be 10 m/s")) << m;
+  m = invalid_argument_message([&] { set_setting(s, "mass_scale", "20"); });
+  EXPECT_TRUE(contains(m, "mass_scale must be a number in [0.1, 10], got 20")) << m;
+  // No hint where the other unit would be out of range too.
+  m = invalid_argument_message([&] { set_setting(s, "motor_tau", "5000"); });
+  EXPECT_FALSE(contains(m, "would be")) << m;
+  // The edges themselves are in range.
+  for (const char* edge : {"motor_tau=1", "control_delay=1", "wind_speed=30", "mass_scale=0.1",
+                           "mass_scale=10", "wind_direction=-6.283185307179586", "dt=0.1"})
+    EXPECT_NO_THROW(apply_setting_assignment(s, edge)) << edge;
+  EXPECT_EQ(to_json(s).at("motor_tau"), 1.0);
+}
+
+// A setting that the others leave without effect is refused once all are set, whatever their
+// order: the air acts through the drag, the seed seeds noise and turbulence, and a lagged rotor
+// is one whatever rotor_model says.
+TEST(ModelSettingsTest, ASettingWithoutEffectIsRefused) {
+  const auto error_of = [](std::initializer_list<const char*> assignments) {
+    ModelSettings s;
+    for (const char* a : assignments) apply_setting_assignment(s, a);
+    return validate(s);
+  };
+  EXPECT_TRUE(contains(error_of({"wind_speed=3"}), "wind_speed has no effect without drag"));
+  EXPECT_TRUE(contains(error_of({"turbulence=light"}), "turbulence has no effect without drag"));
+  EXPECT_EQ(error_of({"wind_speed=3", "drag=0.15"}), "");
+  EXPECT_EQ(error_of({"drag=0.15"}), "");  // damping in still air
+  EXPECT_TRUE(contains(error_of({"wind_direction=1", "drag=0.15"}),
+                       "wind_direction has no effect without wind_speed or turbulence"));
+  EXPECT_EQ(error_of({"wind_direction=1", "drag=0.15", "turbulence=light"}), "");
+  EXPECT_TRUE(contains(error_of({"disturbance_seed=7"}), "disturbance_seed has no effect"));
+  EXPECT_EQ(error_of({"disturbance_seed=7", "noise_angle=1e-3"}), "");
+  EXPECT_EQ(error_of({"disturbance_seed=7", "drag=0.1", "turbulence=moderate"}), "");
+  EXPECT_EQ(error_of({"disturbance_seed=1"}), "");  // the default, however given
+  EXPECT_TRUE(contains(error_of({"rotor_model=saturated", "motor_tau=0.02"}),
+                       "rotor_model=saturated has no effect with motor_tau > 0"));
+  EXPECT_EQ(error_of({"motor_tau=0.02", "rotor_model=lagged"}), "");
+}
+
+// A misspelt name gets the nearest one.
+TEST(ModelSettingsTest, AnUnknownNameGetsASuggestion) {
+  ModelSettings s;
+  std::string m = invalid_argument_message([&] { set_setting(s, "motor_ta", "0.02"); });
+  EXPECT_TRUE(contains(m, "unknown setting 'motor_ta' (did you mean motor_tau?) (valid: ")) << m;
+  m = invalid_argument_message([&] { set_setting(s, "windspeed", "3"); });
+  EXPECT_TRUE(contains(m, "did you mean wind_speed?")) << m;
+  m = invalid_argument_message([&] { set_setting(s, "warp", "9"); });
+  EXPECT_FALSE(contains(m, "did you mean")) << m;
 }
 
 // --- step_count --------------------------------------------------------------------------------

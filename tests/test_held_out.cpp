@@ -88,7 +88,10 @@ TEST(VariantLanes, SettingsThatCanShareLanes) {
   EXPECT_FALSE(can_share_lanes(flight_variant(0), with({"noise_position=0", "noise_velocity=0",
                                                         "noise_angle=0", "noise_rate=0"},
                                                        flight_variant(1))));
-  EXPECT_FALSE(can_share_lanes(flight_variant(0), with({"drag=0"}, flight_variant(1))));
+  // Without drag, the wind (which acts through it) goes too.
+  EXPECT_FALSE(can_share_lanes(
+      flight_variant(0),
+      with({"drag=0", "wind_speed=0", "wind_direction=0", "turbulence=none"}, flight_variant(1))));
   EXPECT_FALSE(can_share_lanes(flight_variant(0), with({"mass=0.7"}, flight_variant(1))));
   EXPECT_FALSE(can_share_lanes(flight_variant(0), with({"kp_max=30"}, flight_variant(1))));
 }

@@ -183,8 +183,14 @@ TEST(Realism, SampledControllerAtEveryStepIsCloseToContinuous) {
 // 9.2: a delay longer than the flight leaves the hover command acting throughout, and queues no
 // command that would never take effect.
 TEST(Realism, DelayBeyondTheFlightHoldsTheHoverCommand) {
-  const double long_delay = paper_j(with({"control_rate=500", "control_delay=20"}));
-  EXPECT_EQ(long_delay, paper_j(with({"control_rate=500", "control_delay=1000"})));
+  // Beyond what `--set` takes (control_delay at most 1 s), so set directly.
+  const auto delayed_by = [](double seconds) {
+    ModelSettings s = with({"control_rate=500"});
+    s.plant.realism.control_delay = seconds;
+    return s;
+  };
+  const double long_delay = paper_j(delayed_by(20));
+  EXPECT_EQ(long_delay, paper_j(delayed_by(1000)));
   // Hovering at the origin, J is the RMS of the filtered references alone.
   const ModelSettings s;
   const ReferenceTable table(make_scenario("step"), s.plant.prefilter, s.plant.dt);
