@@ -34,6 +34,7 @@
 #include "problems/problem_registry.h"
 #include "problems/quadrotor_batch.h"
 #include "util/file_text.h"
+#include "util/json_text.h"
 
 namespace quadtune {
 namespace {
@@ -64,12 +65,8 @@ std::string utc_now() {
 void prepare_manifest(const fs::path& dir, const nlohmann::ordered_json& config) {
   const fs::path manifest = dir / "campaign.json";
   if (fs::exists(manifest)) {
-    nlohmann::json existing;
-    try {
-      existing = nlohmann::json::parse(read_file_text(manifest).value_or(""));
-    } catch (const nlohmann::json::exception&) {  // parse_error, or out_of_range for 1e99999
-      throw std::invalid_argument(manifest.string() + " is not valid JSON");
-    }
+    const nlohmann::json existing =
+        parse_json_text(read_file_text(manifest).value_or(""), manifest.string());
     if (!existing.contains("config") || existing["config"] != nlohmann::json(config))
       throw std::invalid_argument(dir.string() +
                                   " holds a different campaign; resume it with its own config "

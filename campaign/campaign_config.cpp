@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "util/join.h"
+#include "util/json_text.h"
 
 namespace quadtune {
 namespace {
@@ -40,6 +41,43 @@ std::string option_text(const nlohmann::json& value, const std::string& key) {
   if (value.is_string()) return value.get<std::string>();
   if (value.is_boolean() || value.is_number()) return value.dump();
   fail(key, "must be a number, a string or a boolean, got " + shown(value));
+}
+
+// What a JSON value is, in words.
+std::string kind_of(const nlohmann::json& value) {
+  if (value.is_number()) return "a number";
+  if (value.is_boolean()) return "a boolean";
+  if (value.is_string()) return "a string";
+  return "neither a number, a string nor a boolean";
+}
+
+// Each given option's JSON type must be that of its value: a number for a number ("population":
+// "40" is refused), a boolean for a boolean, a string for a string (a name). `options` are the
+// optimizer's options with their values (defaults or resolved).
+void check_option_types(const nlohmann::json& given, const nlohmann::ordered_json& options,
+                        const std::string& key) {
+  for (const auto& [option, value] : given.items()) {
+    const auto found = options.find(option);
+    if (found == options.end() || found->is_null()) continue;
+    if (kind_of(value) != kind_of(*found))
+      fail(key + "." + option, "must be " + kind_of(*found) + ", got " + shown(value));
+  }
+}
+
+// The defaults of the optimizer `name` as the registry lists them, or null for a family's member
+// that the registry does not list (nlopt:*); such are checked once made.
+nlohmann::ordered_json listed_defaults(const OptimizerRegistry& registry, const std::string& name) {
+  const auto defaults = [](const OptimizerInfo& info) {
+    nlohmann::ordered_json out = nlohmann::ordered_json::object();
+    for (const OptionDoc& o : info.options) out[o.key] = nlohmann::json::parse(o.default_value);
+    return out;
+  };
+  for (const OptimizerInfo& info : registry.list()) {
+    if (info.name == name) return defaults(info);
+    for (const OptimizerInfo& member : info.members)
+      if (member.name == name) return defaults(member);
+  }
+  return nullptr;
 }
 
 CampaignOptimizer resolve(const std::string& name, std::vector<OptionAssignment> options,
@@ -134,12 +172,7 @@ std::size_t problem_repetitions(const CampaignConfig& config, const std::string&
 
 CampaignConfig parse_campaign_config(const std::string& text, const OptimizerRegistry& registry,
                                      const ProblemCheck& check_problem) {
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& e) {  // parse_error, or out_of_range for 1e99999
-    throw std::invalid_argument(std::string("campaign config is not valid JSON: ") + e.what());
-  }
+  const nlohmann::json doc = parse_json_text(text, "campaign config");
   if (!doc.is_object()) throw std::invalid_argument("campaign config must be a JSON object");
   only_keys(doc, "", {"optimizers", "problems", "seeds", "budget", "seed"});
   for (const char* required : {"optimizers", "problems"})
@@ -165,7 +198,14 @@ CampaignConfig parse_campaign_config(const std::string& text, const OptimizerReg
       for (const auto& [option, value] : entry["options"].items())
         options.emplace_back(option, option_text(value, key + ".options." + option));
     }
+    // The types before the values, so that a name given as a number is told as such.
+    if (entry.contains("options"))
+      if (const nlohmann::ordered_json defaults = listed_defaults(registry, entry["name"]);
+          defaults.is_object())
+        check_option_types(entry["options"], defaults, key + ".options");
     CampaignOptimizer resolved = resolve(entry["name"], std::move(options), registry, key);
+    if (entry.contains("options"))
+      check_option_types(entry["options"], resolved.resolved_options, key + ".options");
     const std::string identity = resolved.name + resolved.resolved_options.dump();
     if (!seen_optimizers.insert(identity).second)
       fail(key, "duplicates an earlier optimizer with the same options: every cell would repeat");

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "util/file_text.h"
+#include "util/json_text.h"
 
 namespace quadtune::reports {
 namespace {
@@ -88,12 +89,7 @@ BenchmarkFile load_benchmark_file(const std::filesystem::path& path) {
 }
 
 BenchmarkFile parse_benchmark_json(const std::string& text, const std::string& path) {
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception&) {
-    throw std::invalid_argument("--bench file " + path + " is not valid JSON");
-  }
+  const nlohmann::json doc = parse_json_text(text, "--bench file " + path);
   if (!doc.is_object() || !doc.contains("benchmarks") || !doc["benchmarks"].is_array())
     throw std::invalid_argument("--bench file " + path +
                                 " has no \"benchmarks\" list (is it Google Benchmark JSON?)");
@@ -124,8 +120,8 @@ BenchmarkFile parse_benchmark_json(const std::string& text, const std::string& p
       file.entries[family_and_arguments(b.at("name").get<std::string>())] = std::move(entry);
     }
   } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument("--bench file " + path + " has a malformed benchmark (" + e.what() +
-                                ")");
+    throw std::invalid_argument("--bench file " + path + " has a malformed benchmark (" +
+                                json_error_text(e) + ")");
   }
   return file;
 }

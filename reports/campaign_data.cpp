@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "util/file_text.h"
+#include "util/json_text.h"
 
 namespace quadtune::reports {
 namespace {
@@ -123,12 +124,7 @@ std::vector<const RunRecord*> CampaignData::runs(const std::string& optimizer,
 }
 
 void read_manifest(CampaignData& data, const std::string& text, const std::string& where) {
-  nlohmann::ordered_json manifest;
-  try {
-    manifest = nlohmann::ordered_json::parse(text);
-  } catch (const nlohmann::json::exception&) {
-    throw std::invalid_argument(where + " is not valid JSON");
-  }
+  const nlohmann::ordered_json manifest = parse_json_text<nlohmann::ordered_json>(text, where);
   if (!manifest.is_object() || !manifest.contains("config") || !manifest["config"].is_object())
     throw std::invalid_argument(where + " has no \"config\" object");
   data.config = manifest["config"];
@@ -148,7 +144,7 @@ void read_results(CampaignData& data, const std::string& text, const std::string
   for (std::size_t line_number = 1; std::getline(lines, line); ++line_number) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     try {
-      const nlohmann::json j = nlohmann::json::parse(line);
+      const nlohmann::json j = parse_json_text(line, "the line");
       RunRecord record = parse_record(j);
       // The label of the configured optimizer with this name and these options.
       const nlohmann::json options = j.value("options", nlohmann::json::object());
@@ -171,6 +167,14 @@ void read_results(CampaignData& data, const std::string& text, const std::string
         if (!known) data.optimizers.push_back(record.optimizer);
       }
       data.records.push_back(std::move(record));
+    } catch (const JsonSyntaxError& e) {
+      data.warnings.push_back(where + ": line " + std::to_string(line_number) +
+                              " is not a result record (not JSON" +
+                              (e.line() ? " at column " + std::to_string(e.column()) : "") + ": " +
+                              e.reason() + "); skipped");
+    } catch (const nlohmann::json::exception& e) {  // a field of the wrong type
+      data.warnings.push_back(where + ": line " + std::to_string(line_number) +
+                              " is not a result record (" + json_error_text(e) + "); skipped");
     } catch (const std::exception& e) {
       data.warnings.push_back(where + ": line " + std::to_string(line_number) +
                               " is not a result record (" + e.what() + "); skipped");

@@ -25,6 +25,7 @@
 #include "campaign/result_record.h"
 #include "tests/campaign_helpers.h"
 #include "tests/child_process.h"
+#include "util/json_text.h"
 
 namespace quadtune {
 namespace {
@@ -362,6 +363,90 @@ TEST(Guarantees, ACampaignStoppedBySigtermResumesToTheSameRecords) {
             canonical(lines_of(root / "whole" / "results.jsonl")));
 }
 
+// --- JSON in the project's words ----------------------------------------------------------
+
+TEST(Guarantees, JsonErrorsNameTheLineAndColumnInOurWords) {
+  const auto message = [](const std::string& text) {
+    try {
+      parse_json_text(text, "F");
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message("{\"a\": 1,\n \"b\": oops}"),
+            "F is not valid JSON: line 2, column 7: 'oops' is not a JSON value");
+  EXPECT_EQ(message("{\"a\": [1, 2"),
+            "F is not valid JSON: line 1, column 12: the text ends before the JSON does");
+  EXPECT_EQ(message("{\"a\": 1}\n}"),
+            "F is not valid JSON: line 2, column 1: '}' after the end of the JSON value");
+  EXPECT_EQ(message("{\"a\" 1}"),
+            "F is not valid JSON: line 1, column 6: a number where ':' should be");
+  EXPECT_EQ(message("{\"a\": 1,\n\n  \"b\": 1e99999}"),
+            "F is not valid JSON: line 3, column 8: the number 1e99999 is beyond the range of a "
+            "double");
+  EXPECT_EQ(message("{\"a\": 1, \"a\": 2}"),
+            "F is not valid JSON: the key \"a\" is given twice in one object");
+  EXPECT_EQ(message("{\"a\": {\"b\": 1}, \"b\": {\"b\": 2}}"), "accepted");
+  EXPECT_EQ(message(" \n "), "F is not valid JSON: it is empty");
+  EXPECT_EQ(message("[1,]"), "F is not valid JSON: line 1, column 4: ']' where a value should be");
+  EXPECT_EQ(message("{\"a\": -}"),
+            "F is not valid JSON: line 1, column 7: '-' is not a number (expected digit after '-')");
+  EXPECT_EQ(message("{\"a\":\n  \"unterminated"),
+            "F is not valid JSON: line 2, column 3: in the string that begins here: missing "
+            "closing quote");
+  for (const char* text : {"{", "[1,]", "{\"a\": \"\n\"}", "nul", "{\"a\": -}", "\xff"})
+    EXPECT_EQ(message(text).find("json.exception"), std::string::npos) << message(text);
+}
+
+// Each JSON file a user gives: the campaign config, a campaign's campaign.json and
+// results.jsonl, and a Google Benchmark file.
+TEST(Guarantees, EveryJsonFileIsReadInOurWords) {
+  const fs::path root = scratch("json-words");
+  const fs::path config = write_config(root,
+                                       "{\"optimizers\": [{\"name\": \"random\"}],\n"
+                                       " \"problems\": [\"sphere:2\"],\n"
+                                       " \"seeds\": 2,, \"budget\": 5}");
+  ChildResult r =
+      run_quadtune_child({"campaign", config.string(), "--out", (root / "x").string()}, root / "c");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(line_count(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("campaign config is not valid JSON: line 3, column 13: ',' where a string "
+                       "should be"),
+            std::string::npos)
+      << r.err;
+
+  const fs::path campaign = quick_campaign(root);
+  std::ofstream(campaign / "campaign.json", std::ios::app) << "\n{";
+  r = run_quadtune_child({"report", campaign.string(), "--out", (root / "r").string()},
+                         root / "report");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("campaign.json is not valid JSON: line "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("after the end of the JSON value"), std::string::npos) << r.err;
+
+  const fs::path good = quick_campaign(root / "good");
+  const fs::path bench = root / "bench.json";
+  std::ofstream(bench) << "{\"benchmarks\": [\n  {\"name\": \"BM_x\" \"real_time\": 1}]}";
+  r = run_quadtune_child(
+      {"report", good.string(), "--out", (root / "r").string(), "--bench", bench.string()},
+      root / "bench");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--bench file " + bench.string() +
+                       " is not valid JSON: line 2, column 19: a string where '}' should be"),
+            std::string::npos)
+      << r.err;
+
+  std::ofstream(good / "results.jsonl", std::ios::app) << "{\"optimizer\": \"pso\", oops}\n";
+  r = run_quadtune_child({"report", good.string(), "--out", (root / "r2").string()}, root / "bad");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("line 13 is not a result record (not JSON at column 22: 'oops' is not a "
+                       "JSON value, where a string should be); skipped"),
+            std::string::npos)
+      << r.err;
+  for (const char* run : {"c", "report", "bench", "bad"})
+    EXPECT_EQ(file_text(root / run / "err").find("json.exception"), std::string::npos) << run;
+}
+
 // --- Numbers at the edge -----------------------------------------------------------------
 
 struct EdgeNumber {
@@ -421,6 +506,20 @@ const EdgeNumber kEdgeNumbers[] = {
          "problems": ["sphere:2"]})",
      "population"},
     {"jobs", {"campaign", "--out", "never", "--jobs", "100000"}, "", "--jobs"},
+    // JSON numbers must be numbers, and names strings.
+    {"campaign_number_as_string",
+     {"campaign", "--out", "never"},
+     R"({"optimizers": [{"name": "pso", "options": {"population": "40"}}],
+         "problems": ["sphere:2"]})",
+     "campaign config: optimizers[0].options.population must be a number, got \"40\""},
+    {"campaign_name_as_number",
+     {"campaign", "--out", "never"},
+     R"({"optimizers": [{"name": "pso", "options": {"topology": 1}}], "problems": ["sphere:2"]})",
+     "campaign config: optimizers[0].options.topology must be a string, got 1"},
+    {"campaign_repeated_key",
+     {"campaign", "--out", "never"},
+     R"({"optimizers": [{"name": "pso"}], "problems": ["sphere:2"], "budget": 5, "budget": 6})",
+     "campaign config is not valid JSON: the key \"budget\" is given twice in one object"},
 };
 
 INSTANTIATE_TEST_SUITE_P(All, GuaranteesEdgeNumber, ::testing::ValuesIn(kEdgeNumbers),
