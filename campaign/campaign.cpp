@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "campaign/campaign_lock.h"
+#include "campaign/campaign_progress.h"
 #include "campaign/result_record.h"
 #include "campaign/results_file.h"
 #include "campaign/shared_evaluator.h"
@@ -145,8 +146,9 @@ class HoldCoreAtEnd : public Observer {
   SharedEvaluator::Cell* cell_;
 };
 
-// Progress on stderr: cells done of the total, evaluations per second and an ETA; a bar on a
-// terminal, a line every few seconds otherwise. One thread at a time.
+// Progress on stderr (campaign/campaign_progress.h): cells done of the total, evaluations per
+// second and an ETA; a bar on a terminal, a line every few seconds otherwise. One thread at a
+// time.
 class CampaignProgress {
  public:
   CampaignProgress(std::size_t total, std::size_t done, bool enabled, std::ostream& log)
@@ -172,11 +174,8 @@ class CampaignProgress {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
     if (!final && elapsed - last_drawn_ < (terminal_ ? 0.2 : 5.0)) return;
     last_drawn_ = elapsed;
-    const std::size_t ran = done_ - start_done_;
-    const double rate = elapsed > 0 ? static_cast<double>(evaluations_) / elapsed : 0.0;
-    const double eta =
-        ran > 0 ? elapsed / static_cast<double>(ran) * static_cast<double>(total_ - done_) : 0.0;
-    char line[160];
+    const std::string text =
+        campaign_progress_text({total_, done_, start_done_, evaluations_, elapsed, final});
     if (terminal_) {
       constexpr int kWidth = 30;
       const int filled =
@@ -185,14 +184,11 @@ class CampaignProgress {
               : kWidth;
       std::string bar(static_cast<std::size_t>(filled), '#');
       bar.resize(kWidth, '.');
-      std::snprintf(line, sizeof(line), "\r[%s] %zu/%zu cells  %.0f evals/s  ETA %.0f s  ",
-                    bar.c_str(), done_, total_, rate, eta);
-      log_ << line << (final ? "\n" : "") << std::flush;
+      // Spaces at the end clear what a longer line before left.
+      log_ << "\r[" << bar << "] " << text << "                " << (final ? "\n" : "")
+           << std::flush;
     } else {
-      std::snprintf(line, sizeof(line),
-                    "quadtune campaign: %zu/%zu cells, %.0f evals/s, ETA %.0f s\n", done_, total_,
-                    rate, eta);
-      log_ << line << std::flush;
+      log_ << "quadtune campaign: " << text << '\n' << std::flush;
     }
   }
 

@@ -56,20 +56,28 @@ CampaignConfig load_config(const std::string& path, const OptimizerRegistry& reg
   return parse_campaign_config(*text, registry);
 }
 
-// The summary on stdout; for a campaign stopped by a signal, also how to resume it on stderr.
-// Returns the exit status: 0, or 128 + the signal's number.
+// The summary on stdout: that the campaign finished, or that a signal stopped it, and then on
+// stderr how to resume it. Returns the exit status: 0, or 128 + the signal's number.
 int report_outcome(const CampaignOutcome& outcome, const CampaignOptions& options) {
   const std::string results = (std::filesystem::path(options.out_dir) / "results.jsonl").string();
-  fmt::print("campaign: {} cells ({} already done, {} run) in {:.1f} s; results in {}\n",
-             outcome.total_cells, outcome.already_done, outcome.ran, outcome.wall_seconds, results);
-  if (!outcome.interrupted_by) return 0;
+  if (!outcome.interrupted_by) {
+    fmt::print("campaign: {} cells ({} already done, {} run) in {:.1f} s; results in {}\n",
+               outcome.total_cells, outcome.already_done, outcome.ran, outcome.wall_seconds,
+               results);
+    return 0;
+  }
+  const std::size_t done = outcome.already_done + outcome.ran;
+  fmt::print(
+      "campaign: interrupted by {} after {:.1f} s: {} of {} cells done ({} run now), {} "
+      "left; results so far in {}\n",
+      signal_name(outcome.interrupted_by), outcome.wall_seconds, done, outcome.total_cells,
+      outcome.ran, outcome.total_cells - done, results);
   std::fflush(stdout);
   fmt::print(stderr,
              "quadtune campaign: stopped by {}: {} of {} cells are in {}, which ends at its last "
              "complete record (the cells in flight were abandoned); to resume, run: quadtune "
              "campaign {}--out {} --jobs {}\n",
-             signal_name(outcome.interrupted_by), outcome.already_done + outcome.ran,
-             outcome.total_cells, results,
+             signal_name(outcome.interrupted_by), done, outcome.total_cells, results,
              options.config_path.empty() ? "" : options.config_path + " ", options.out_dir,
              options.jobs);
   return 128 + outcome.interrupted_by;

@@ -22,6 +22,7 @@
 
 #include "campaign/campaign.h"
 #include "campaign/campaign_lock.h"
+#include "campaign/campaign_progress.h"
 #include "campaign/result_record.h"
 #include "tests/campaign_helpers.h"
 #include "tests/child_process.h"
@@ -316,6 +317,19 @@ TEST_P(GuaranteesSignal, StopsTheCampaignAbandoningTheCellsInFlight) {
                      dir.string() + " --jobs 2"),
             std::string::npos)
       << err;
+  // stdout says that the campaign was interrupted, with no summary of a finished one.
+  const std::string out = file_text(root / "out");
+  EXPECT_EQ(line_count(out), 1) << out;
+  EXPECT_EQ(out.rfind(std::string("campaign: interrupted by ") +
+                          (signal == SIGINT ? "SIGINT" : "SIGTERM") + " after ",
+                      0),
+            0u)
+      << out;
+  EXPECT_NE(out.find(": 3 of 6 cells done (3 run now), 3 left; results so far in " +
+                     (dir / "results.jsonl").string()),
+            std::string::npos)
+      << out;
+  EXPECT_EQ(out.find("already done"), std::string::npos) << out;
   const std::string results = file_text(dir / "results.jsonl");
   ASSERT_FALSE(results.empty());
   EXPECT_EQ(results.back(), '\n');
@@ -361,6 +375,46 @@ TEST(Guarantees, ACampaignStoppedBySigtermResumesToTheSameRecords) {
   EXPECT_EQ(resumed.status, 0) << resumed.err;
   EXPECT_EQ(canonical(lines_of(dir / "results.jsonl")),
             canonical(lines_of(root / "whole" / "results.jsonl")));
+}
+
+// --- Progress -----------------------------------------------------------------------------
+
+// The rate and the ETA come once a cell of this run has finished: before, there is nothing to
+// measure them by, and "ETA 0 s" would be a guess dressed as a measurement.
+TEST(Guarantees, TheProgressShowsAnEtaOnlyOnceThereIsARate) {
+  EXPECT_EQ(campaign_progress_text({40, 0, 0, 0, 3.0, false}), "0/40 cells");
+  // Resumed at 10: the ten of earlier runs give no rate for this one.
+  EXPECT_EQ(campaign_progress_text({40, 10, 10, 0, 3.0, false}), "10/40 cells");
+  // 2 cells of 500 evaluations in 4 s: 250 evaluations/s, 2 s a cell, 28 cells left.
+  EXPECT_EQ(campaign_progress_text({40, 12, 10, 1000, 4.0, false}),
+            "12/40 cells, 250 evals/s, ETA 56 s");
+  // The last line, finished or stopped, has no ETA.
+  EXPECT_EQ(campaign_progress_text({40, 40, 10, 15000, 60.0, true}), "40/40 cells, 250 evals/s");
+  EXPECT_EQ(campaign_progress_text({40, 12, 10, 1000, 4.0, true}), "12/40 cells, 250 evals/s");
+  EXPECT_EQ(campaign_progress_text({40, 0, 0, 0, 0.0, true}), "0/40 cells");
+}
+
+// A campaign stopped before any cell finished: neither a rate nor an ETA on stderr, and stdout
+// says it was interrupted.
+TEST(Guarantees, ACampaignStoppedBeforeItsFirstCellShowsNoEta) {
+  const fs::path root = scratch("no-eta"), dir = root / "campaign";
+  const fs::path config =
+      write_config(root, R"({"optimizers": [{"name": "random"}], "problems": ["step"], "seeds": 2,
+                "budget": 1000000})");
+  RunningChild child(start_quadtune({"campaign", config.string(), "--out", dir.string()},
+                                    root / "out", root / "err"));
+  const std::string pid = std::to_string(child.pid());
+  ASSERT_TRUE(eventually([&] { return file_text(dir / ".lock").find(pid + " ") == 0; }))
+      << file_text(root / "err");
+  ::kill(child.pid(), SIGINT);
+  EXPECT_EQ(child.wait(), 128 + SIGINT);
+  const std::string err = file_text(root / "err");
+  EXPECT_NE(err.find("quadtune campaign: 0/2 cells\n"), std::string::npos) << err;
+  EXPECT_EQ(err.find("ETA"), std::string::npos) << err;
+  EXPECT_EQ(err.find("evals/s"), std::string::npos) << err;
+  const std::string out = file_text(root / "out");
+  EXPECT_NE(out.find("campaign: interrupted by SIGINT after "), std::string::npos) << out;
+  EXPECT_NE(out.find(": 0 of 2 cells done (0 run now), 2 left"), std::string::npos) << out;
 }
 
 // --- JSON in the project's words ----------------------------------------------------------
