@@ -299,6 +299,8 @@ add_library(quadtune::cli ALIAS quadtune_cli_library)
 set_target_properties(quadtune_cli_library PROPERTIES OUTPUT_NAME quadtune_cli EXPORT_NAME cli)
 target_link_libraries(quadtune_cli_library PUBLIC quadtune quadtune_reports
   PRIVATE $<BUILD_INTERFACE:quadtune_flags> CLI11::CLI11 fmt::fmt)
+# `quadtune --version` prints it.
+target_compile_definitions(quadtune_cli_library PRIVATE QUADTUNE_VERSION="${PROJECT_VERSION}")
 
 quadtune_precompile_headers(quadtune <nlohmann/json.hpp>)
 quadtune_precompile_headers(quadtune_reports <nlohmann/json.hpp>)

@@ -291,6 +291,17 @@ TEST(Cli, ListShowsTheRealismSettingsWithDefaults) {
   EXPECT_NE(r.out.find("ideal, saturated or lagged"), std::string::npos);
 }
 
+TEST(Cli, VersionPrintsTheVersionAndTheGitRevision) {
+  const CliResult r = run_cli("--version");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(line_count(r.out), 1) << r.out;
+  const CliResult sim = run_cli("simulate --scenario step --json");
+  const std::string revision = nlohmann::json::parse(sim.out).at("version");
+  EXPECT_EQ(r.out.rfind("quadtune ", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find(" (git " + revision + ")\n"), std::string::npos) << r.out;
+  EXPECT_NE(run_cli("--help").out.find("--version"), std::string::npos);
+}
+
 struct BadInput {
   const char* what;
   const char* args;
@@ -374,6 +385,24 @@ const BadInput kBadInputs[] = {
     {"dt_subnormal", "simulate --scenario step --dt 1e-320", "fits in memory"},
     {"tune_control_rate_not_whole_steps",
      "tune --optimizer random --problem step --budget 1 --set control_rate=300", "control_rate"},
+    // A flag, command or setting misspelt: the nearest one.
+    {"misspelt_flag", "tune --optimzer random",
+     "unknown flag --optimzer for quadtune tune (did you mean --optimizer?) (see quadtune tune "
+     "--help)"},
+    {"misspelt_flag_after_values", "simulate --scenario step --gains=paper --sett mass=0.7",
+     "unknown flag --sett for quadtune simulate (did you mean --set?)"},
+    {"misspelt_flag_with_equals", "simulate --scenario step --gain=paper",
+     "unknown flag --gain for quadtune simulate (did you mean --gains?)"},
+    {"misspelt_tool_flag", "--verison",
+     "unknown flag --verison for quadtune (did you mean --version?)"},
+    {"misspelt_command", "tun --optimizer random", "unknown command 'tun' (did you mean tune?)"},
+    {"misspelt_setting", "simulate --scenario step --set motor_ta=0.02",
+     "unknown setting 'motor_ta' (did you mean motor_tau?)"},
+    // A flag of one value given twice.
+    {"repeated_flag", "tune --optimizer random --problem sphere:2 --budget 5 --budget 6",
+     "quadtune: --budget is given twice to quadtune tune: give it once"},
+    {"repeated_scenario", "simulate --scenario step --scenario=helix",
+     "--scenario is given twice to quadtune simulate"},
 #ifdef QUADTUNE_HAVE_NLOPT
     {"unknown_nlopt_algorithm", "tune --optimizer nlopt:LN_BOBYQ --problem sphere:2",
      "unknown NLopt algorithm 'LN_BOBYQ' (valid: "},
