@@ -4,6 +4,7 @@
 #include <fmt/os.h>
 
 #include <unistd.h>
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cstdio>
@@ -18,6 +19,7 @@
 #include <vector>
 
 #include "campaign/version.h"
+#include "cli/assignments.h"
 #include "cli/command.h"
 #include "problems/fitness.h"
 #include "problems/flight_metrics.h"
@@ -41,20 +43,25 @@ constexpr const char* kCsvHeader =
     "x_d,y_d,z_d,psi_d,x_f,y_f,z_f,psi_f,phi_c,theta_c,u1,u2,u3,u4,W1,W2,W3,W4,wind_x,wind_y,"
     "wind_z,x_m,y_m,z_m,vx_m,vy_m,vz_m,phi_m,theta_m,psi_m,phi_rate_m,theta_rate_m,psi_rate_m";
 
-// Writes the CSV beside its final path and renames it into place only once complete, so that a
-// failed run never leaves a half-written file.
+// The CSV time series. To a file it is written beside its final path and renamed into place
+// only once complete, so that a failed run never leaves a half-written file; `--csv -` streams it
+// to stdout instead.
 class CsvTimeSeries {
  public:
-  explicit CsvTimeSeries(std::string path)
-      : path_(std::move(path)), temporary_(path_ + ".partial." + std::to_string(::getpid())) {
-    file_ = std::fopen(temporary_.c_str(), "w");
-    if (!file_) throw UsageError("cannot write CSV file '" + path_ + "': " + std::strerror(errno));
+  explicit CsvTimeSeries(std::string path) : path_(std::move(path)) {
+    if (to_stdout()) {
+      file_ = stdout;
+    } else {
+      temporary_ = path_ + ".partial." + std::to_string(::getpid());
+      file_ = std::fopen(temporary_.c_str(), "w");
+      if (!file_) fail(std::strerror(errno));
+    }
     fmt::print(file_, "{}\n", kCsvHeader);
   }
   CsvTimeSeries(const CsvTimeSeries&) = delete;
   CsvTimeSeries& operator=(const CsvTimeSeries&) = delete;
   ~CsvTimeSeries() {
-    if (file_) {
+    if (file_ && !to_stdout()) {
       std::fclose(file_);
       std::remove(temporary_.c_str());
     }
@@ -73,22 +80,33 @@ class CsvTimeSeries {
       for (double v : s.measured) fmt::print(file_, ",{}", v);
       fmt::print(file_, "\n");
     } catch (const std::system_error& e) {  // a full disk, or EFBIG
-      throw UsageError("cannot write CSV file '" + path_ + "': " + e.code().message());
+      fail(e.code().message());
     }
   }
 
   void commit() {
+    if (to_stdout()) {
+      if (std::fflush(stdout) != 0 || std::ferror(stdout)) fail(std::strerror(errno));
+      file_ = nullptr;
+      return;
+    }
     const bool write_failed = std::ferror(file_) != 0;
     const bool close_failed = std::fclose(file_) != 0;
     file_ = nullptr;
     if (write_failed || close_failed || std::rename(temporary_.c_str(), path_.c_str()) != 0) {
       const std::string reason = std::strerror(errno);
       std::remove(temporary_.c_str());
-      throw UsageError("cannot write CSV file '" + path_ + "': " + reason);
+      fail(reason);
     }
   }
 
  private:
+  bool to_stdout() const { return path_ == "-"; }
+  [[noreturn]] void fail(const std::string& reason) const {
+    throw UsageError(to_stdout() ? "cannot write the CSV to stdout: " + reason
+                                 : "cannot write CSV file '" + path_ + "': " + reason);
+  }
+
   std::string path_;
   std::string temporary_;
   std::FILE* file_ = nullptr;
@@ -140,21 +158,46 @@ nlohmann::ordered_json metrics_json(const SimulationResult<double>& run,
   return metrics;
 }
 
+// `--gains`: "paper", 12 gains in the shared layout or 18 in the independent one (step18's).
+struct Gains {
+  GainLayout layout = GainLayout::kShared12;
+  std::vector<double> values;
+};
+
+Gains parse_simulate_gains(const std::string& text) {
+  if (text == "paper") return {GainLayout::kShared12, paper_gains(GainLayout::kShared12)};
+  const auto count = static_cast<std::size_t>(std::count(text.begin(), text.end(), ',')) + 1;
+  if (count != 12 && count != 18)
+    throw UsageError(
+        "expected 12 comma-separated gains (Kp Ki Kd for xy, z, phitheta, psi), 18 "
+        "(Kp Ki Kd for x, y, z, phi, theta, psi: step18's layout) or 'paper', got " +
+        std::to_string(count));
+  const GainLayout layout = count == 18 ? GainLayout::kIndependent18 : GainLayout::kShared12;
+  return {layout, parse_gains(text, layout)};
+}
+
 int run_simulate(const SimulateOptions& options) {
-  ModelSettings settings;
-  for (const std::string& assignment : options.settings)
-    apply_setting_assignment(settings, assignment);
+  // Flags that contradict each other, before anything else.
+  if (!options.dt.empty())
+    for (const std::string& assignment : options.settings)
+      if (assignment_name(assignment) == "dt")
+        throw UsageError("--dt " + options.dt + " and --set " + assignment +
+                         " both set the step: give one");
+  if (options.json && options.csv_path == "-")
+    throw UsageError("--json and --csv - both write to stdout: give one, or --csv FILE");
+
+  ModelSettings settings = settings_of(options.settings);
   if (!options.dt.empty()) set_setting(settings, "dt", options.dt);
   if (const std::string error = validate(settings); !error.empty())
     throw std::invalid_argument(error);
 
   const Trajectory trajectory = make_scenario(options.scenario);
-  const std::vector<double> gains = parse_gains(options.gains, GainLayout::kShared12);
+  const Gains gains = parse_simulate_gains(options.gains);
   // One flight flown once: the prefilter integrated as it goes, no table
   // (plant/reference_stream.h).
   const ReferenceStream references(trajectory, settings.plant.prefilter, settings.plant.dt);
   const LoopGains<double> loop_gains =
-      expand_gains(GainLayout::kShared12, std::span<const double>(gains));
+      expand_gains(gains.layout, std::span<const double>(gains.values));
 
   std::unique_ptr<CsvTimeSeries> csv;
   if (!options.csv_path.empty()) csv = std::make_unique<CsvTimeSeries>(options.csv_path);
@@ -167,6 +210,8 @@ int run_simulate(const SimulateOptions& options) {
         if (step) step->add(sample);
       });
   if (csv) csv->commit();
+  // With `--csv -`, stdout carries the CSV alone.
+  const bool summary = options.csv_path != "-";
   const double j =
       fitness(run, kJointFitnessLoops, settings.divergence_penalty, settings.effort_weight);
 
@@ -184,13 +229,14 @@ int run_simulate(const SimulateOptions& options) {
         {"planned_steps", run.planned_steps},
         {"T", run.duration},
         {"dt", settings.plant.dt},
-        {"gains", gains},
+        {"gains", gains.values},
         {"metrics", metrics_json(run, step.get())},
         {"version", git_revision()},
     };
     fmt::print("{}\n", out.dump());
     return 0;
   }
+  if (!summary) return 0;
   if (run.diverged) {
     fmt::print("{:<8} diverged at t = {:.3f} s of {} s: J = {:.6g}\n", options.scenario,
                run.failure_time, run.duration, j);
@@ -212,10 +258,12 @@ void add_simulate_command(CLI::App& app, CommandAction& action) {
   for (const std::string& s : scenario_names()) scenarios += (scenarios.empty() ? "" : ", ") + s;
   sim->add_option("--scenario", options->scenario, "Scenario: " + scenarios)->required();
   sim->add_option("--gains", options->gains,
-                  "'paper' or 12 comma-separated gains [Kp Ki Kd for xy, z, phitheta, psi]; "
-                  "write --gains=-1,... for a leading minus")
+                  "'paper', 12 comma-separated gains [Kp Ki Kd for xy, z, phitheta, psi] or 18 "
+                  "[Kp Ki Kd for x, y, z, phi, theta, psi] (step18's layout); write "
+                  "--gains=-1,... for a leading minus")
       ->capture_default_str();
-  sim->add_option("--dt", options->dt, "RK4 step in seconds (default 0.001)");
+  sim->add_option("--dt", options->dt,
+                  "RK4 step in seconds (default 0.001); the same as --set dt=DT, so not both");
   sim->add_option("--set", options->settings,
                   "Model setting name=value, repeatable (see `quadtune list`)");
   sim->add_flag("--json", options->json,
@@ -224,7 +272,9 @@ void add_simulate_command(CLI::App& app, CommandAction& action) {
                 "rise_time, settling_time per channel x, y, z, psi}");
   sim->add_option(
       "--csv", options->csv_path,
-      std::string("Write the time series to FILE, columns: ") + kCsvHeader +
+      std::string("Write the time series to FILE (- for stdout, which then holds the CSV "
+                  "alone), columns: ") +
+          kCsvHeader +
           " (_d raw reference, _f prefiltered, _c attitude command, u acting inputs, W rotor "
           "speeds, wind the air's velocity, _m the state the controller measured)");
   sim->callback([&action, options] { action = [options] { return run_simulate(*options); }; });

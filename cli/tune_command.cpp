@@ -4,15 +4,20 @@
 #include <fmt/core.h>
 #include <fmt/ranges.h>
 
+#include <algorithm>
 #include <charconv>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "campaign/campaign_config.h"
 #include "campaign/tuning_run.h"
+#include "cli/assignments.h"
 #include "cli/command.h"
 #include "optimizers/observers.h"
+#include "optimizers/test_functions.h"
+#include "problems/problem_registry.h"
 
 namespace quadtune::cli {
 namespace {
@@ -38,6 +43,34 @@ Integer parse_integer(const std::string& what, const std::string& text, Integer 
   return value;
 }
 
+// Throws UsageError for a `--set` that the problem would ignore: every setting on a test
+// function, and on a robust problem each setting that all of its variants draw for themselves.
+void refuse_unused_settings(const std::string& problem, const std::vector<std::string>& settings) {
+  if (settings.empty()) return;
+  const std::string first(assignment_name(settings.front()));
+  if (is_test_function_name(problem))
+    throw UsageError("--set " + first + ": problem " + problem +
+                     " is a test function, which uses no model setting");
+  std::optional<TuningProblemDefinition> definition;
+  try {
+    definition = quadrotor_problem_definition(problem);
+  } catch (const std::invalid_argument&) {
+    return;  // an unknown problem: run_tuning names the valid ones
+  }
+  if (!definition->variants || definition->variants->variants.empty()) return;
+  for (const std::string& assignment : settings) {
+    const std::string_view name = assignment_name(assignment);
+    bool drawn = true;
+    for (const Variant& v : definition->variants->variants)
+      drawn = drawn && std::any_of(v.assignments.begin(), v.assignments.end(),
+                                   [&](const auto& a) { return a.first == name; });
+    if (drawn)
+      throw UsageError("--set " + std::string(name) + ": problem " + problem +
+                       " would ignore it, since each of its variants sets " + std::string(name) +
+                       " itself (see quadtune variants " + problem + ")");
+  }
+}
+
 int run_tune(const TuneOptions& options, const OptimizerRegistry& registry) {
   const auto budget = parse_integer<std::size_t>("--budget", options.budget, 1);
   if (budget > kMaxBudget)
@@ -45,6 +78,7 @@ int run_tune(const TuneOptions& options, const OptimizerRegistry& registry) {
                      options.budget + "'");
   const auto seed = parse_integer<std::uint64_t>("--seed", options.seed, 0);
 
+  refuse_repeated_names(options.options, "--option");
   std::vector<OptionAssignment> assignments;
   for (const std::string& text : options.options) {
     const QualifiedOption o = parse_qualified_option(text);
@@ -55,9 +89,8 @@ int run_tune(const TuneOptions& options, const OptimizerRegistry& registry) {
   }
   const Optimizer optimizer = registry.make(options.optimizer, assignments);
 
-  ModelSettings settings;
-  for (const std::string& assignment : options.settings)
-    apply_setting_assignment(settings, assignment);
+  const ModelSettings settings = settings_of(options.settings);
+  refuse_unused_settings(options.problem, options.settings);
   ProgressBar progress;
   const TuningRun run = run_tuning(optimizer, options.problem, settings, budget, seed, {&progress});
   const Summary& summary = run.summary;

@@ -291,6 +291,65 @@ TEST(Cli, ListShowsTheRealismSettingsWithDefaults) {
   EXPECT_NE(r.out.find("ideal, saturated or lagged"), std::string::npos);
 }
 
+// The paper's gains in the 18-gain layout (step18's): one triple per loop, x y z phi theta psi.
+constexpr const char* kPaper18 =
+    "22.14,1.27,10.82,22.14,1.27,10.82,24.53,1.01,12.49,7,0.2,2.16,7,0.2,2.16,5.06,6.07,0.8";
+
+TEST(Cli, SimulateTakesEighteenGainsInStep18sLayout) {
+  const CliResult paper = run_cli("simulate --scenario step --json");
+  const CliResult eighteen =
+      run_cli(std::string("simulate --scenario step --json --gains ") + kPaper18);
+  ASSERT_EQ(paper.status, 0) << paper.err;
+  ASSERT_EQ(eighteen.status, 0) << eighteen.err;
+  const nlohmann::json p = nlohmann::json::parse(paper.out),
+                       e = nlohmann::json::parse(eighteen.out);
+  EXPECT_EQ(e.at("J"), p.at("J"));  // the same flight
+  EXPECT_EQ(e.at("gains").size(), 18u);
+  EXPECT_EQ(e.at("gains")[3], 22.14);
+  // y's own Kp: only in the 18-gain layout can it differ from x's, and then J does.
+  const CliResult apart = run_cli(
+      "simulate --scenario step --json --gains 22.14,1.27,10.82,15,1.27,10.82,24.53,1.01,12.49,7,"
+      "0.2,2.16,7,0.2,2.16,5.06,6.07,0.8");
+  ASSERT_EQ(apart.status, 0) << apart.err;
+  const double j_apart = nlohmann::json::parse(apart.out).at("J").get<double>();
+  EXPECT_NE(j_apart, p.at("J").get<double>());
+  const CliResult both = run_cli(
+      "simulate --scenario step --json --gains 15,1.27,10.82,24.53,1.01,12.49,7,0.2,2.16,5.06,"
+      "6.07,0.8");
+  EXPECT_NE(j_apart, nlohmann::json::parse(both.out).at("J").get<double>());
+}
+
+// step18's tuned gains, flown by simulate, give the J that the run found for them.
+TEST(Cli, SimulateFliesStep18sTunedGains) {
+  const CliResult tuned =
+      run_cli("tune --optimizer random --problem step18 --budget 3 --seed 2 --json");
+  ASSERT_EQ(tuned.status, 0) << tuned.err;
+  const nlohmann::json record = nlohmann::json::parse(tuned.out);
+  ASSERT_EQ(record.at("best_gains").size(), 18u);
+  std::string gains;
+  for (const nlohmann::json& g : record.at("best_gains")) {
+    if (!gains.empty()) gains += ',';
+    gains += g.dump();
+  }
+  const CliResult flown = run_cli("simulate --scenario step --json --gains=" + gains);
+  ASSERT_EQ(flown.status, 0) << flown.err;
+  const double best_f = record.at("best_f").get<double>();
+  EXPECT_NEAR(nlohmann::json::parse(flown.out).at("J").get<double>(), best_f, 1e-9 * best_f);
+}
+
+TEST(Cli, CsvDashWritesTheCsvToStdoutAlone) {
+  const fs::path csv = scratch_dir() / "dash.csv";
+  const CliResult file = run_cli("simulate --scenario helix --csv " + csv.string());
+  const CliResult dash = run_cli("simulate --scenario helix --csv -");
+  ASSERT_EQ(file.status, 0) << file.err;
+  ASSERT_EQ(dash.status, 0) << dash.err;
+  EXPECT_TRUE(dash.err.empty()) << dash.err;
+  EXPECT_EQ(dash.out, read_file(csv));     // no summary line among the rows
+  EXPECT_EQ(line_count(dash.out), 60002);  // the header, t = 0 and the 60,000 steps of 60 s
+  EXPECT_FALSE(fs::exists("-"));
+  EXPECT_FALSE(fs::exists(fs::current_path() / "-"));
+}
+
 TEST(Cli, VersionPrintsTheVersionAndTheGitRevision) {
   const CliResult r = run_cli("--version");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -398,11 +457,45 @@ const BadInput kBadInputs[] = {
     {"misspelt_command", "tun --optimizer random", "unknown command 'tun' (did you mean tune?)"},
     {"misspelt_setting", "simulate --scenario step --set motor_ta=0.02",
      "unknown setting 'motor_ta' (did you mean motor_tau?)"},
-    // A flag of one value given twice.
+    // A setting the problem would ignore.
+    {"setting_of_a_test_function",
+     "tune --optimizer random --problem sphere:3 --set motor_tau=0.02",
+     "--set motor_tau: problem sphere:3 is a test function, which uses no model setting"},
+    {"setting_drawn_by_the_variants",
+     "tune --optimizer random --problem robust:step --budget 1 --set mass=0.7 --set wind_speed=2",
+     "--set wind_speed: problem robust:step would ignore it, since each of its variants sets "
+     "wind_speed itself"},
+    {"wind_without_drag", "simulate --scenario step --set wind_speed=3",
+     "wind_speed has no effect without drag"},
+    // A value in the wrong unit.
+    {"motor_tau_in_ms", "simulate --scenario step --set motor_tau=25",
+     "setting motor_tau must be a number in [0, 1] s, got 25: its unit is seconds (25 ms would be "
+     "0.025 s)"},
+    {"tune_motor_tau_in_ms", "tune --optimizer random --problem step --set motor_tau=25",
+     "its unit is seconds"},
+    // Flags that contradict or repeat each other.
+    {"dt_twice", "simulate --scenario step --set dt=0.002 --dt 0.001",
+     "--dt 0.001 and --set dt=0.002 both set the step: give one"},
+    {"repeated_setting", "simulate --scenario step --set mass=0.7 --set mass=0.8",
+     "--set mass is given twice ('mass=0.7' and 'mass=0.8'): give it once"},
+    {"repeated_tune_setting", "tune --optimizer random --set drag=0.1 --set drag=0.1",
+     "--set drag is given twice"},
+    {"repeated_option",
+     "tune --optimizer pso --problem sphere:2 --option pso.population=4 --option pso.population=5",
+     "--option pso.population is given twice ('pso.population=4' and 'pso.population=5')"},
     {"repeated_flag", "tune --optimizer random --problem sphere:2 --budget 5 --budget 6",
      "quadtune: --budget is given twice to quadtune tune: give it once"},
     {"repeated_scenario", "simulate --scenario step --scenario=helix",
      "--scenario is given twice to quadtune simulate"},
+    {"csv_and_json_on_stdout", "simulate --scenario step --csv - --json",
+     "--json and --csv - both write to stdout"},
+    {"nineteen_gains",
+     "simulate --scenario step --gains 1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18,19",
+     "expected 12 comma-separated gains (Kp Ki Kd for xy, z, phitheta, psi), 18 (Kp Ki Kd for x, "
+     "y, z, phi, theta, psi: step18's layout) or 'paper', got 19"},
+    {"eighteen_with_a_word",
+     "simulate --scenario step --gains 1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,x",
+     "gain 18 is not a number: 'x'"},
 #ifdef QUADTUNE_HAVE_NLOPT
     {"unknown_nlopt_algorithm", "tune --optimizer nlopt:LN_BOBYQ --problem sphere:2",
      "unknown NLopt algorithm 'LN_BOBYQ' (valid: "},
