@@ -322,7 +322,7 @@ std::string validate_values(const ModelSettings& s) {
   // to spare; beyond them a value is a slip of the unit (a motor_tau of 25 meant in ms), and some
   // would overflow a flight's squared errors (gravity = 1e300 gave J = inf with no divergence).
   // The bounds of mass (10 t) and gravity (100 m/s^2) are wider than the rest: both are pinned
-  // by the command line's contract tests.
+  // by the command line's contract tests. docs/cli.md lists them (a test compares).
   constexpr double kMs = 1e-3, kMm = 1e-3, kDegree = kPi / 180, kRpm = 2 * kPi / 60;
   const Range ranges[] = {
       {"Ixx", p.Ixx, 0, 1e3, true, false, "kg m^2", ""},

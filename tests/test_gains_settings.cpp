@@ -3,9 +3,12 @@
 
 #include <gtest/gtest.h>
 
+#include <charconv>
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <numbers>
+#include <set>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -308,6 +311,70 @@ TEST(ModelSettingsTest, EveryNumberSettingHasARange) {
   for (const VariantSet* set : {&training_set(), &test_set()})
     for (const Variant& v : set->variants)
       EXPECT_NO_THROW(apply_variant(ModelSettings{}, v)) << v.index;
+}
+
+// The number at one end of a range as docs/cli.md writes it: "0.1", "10^12", "pi/2", "-2 pi".
+double range_end(std::string text) {
+  double sign = 1.0;
+  if (text.rfind("-", 0) == 0) {
+    sign = -1.0;
+    text.erase(0, 1);
+  }
+  if (text == "pi") return sign * std::numbers::pi;
+  if (text == "pi/2") return sign * std::numbers::pi / 2;
+  if (text == "2 pi") return sign * 2 * std::numbers::pi;
+  if (const std::size_t power = text.find("10^"); power == 0)
+    return sign * std::pow(10.0, std::stod(text.substr(3)));
+  return sign * std::stod(text);
+}
+
+std::string round_trip(double v) {
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof text, v).ptr;
+  return std::string(text, end);
+}
+
+// docs/cli.md's table of ranges is the code's: each end is in the range or not as its bracket
+// says, just beyond it is not, and every number setting is in the table once.
+TEST(ModelSettingsTest, TheRangesAreTheDocumentedOnes) {
+  std::ifstream in(std::string(QUADTUNE_SOURCE_DIR) + "/docs/cli.md");
+  std::string line;
+  while (std::getline(in, line) && line != "| settings | range |") {
+  }
+  ASSERT_TRUE(std::getline(in, line));  // |---|---|
+  std::set<std::string> documented;
+  while (std::getline(in, line) && line.rfind("| `", 0) == 0) {
+    const std::size_t bar = line.find(" | ", 2);
+    const std::string names = line.substr(2, bar - 2), range = line.substr(bar + 3);
+    const bool whole_number = range.rfind("any whole number", 0) == 0;
+    const std::size_t comma = range.find(", "), close = range.find_first_of(")]");
+    const double low = whole_number ? 0 : range_end(range.substr(1, comma - 1));
+    const double high = whole_number ? 0 : range_end(range.substr(comma + 2, close - comma - 2));
+    for (std::size_t at = names.find('`'); at != std::string::npos;
+         at = names.find('`', names.find('`', at + 1) + 1)) {
+      const std::string name = names.substr(at + 1, names.find('`', at + 1) - at - 1);
+      EXPECT_TRUE(documented.insert(name).second) << name << " twice";
+      if (whole_number) continue;
+      const auto accepts = [&](double v) {
+        ModelSettings s;
+        try {
+          set_setting(s, name, round_trip(v));
+          return true;
+        } catch (const std::invalid_argument&) {
+          return false;
+        }
+      };
+      EXPECT_EQ(accepts(low), range[0] == '[') << name << " at " << low;
+      EXPECT_EQ(accepts(high), range[close] == ']') << name << " at " << high;
+      EXPECT_FALSE(accepts(std::nextafter(low, -INFINITY))) << name;
+      EXPECT_FALSE(accepts(std::nextafter(high, INFINITY))) << name;
+    }
+  }
+  std::set<std::string> numbers;
+  const nlohmann::json defaults = to_json(ModelSettings{});
+  for (const SettingInfo& info : setting_infos())
+    if (defaults.at(info.name).is_number()) numbers.insert(info.name);
+  EXPECT_EQ(documented, numbers);
 }
 
 // The message names the unit, and the value in the unit a user may have meant: a motor_tau of

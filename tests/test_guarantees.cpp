@@ -444,8 +444,9 @@ TEST(Guarantees, JsonErrorsNameTheLineAndColumnInOurWords) {
   EXPECT_EQ(message("{\"a\": {\"b\": 1}, \"b\": {\"b\": 2}}"), "accepted");
   EXPECT_EQ(message(" \n "), "F is not valid JSON: it is empty");
   EXPECT_EQ(message("[1,]"), "F is not valid JSON: line 1, column 4: ']' where a value should be");
-  EXPECT_EQ(message("{\"a\": -}"),
-            "F is not valid JSON: line 1, column 7: '-' is not a number (expected digit after '-')");
+  EXPECT_EQ(
+      message("{\"a\": -}"),
+      "F is not valid JSON: line 1, column 7: '-' is not a number (expected digit after '-')");
   EXPECT_EQ(message("{\"a\":\n  \"unterminated"),
             "F is not valid JSON: line 2, column 3: in the string that begins here: missing "
             "closing quote");
@@ -477,6 +478,15 @@ TEST(Guarantees, EveryJsonFileIsReadInOurWords) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("campaign.json is not valid JSON: line "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("after the end of the JSON value"), std::string::npos) << r.err;
+  // The resume reads it alike.
+  const fs::path quick = root / "quick.json";
+  std::ofstream(quick) << kQuickConfig;
+  r = run_quadtune_child({"campaign", quick.string(), "--out", campaign.string()}, root / "resume");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(line_count(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find((campaign / "campaign.json").string() + " is not valid JSON: line "),
+            std::string::npos)
+      << r.err;
 
   const fs::path good = quick_campaign(root / "good");
   const fs::path bench = root / "bench.json";
@@ -497,7 +507,7 @@ TEST(Guarantees, EveryJsonFileIsReadInOurWords) {
                        "JSON value, where a string should be); skipped"),
             std::string::npos)
       << r.err;
-  for (const char* run : {"c", "report", "bench", "bad"})
+  for (const char* run : {"c", "report", "resume", "bench", "bad"})
     EXPECT_EQ(file_text(root / run / "err").find("json.exception"), std::string::npos) << run;
 }
 
