@@ -265,7 +265,7 @@ void add_simulate_command(CLI::App& app, CommandAction& action) {
   sim->add_option("--dt", options->dt,
                   "RK4 step in seconds (default 0.001); the same as --set dt=DT, so not both");
   sim->add_option("--set", options->settings,
-                  "Model setting name=value, repeatable (see `quadtune list`)");
+                  "Model setting name=value, repeatable, each name once (see `quadtune list`)");
   sim->add_flag("--json", options->json,
                 "Print one JSON object: scenario, J, rmse{x,y,z,phi,theta,psi}, diverged, "
                 "t_fail, steps, metrics{effort, saturation; for step overshoot_percent, "

@@ -134,8 +134,11 @@ void add_tune_command(CLI::App& app, CommandAction& action, const OptimizerRegis
   tune->add_option("--seed", options->seed, "Seed of the run's generator (a non-negative integer)")
       ->capture_default_str();
   tune->add_option("--option", options->options,
-                   "Optimizer option as name.key=value, repeatable (see `quadtune list`)");
-  tune->add_option("--set", options->settings, "Model setting name=value, repeatable");
+                   "Optimizer option as name.key=value, repeatable, each key once (see `quadtune "
+                   "list`)");
+  tune->add_option("--set", options->settings,
+                   "Model setting name=value, repeatable, each name once; one the problem uses "
+                   "(none on a test function, none that a robust problem's variants set)");
   tune->add_flag("--json", options->json, "Print the result record (DESIGN.md section 6) as JSON");
   tune->callback([&action, &registry, options] {
     action = [options, &registry] { return run_tune(*options, registry); };
