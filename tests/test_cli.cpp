@@ -339,13 +339,13 @@ TEST(Cli, SimulateFliesStep18sTunedGains) {
 
 TEST(Cli, CsvDashWritesTheCsvToStdoutAlone) {
   const fs::path csv = scratch_dir() / "dash.csv";
-  const CliResult file = run_cli("simulate --scenario helix --csv " + csv.string());
-  const CliResult dash = run_cli("simulate --scenario helix --csv -");
+  const CliResult file = run_cli("simulate --scenario step --csv " + csv.string() + " " + kRealism);
+  const CliResult dash = run_cli(std::string("simulate --scenario step --csv - ") + kRealism);
   ASSERT_EQ(file.status, 0) << file.err;
   ASSERT_EQ(dash.status, 0) << dash.err;
   EXPECT_TRUE(dash.err.empty()) << dash.err;
   EXPECT_EQ(dash.out, read_file(csv));     // no summary line among the rows
-  EXPECT_EQ(line_count(dash.out), 60002);  // the header, t = 0 and the 60,000 steps of 60 s
+  EXPECT_EQ(line_count(dash.out), 10002);  // the header, t = 0 and the 10,000 steps
   EXPECT_FALSE(fs::exists("-"));
   EXPECT_FALSE(fs::exists(fs::current_path() / "-"));
 }
