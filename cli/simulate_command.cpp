@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "campaign/version.h"
+#include "cli/assignments.h"
 #include "cli/command.h"
-#include "controllers/gains.h"
 #include "plant/trajectory.h"
 #include "problems/model_settings.h"
 #include "problems/scenario_flight.h"
@@ -41,20 +41,25 @@ std::string csv_header() {
   return header;
 }
 
-// Writes the CSV beside its final path and renames it into place only once complete, so that a
-// failed run never leaves a half-written file.
+// The CSV time series. To a file it is written beside its final path and renamed into place
+// only once complete, so that a failed run never leaves a half-written file; `--csv -` streams it
+// to stdout instead.
 class CsvTimeSeries {
  public:
-  explicit CsvTimeSeries(std::string path)
-      : path_(std::move(path)), temporary_(path_ + ".partial." + std::to_string(::getpid())) {
-    file_ = std::fopen(temporary_.c_str(), "w");
-    if (!file_) throw UsageError("cannot write CSV file '" + path_ + "': " + std::strerror(errno));
+  explicit CsvTimeSeries(std::string path) : path_(std::move(path)) {
+    if (to_stdout()) {
+      file_ = stdout;
+    } else {
+      temporary_ = path_ + ".partial." + std::to_string(::getpid());
+      file_ = std::fopen(temporary_.c_str(), "w");
+      if (!file_) fail(std::strerror(errno));
+    }
     fmt::print(file_, "{}\n", csv_header());
   }
   CsvTimeSeries(const CsvTimeSeries&) = delete;
   CsvTimeSeries& operator=(const CsvTimeSeries&) = delete;
   ~CsvTimeSeries() {
-    if (file_) {
+    if (file_ && !to_stdout()) {
       std::fclose(file_);
       std::remove(temporary_.c_str());
     }
@@ -67,37 +72,55 @@ class CsvTimeSeries {
       for (std::size_t i = 1; i < values.size(); ++i) fmt::print(file_, ",{}", values[i]);
       fmt::print(file_, "\n");
     } catch (const std::system_error& e) {  // a full disk, or EFBIG
-      throw UsageError("cannot write CSV file '" + path_ + "': " + e.code().message());
+      fail(e.code().message());
     }
   }
 
   void commit() {
+    if (to_stdout()) {
+      if (std::fflush(stdout) != 0 || std::ferror(stdout)) fail(std::strerror(errno));
+      file_ = nullptr;
+      return;
+    }
     const bool write_failed = std::ferror(file_) != 0;
     const bool close_failed = std::fclose(file_) != 0;
     file_ = nullptr;
     if (write_failed || close_failed || std::rename(temporary_.c_str(), path_.c_str()) != 0) {
       const std::string reason = std::strerror(errno);
       std::remove(temporary_.c_str());
-      throw UsageError("cannot write CSV file '" + path_ + "': " + reason);
+      fail(reason);
     }
   }
 
  private:
+  bool to_stdout() const { return path_ == "-"; }
+  [[noreturn]] void fail(const std::string& reason) const {
+    throw UsageError(to_stdout() ? "cannot write the CSV to stdout: " + reason
+                                 : "cannot write CSV file '" + path_ + "': " + reason);
+  }
+
   std::string path_;
   std::string temporary_;
   std::FILE* file_ = nullptr;
 };
 
 int run_simulate(const SimulateOptions& options) {
-  ModelSettings settings;
-  for (const std::string& assignment : options.settings)
-    apply_setting_assignment(settings, assignment);
+  // Flags that contradict each other, before anything else.
+  if (!options.dt.empty())
+    for (const std::string& assignment : options.settings)
+      if (assignment_name(assignment) == "dt")
+        throw UsageError("--dt " + options.dt + " and --set " + assignment +
+                         " both set the step: give one");
+  if (options.json && options.csv_path == "-")
+    throw UsageError("--json and --csv - both write to stdout: give one, or --csv FILE");
+
+  ModelSettings settings = settings_of(options.settings);
   if (!options.dt.empty()) set_setting(settings, "dt", options.dt);
   if (const std::string error = validate(settings); !error.empty())
     throw std::invalid_argument(error);
 
   make_scenario(options.scenario);  // an unknown scenario is reported first
-  const std::vector<double> gains = parse_gains(options.gains, GainLayout::kShared12);
+  const FlightGains gains = parse_flight_gains(options.gains);
   std::unique_ptr<CsvTimeSeries> csv;
   if (!options.csv_path.empty()) csv = std::make_unique<CsvTimeSeries>(options.csv_path);
   nlohmann::ordered_json out =
@@ -111,6 +134,7 @@ int run_simulate(const SimulateOptions& options) {
     fmt::print("{}\n", out.dump());
     return 0;
   }
+  if (options.csv_path == "-") return 0;  // stdout carries the CSV alone
   const double j = out["J"].get<double>();
   if (out["diverged"].get<bool>()) {
     fmt::print("{:<8} diverged at t = {:.3f} s of {} s: J = {:.6g}\n", options.scenario,
@@ -134,19 +158,23 @@ void add_simulate_command(CLI::App& app, CommandAction& action) {
   for (const std::string& s : scenario_names()) scenarios += (scenarios.empty() ? "" : ", ") + s;
   sim->add_option("--scenario", options->scenario, "Scenario: " + scenarios)->required();
   sim->add_option("--gains", options->gains,
-                  "'paper' or 12 comma-separated gains [Kp Ki Kd for xy, z, phitheta, psi]; "
-                  "write --gains=-1,... for a leading minus")
+                  "'paper', 12 comma-separated gains [Kp Ki Kd for xy, z, phitheta, psi] or 18 "
+                  "[Kp Ki Kd for x, y, z, phi, theta, psi] (step18's layout); write "
+                  "--gains=-1,... for a leading minus")
       ->capture_default_str();
-  sim->add_option("--dt", options->dt, "RK4 step in seconds (default 0.001)");
+  sim->add_option("--dt", options->dt,
+                  "RK4 step in seconds (default 0.001); the same as --set dt=DT, so not both");
   sim->add_option("--set", options->settings,
-                  "Model setting name=value, repeatable (see `quadtune list`)");
+                  "Model setting name=value, repeatable, each name once (see `quadtune list`)");
   sim->add_flag("--json", options->json,
                 "Print one JSON object: scenario, J, rmse{x,y,z,phi,theta,psi}, diverged, "
                 "t_fail, steps, metrics{effort, saturation; for step overshoot_percent, "
                 "rise_time, settling_time per channel x, y, z, psi}");
   sim->add_option(
       "--csv", options->csv_path,
-      std::string("Write the time series to FILE, columns: ") + csv_header() +
+      std::string("Write the time series to FILE (- for stdout, which then holds the CSV "
+                  "alone), columns: ") +
+          csv_header() +
           " (_d raw reference, _f prefiltered, _c attitude command, u acting inputs, W rotor "
           "speeds, wind the air's velocity, _m the state the controller measured)");
   sim->callback([&action, options] { action = [options] { return run_simulate(*options); }; });

@@ -32,9 +32,7 @@ std::vector<double> gain_upper_bounds(GainLayout layout, const GainBox& box) {
   return upper;
 }
 
-std::vector<double> parse_gains(std::string_view text, GainLayout layout) {
-  if (text == "paper") return paper_gains(layout);
-  const std::size_t expected = static_cast<std::size_t>(gain_count(layout));
+std::vector<double> parse_gain_list(std::string_view text) {
   std::vector<double> k;
   std::size_t start = 0;
   while (true) {
@@ -55,6 +53,13 @@ std::vector<double> parse_gains(std::string_view text, GainLayout layout) {
     if (comma == std::string_view::npos) break;
     start = comma + 1;
   }
+  return k;
+}
+
+std::vector<double> parse_gains(std::string_view text, GainLayout layout) {
+  if (text == "paper") return paper_gains(layout);
+  const std::size_t expected = static_cast<std::size_t>(gain_count(layout));
+  std::vector<double> k = parse_gain_list(text);
   if (k.size() != expected)
     throw std::invalid_argument("expected " + std::to_string(expected) +
                                 " comma-separated gains or 'paper', got " +

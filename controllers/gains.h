@@ -75,5 +75,7 @@ std::vector<double> gain_upper_bounds(GainLayout layout, const GainBox& box = {}
 // Parses "paper" or comma-separated numbers into a gain vector of `layout`. Throws
 // std::invalid_argument with a one-line message for a wrong count, a non-number, NaN or infinity.
 std::vector<double> parse_gains(std::string_view text, GainLayout layout);
+// Comma-separated finite numbers, as many as there are; "gain N is not a number: '...'" otherwise.
+std::vector<double> parse_gain_list(std::string_view text);
 
 }  // namespace quadtune

@@ -1,5 +1,7 @@
 #include "problems/scenario_flight.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <optional>
 #include <vector>
@@ -92,13 +94,37 @@ std::array<double, kFlightColumnCount> flight_column_values(const FlightSample& 
   return v;
 }
 
-nlohmann::ordered_json fly_scenario(const std::string& scenario, std::span<const double> gains,
+FlightGains flight_gains(std::span<const double> values) {
+  if (values.size() != 12 && values.size() != 18)
+    throw std::invalid_argument(
+        "expected 12 gains (Kp Ki Kd for xy, z, phitheta, psi), 18 (Kp Ki Kd for x, y, z, phi, "
+        "theta, psi: step18's layout) or 'paper', got " +
+        std::to_string(values.size()));
+  return {values.size() == 18 ? GainLayout::kIndependent18 : GainLayout::kShared12,
+          {values.begin(), values.end()}};
+}
+
+FlightGains parse_flight_gains(const std::string& text) {
+  if (text == "paper") return {GainLayout::kShared12, paper_gains(GainLayout::kShared12)};
+  std::vector<double> values = parse_gain_list(text);
+  const std::size_t count = values.size();
+  if (count != 12 && count != 18)
+    throw std::invalid_argument(
+        "expected 12 comma-separated gains (Kp Ki Kd for xy, z, phitheta, psi), 18 (Kp Ki Kd for "
+        "x, y, z, phi, theta, psi: step18's layout) or 'paper', got " +
+        std::to_string(count));
+  const GainLayout layout = count == 18 ? GainLayout::kIndependent18 : GainLayout::kShared12;
+  return {layout, std::move(values)};
+}
+
+nlohmann::ordered_json fly_scenario(const std::string& scenario, const FlightGains& gains,
                                     const ModelSettings& settings, const FlightSampleSink& sink) {
   const Trajectory trajectory = make_scenario(scenario);
   // One flight flown once: the prefilter integrated as it goes, no table
   // (plant/reference_stream.h).
   const ReferenceStream references(trajectory, settings.plant.prefilter, settings.plant.dt);
-  const LoopGains<double> loop_gains = expand_gains(GainLayout::kShared12, gains);
+  const LoopGains<double> loop_gains =
+      expand_gains(gains.layout, std::span<const double>(gains.values));
   // The step metrics are for `step` (MODEL.md 9.6), whose raw references are the targets.
   std::optional<ChannelSeries> step;
   if (scenario == "step") step.emplace();
@@ -122,7 +148,7 @@ nlohmann::ordered_json fly_scenario(const std::string& scenario, std::span<const
       {"planned_steps", run.planned_steps},
       {"T", run.duration},
       {"dt", settings.plant.dt},
-      {"gains", std::vector<double>(gains.begin(), gains.end())},
+      {"gains", gains.values},
       {"metrics", metrics_json(run, step ? &*step : nullptr)},
   };
 }

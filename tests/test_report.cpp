@@ -4,8 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
-#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -25,6 +23,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tests/cli_runner.h"
 #include "tests/xml_check.h"
 
 namespace {
@@ -91,20 +90,11 @@ const std::vector<std::string> kProblems = {"step", "loop:yaw"};
 
 const fs::path& campaign_dir() {
   static const fs::path dir = [] {
-    const fs::path d = work_dir() / "campaign";
-    const int lock = ::open((work_dir() / "campaign.lock").c_str(), O_CREAT | O_RDWR, 0644);
-    ::flock(lock, LOCK_EX);
-    write_file(work_dir() / "campaign-config.json", kCampaignConfig);
-    const std::string args = "campaign " + (work_dir() / "campaign-config.json").string() +
-                             " --out " + d.string() + " --jobs 2 --quiet";
-    CliResult r = run_quadtune(args);
-    if (r.status == 2) {  // a campaign of an older config of this test: start again
-      fs::remove_all(d);
-      r = run_quadtune(args);
-    }
-    ::flock(lock, LOCK_UN);
-    ::close(lock);
-    if (r.status != 0) ADD_FAILURE() << "campaign failed: " << r.err;
+    work_dir();
+    std::string error;
+    const fs::path d =
+        quadtune::testing::shared_campaign("report/campaign", kCampaignConfig, error);
+    if (!error.empty()) ADD_FAILURE() << "campaign failed: " << error;
     return d;
   }();
   return dir;

@@ -21,27 +21,23 @@
 namespace quadtune::python {
 namespace {
 
-// 'paper', a comma-separated string as --gains takes, or 12 numbers.
-std::vector<double> gains_from(const py::handle& gains) {
-  if (py::isinstance<py::str>(gains))
-    return parse_gains(gains.cast<std::string>(), GainLayout::kShared12);
+// 'paper', a comma-separated string as --gains takes, or 12 numbers (18 in step18's layout).
+FlightGains gains_from(const py::handle& gains) {
+  if (py::isinstance<py::str>(gains)) return parse_flight_gains(gains.cast<std::string>());
   const Float64Array array = float64_array(gains, 1, "gains");
-  const std::size_t expected = static_cast<std::size_t>(gain_count(GainLayout::kShared12));
-  if (static_cast<std::size_t>(array.size()) != expected)
-    throw std::invalid_argument("expected " + std::to_string(expected) + " gains or 'paper', got " +
-                                std::to_string(array.size()));
-  const std::span<const double> values(array.data(), expected);
-  if (const std::string error = points_error(values, expected, {}, {}, "gains", true);
+  const std::span<const double> values(array.data(), static_cast<std::size_t>(array.size()));
+  FlightGains out = flight_gains(values);
+  if (const std::string error = points_error(values, values.size(), {}, {}, "gains", true);
       !error.empty())
     throw std::invalid_argument(error);
-  return {values.begin(), values.end()};
+  return out;
 }
 
 py::dict simulate(const std::string& scenario, const py::handle& gains_value,
                   const py::handle& settings_value) {
   const ModelSettings settings = settings_from(settings_value);
   make_scenario(scenario);  // an unknown scenario is reported first, as by the tool
-  const std::vector<double> gains = gains_from(gains_value);
+  const FlightGains gains = gains_from(gains_value);
   std::vector<std::array<double, kFlightColumnCount>> samples;
   nlohmann::ordered_json summary;
   {

@@ -40,7 +40,7 @@ def test_problem_attributes_are_the_tools():
 
 
 def test_settings_reach_the_problem():
-    p = quadtune.Problem("step", settings={"dt": 0.002, "mass_scale": 1.1, "turbulence": "light"})
+    p = quadtune.Problem("step", settings={"dt": 0.002, "mass_scale": 1.1, "drag": 0.15, "turbulence": "light"})
     assert p.settings["dt"] == 0.002 and p.settings["mass_scale"] == 1.1
     x = (p.lower + p.upper) / 2
     assert p(x) != quadtune.Problem("step")(x)

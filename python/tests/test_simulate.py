@@ -36,7 +36,7 @@ def test_simulate_is_the_tools(work_dir, scenario, gains, settings):
 
 
 def test_bad_gains():
-    with pytest.raises(ValueError, match="expected 12 gains or 'paper', got 3"):
+    with pytest.raises(ValueError, match=r"expected 12 gains \(.*\), 18 \(.*\) or 'paper', got 3"):
         quadtune.simulate("step", [1.0, 2.0, 3.0])
     with pytest.raises(ValueError, match=r"gains\[2\] is nan"):
         quadtune.simulate("step", [1.0, 1.0, float("nan")] + [1.0] * 9)
