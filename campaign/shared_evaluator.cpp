@@ -20,11 +20,14 @@ struct SharedEvaluator::Waiter {
   bool granted = false;
 };
 
-// One evaluate() call: its points, where their values go, and how many are not done yet.
+// One evaluate() call: its points, where their values go (their objectives, or with residuals
+// their residuals' targets and outcomes), and how many are not done yet.
 struct SharedEvaluator::Request {
   std::condition_variable changed;
   PointSet points;
-  std::span<double> values;
+  std::span<double> values;                 // without residuals
+  std::span<const ResidualTarget> targets;  // with residuals
+  std::span<ResidualOutcome> outcomes;      // with residuals
   std::size_t remaining = 0;
   bool done = false;
   std::exception_ptr error;  // the first point's failure, or the stop
@@ -44,12 +47,16 @@ struct SharedEvaluator::Group {
   std::deque<Pending> pending;
 };
 
-// Points taken for one run of the batch objective.
+// Points taken for one run of the batch objective, or of the batch residuals when one of them
+// asks for residuals (the others' objectives are the same bits either way).
 struct SharedEvaluator::Batch {
   const Group* group = nullptr;
   std::vector<Pending> points;
   std::vector<double> coordinates;
   std::vector<double> values;
+  bool residuals = false;
+  std::vector<ResidualTarget> targets;  // with residuals: each point's, or none
+  std::vector<ResidualOutcome> outcomes;
   std::vector<std::exception_ptr> errors;  // per point, when the batch failed
 };
 
@@ -133,6 +140,7 @@ Problem SharedEvaluator::share(const std::string& key, const Problem& problem) {
     group = slot.get();
   }
   Problem shared = problem;
+  shared.lanes = 1;  // the other cells' points fill them
   shared.objective = [this, group](std::span<const double> x) {
     double value = 0.0;
     evaluate(*group, PointSet{x, x.size()}, std::span<double>(&value, 1));
@@ -141,11 +149,20 @@ Problem SharedEvaluator::share(const std::string& key, const Problem& problem) {
   shared.batch_objective = [this, group](const PointSet& points, std::span<double> values) {
     evaluate(*group, points, values);
   };
-  if (problem.residuals)
-    shared.residuals = [this, inner = problem.residuals](std::span<const double> x,
-                                                         std::span<double> r, double& f) {
-      return with_core([&] { return inner(x, r, f); });
+  if (problem.residuals) {
+    shared.residuals = [this, group](std::span<const double> x, std::span<double> r, double& f) {
+      const ResidualTarget target{r.data(), 1};
+      ResidualOutcome outcome;
+      evaluate_residuals(*group, PointSet{x, x.size()}, {&target, 1}, {&outcome, 1});
+      f = outcome.objective;
+      return outcome.valid;
     };
+    shared.batch_residuals = [this, group](const PointSet& points,
+                                           std::span<const ResidualTarget> targets,
+                                           std::span<ResidualOutcome> outcomes) {
+      evaluate_residuals(*group, points, targets, outcomes);
+    };
+  }
   if (problem.residual_jacobian)
     shared.residual_jacobian = [this, inner = problem.residual_jacobian](
                                    std::span<const double> x, std::span<double> r,
@@ -186,10 +203,29 @@ void SharedEvaluator::evaluate(Group& group, const PointSet& points, std::span<d
     evaluate_batch(group.problem, points, values);
     return;
   }
-  if (points.size() == 0) return;
   Request request;
   request.points = points;
   request.values = values;
+  submit(group, request);
+}
+
+void SharedEvaluator::evaluate_residuals(Group& group, const PointSet& points,
+                                         std::span<const ResidualTarget> targets,
+                                         std::span<ResidualOutcome> outcomes) {
+  if (current_evaluator != this) {
+    evaluate_residual_batch(group.problem, points, targets, outcomes);
+    return;
+  }
+  Request request;
+  request.points = points;
+  request.targets = targets;
+  request.outcomes = outcomes;
+  submit(group, request);
+}
+
+void SharedEvaluator::submit(Group& group, Request& request) {
+  const PointSet& points = request.points;
+  if (points.size() == 0) return;
   request.remaining = points.size();
   std::unique_lock<std::mutex> lock(mutex_);
   if (stopped_) throw StopRequested{};
@@ -281,9 +317,13 @@ bool SharedEvaluator::take_batch(Batch& batch, std::chrono::steady_clock::time_p
     const std::span<const double> x = p.request->points[p.index];
     batch.coordinates.insert(batch.coordinates.end(), x.begin(), x.end());
     batch.points.push_back(p);
+    const bool residuals = !p.request->targets.empty();
+    batch.targets.push_back(residuals ? p.request->targets[p.index] : ResidualTarget{});
+    batch.residuals = batch.residuals || residuals;
   }
   pending_points_ -= count;
   batch.values.assign(count, 0.0);
+  batch.outcomes.assign(count, ResidualOutcome{});
   statistics_.batches += 1;
   statistics_.partial_batches += count < lanes_ ? 1 : 0;
   statistics_.points += count;
@@ -293,8 +333,23 @@ bool SharedEvaluator::take_batch(Batch& batch, std::chrono::steady_clock::time_p
 void SharedEvaluator::run(Batch& batch) {
   const Problem& problem = batch.group->problem;
   const std::size_t dimension = problem.dimension();
+  // Points [first, first + count) of the batch.
+  auto evaluate = [&](std::size_t first, std::size_t count) {
+    const PointSet points{
+        std::span<const double>(batch.coordinates).subspan(first * dimension, count * dimension),
+        dimension};
+    if (!batch.residuals) {
+      evaluate_batch(problem, points, std::span<double>(batch.values).subspan(first, count));
+      return;
+    }
+    evaluate_residual_batch(problem, points,
+                            std::span<const ResidualTarget>(batch.targets).subspan(first, count),
+                            std::span<ResidualOutcome>(batch.outcomes).subspan(first, count));
+    for (std::size_t i = first; i < first + count; ++i)
+      batch.values[i] = batch.outcomes[i].objective;
+  };
   try {
-    evaluate_batch(problem, PointSet{batch.coordinates, dimension}, batch.values);
+    evaluate(0, batch.points.size());
     return;
   } catch (...) {
     // Some point failed: one at a time below, so that each cell gets its own point's outcome.
@@ -302,8 +357,7 @@ void SharedEvaluator::run(Batch& batch) {
   batch.errors.resize(batch.points.size());
   for (std::size_t i = 0; i < batch.points.size(); ++i) {
     try {
-      const std::span<const double> x(batch.coordinates.data() + i * dimension, dimension);
-      evaluate_batch(problem, PointSet{x, dimension}, std::span<double>(&batch.values[i], 1));
+      evaluate(i, 1);
     } catch (...) {
       batch.errors[i] = std::current_exception();
     }
@@ -314,7 +368,10 @@ void SharedEvaluator::finish(Batch& batch) {
   for (std::size_t i = 0; i < batch.points.size(); ++i) {
     const Pending& p = batch.points[i];
     Request& request = *p.request;
-    request.values[p.index] = batch.values[i];
+    if (request.targets.empty())
+      request.values[p.index] = batch.values[i];
+    else
+      request.outcomes[p.index] = batch.outcomes[i];
     if (!batch.errors.empty() && batch.errors[i] && !request.error) request.error = batch.errors[i];
     if (--request.remaining == 0) complete(request);
   }

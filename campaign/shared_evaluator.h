@@ -10,7 +10,7 @@
 // Cores. The evaluator owns `cores` tokens, and simulation runs only under one, so that `--jobs`
 // stays the number of cores simulating however many cells are in flight: the `cores` worker
 // threads take one for each batch they run, a cell takes one for each evaluation outside the
-// lanes (residuals, Jacobians, gradients) and, from hold_core() on, for its record's extra
+// lanes (exact Jacobians, gradients) and, from hold_core() on, for its record's extra
 // flights (a cell that holds one lends it to the batches while it waits for its points). First
 // come, first served. An optimizer's own arithmetic between evaluations needs no
 // token (a token passed from cell to cell would make every cell wait for the one before it to be
@@ -82,10 +82,12 @@ class SharedEvaluator {
     bool holds_core_ = false;
   };
 
-  // `problem` with its objective and batch objective evaluated here, together with the points of
-  // every other problem shared under the same `key` (the same problem with the same settings;
-  // the first one shared under a key evaluates them all), and its other evaluations (residuals,
-  // Jacobian, gradient) each under a core token. From a Cell's thread they share; from any other
+  // `problem` with its objective, batch objective, residuals and batch residuals evaluated here,
+  // together with the points of every other problem shared under the same `key` (the same
+  // problem with the same settings; the first one shared under a key evaluates them all): a
+  // batch whose points include one that wants residuals runs the batch residuals (its other
+  // points' objectives are the same bits). Its other evaluations (Jacobian, gradient) run each
+  // under a core token. From a Cell's thread they share; from any other
   // thread they evaluate directly.
   Problem share(const std::string& key, const Problem& problem);
 
@@ -109,6 +111,10 @@ class SharedEvaluator {
 
   // With mutex_ held where `lock` is passed or the name says so.
   void evaluate(Group& group, const PointSet& points, std::span<double> values);
+  void evaluate_residuals(Group& group, const PointSet& points,
+                          std::span<const ResidualTarget> targets,
+                          std::span<ResidualOutcome> outcomes);
+  void submit(Group& group, Request& request);  // waits until its points are done
   template <class Compute>
   auto with_core(Compute&& compute);  // compute() under a core token, on a cell's thread
   void work();

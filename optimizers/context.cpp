@@ -1,5 +1,6 @@
 #include "optimizers/context.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -66,6 +67,25 @@ bool Context::evaluate_residuals(std::span<const double> x, std::span<double> re
     return objective;
   });
   return valid;
+}
+
+void Context::evaluate_residuals(const PointSet& points, std::span<const ResidualTarget> targets,
+                                 std::span<ResidualOutcome> outcomes) {
+  const std::size_t fit = std::min(points.size(), remaining());
+  if (fit > 0) {
+    const PointSet first{points.coordinates.first(fit * points.dimension), points.dimension};
+    evaluate_residual_batch(problem_, first, targets.first(fit), outcomes.first(fit));
+  }
+  record_residuals(points, outcomes);
+}
+
+void Context::record_residuals(const PointSet& points, std::span<ResidualOutcome> outcomes) {
+  const std::size_t fit = std::min(points.size(), remaining());
+  for (std::size_t i = 0; i < fit; ++i) {
+    outcomes[i].objective = record(points[i], outcomes[i].objective);
+    if (stop_requested_) throw StopRequested{};
+  }
+  if (fit < points.size()) throw BudgetExhausted{};
 }
 
 bool Context::evaluate_residual_jacobian(std::span<const double> x, std::span<double> residuals,

@@ -91,6 +91,17 @@ class Context {
   // The residuals and the true objective at x; counts one evaluation, and records the objective.
   // Returns false where the residuals are undefined.
   bool evaluate_residuals(std::span<const double> x, std::span<double> residuals, double& f);
+  // The residuals at every point, as one batch (the problem's batch residuals), counted and
+  // recorded point by point as evaluate_residuals would, in order: an observer's stop ends the
+  // batch with StopRequested at the point that asked for it (the later points are computed but
+  // not recorded), and past the budget the first remaining() points are recorded, then
+  // BudgetExhausted is thrown. outcomes[i].objective is the recorded objective (+inf for NaN).
+  void evaluate_residuals(const PointSet& points, std::span<const ResidualTarget> targets,
+                          std::span<ResidualOutcome> outcomes);
+  // Counts and records residual evaluations that the algorithm made itself through the problem,
+  // ahead of need (ceres's speculative stencil points, optimizers/ceres_optimizer.h), exactly as
+  // evaluate_residuals would have had it made them now: in order, with the same budget and stop.
+  void record_residuals(const PointSet& points, std::span<ResidualOutcome> outcomes);
 
   std::size_t generations() const { return generations_; }  // generations completed
 

@@ -1,6 +1,8 @@
 #include "optimizers/problem.h"
 
 #include <cmath>
+#include <limits>
+#include <vector>
 
 namespace quadtune {
 
@@ -35,6 +37,26 @@ void evaluate_batch(const Problem& problem, const PointSet& points, std::span<do
     return;
   }
   for (std::size_t i = 0; i < points.size(); ++i) values[i] = problem.objective(points[i]);
+}
+
+void evaluate_residual_batch(const Problem& problem, const PointSet& points,
+                             std::span<const ResidualTarget> targets,
+                             std::span<ResidualOutcome> outcomes) {
+  if (problem.batch_residuals) {
+    problem.batch_residuals(points, targets, outcomes);
+    return;
+  }
+  std::vector<double> r(problem.residual_count);
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    const ResidualTarget& target = targets[p];
+    const bool direct = target.data != nullptr && target.stride == 1;
+    const std::span<double> into = direct ? std::span<double>(target.data, r.size()) : r;
+    double f = std::numeric_limits<double>::infinity();
+    outcomes[p].valid = problem.residuals(points[p], into, f);
+    outcomes[p].objective = f;
+    if (target.data != nullptr && !direct)
+      for (std::size_t i = 0; i < r.size(); ++i) target.data[i * target.stride] = r[i];
+  }
 }
 
 }  // namespace quadtune

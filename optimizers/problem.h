@@ -23,6 +23,22 @@ struct PointSet {
   }
 };
 
+// Where one point's residuals go in a batch (Problem::batch_residuals): residual i at
+// data[i * stride]. Stride 1 puts them one after another; a Jacobian's column count puts them in
+// a column of a row-major Jacobian (so a difference Jacobian needs no buffer of its own). No data:
+// the point's objective only.
+struct ResidualTarget {
+  double* data = nullptr;
+  std::size_t stride = 1;
+};
+
+// What Problem::residuals returns besides the residuals: the true objective, and whether the
+// residuals are defined.
+struct ResidualOutcome {
+  double objective = 0.0;
+  bool valid = false;
+};
+
 struct Problem {
   using Objective = std::function<double(std::span<const double> x)>;
   // Writes f(points[i]) into values[i] for every point; values.size() == points.size().
@@ -31,6 +47,12 @@ struct Problem {
   // false where the residuals are undefined (a diverged simulation); the objective is still set.
   using Residuals = std::function<bool(std::span<const double> x, std::span<double> residuals,
                                        double& objective)>;
+  // Residuals for every point: targets[i] receives points[i]'s residuals (unless its data is
+  // null) and outcomes[i] its objective and validity, each exactly what Residuals gives that point
+  // alone; targets.size() == outcomes.size() == points.size().
+  using BatchResiduals =
+      std::function<void(const PointSet& points, std::span<const ResidualTarget> targets,
+                         std::span<ResidualOutcome> outcomes)>;
   // As Residuals, and also the Jacobian d residual_i / d x_j, row-major (residual_count rows of
   // dimension() values).
   using ResidualJacobian =
@@ -46,6 +68,7 @@ struct Problem {
   BatchObjective batch_objective;      // optional: defaults to a loop over `objective`
   std::size_t residual_count = 0;      // 0 when there is no residual form
   Residuals residuals;                 // optional
+  BatchResiduals batch_residuals;      // optional: defaults to a loop over `residuals`
   ResidualJacobian residual_jacobian;  // optional: exact derivatives of the residuals
   // How the residuals make the objective. Empty: f = sum_i r_i^2. Otherwise the sizes of
   // consecutive groups (adding up to residual_count) with f = sum_g ||r_g||, as the quadrotor's
@@ -53,6 +76,10 @@ struct Problem {
   std::vector<std::size_t> residual_groups;
   Gradient gradient;          // optional: exact gradient of the objective
   std::vector<double> start;  // optional suggested start, inside the box
+  // How many points a batch evaluates for about the cost of one (the quadrotor's SIMD lanes, 8
+  // with AVX-512): an optimizer may fill them with points it will likely need next. 1 where that
+  // is not so, or where others fill the lanes (a campaign's shared evaluator).
+  std::size_t lanes = 1;
 
   std::size_t dimension() const { return lower.size(); }
   bool has_residuals() const { return residual_count > 0 && static_cast<bool>(residuals); }
@@ -67,5 +94,11 @@ std::string validate(const Problem& problem);
 
 // The batch objective of `problem`, or a loop over its objective when it has none.
 void evaluate_batch(const Problem& problem, const PointSet& points, std::span<double> values);
+
+// The batch residuals of `problem`, or a loop over its residuals when it has none.
+// Precondition: problem.has_residuals().
+void evaluate_residual_batch(const Problem& problem, const PointSet& points,
+                             std::span<const ResidualTarget> targets,
+                             std::span<ResidualOutcome> outcomes);
 
 }  // namespace quadtune

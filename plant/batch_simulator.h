@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cstddef>
+#include <type_traits>
 #include <vector>
 
 #include "plant/simd.h"
@@ -50,18 +51,40 @@ class LaneMask {
   Batch number_;
 };
 
+// What a batched driver tells a sample recorder after each step: which lanes' samples count
+// (those a candidate flies, past its node 0), and each such lane's candidate and node n (the
+// sample at t_n, n = 1..K, as run_simulation records it). The recorder gets it with the step's
+// evaluation, whose values are batches: lane l's value is its candidate's.
+template <std::size_t kLanes>
+struct LaneSamples {
+  std::array<bool, kLanes> counted{};
+  std::array<std::size_t, kLanes> candidate{};
+  std::array<long, kLanes> node{};
+};
+
+// The recorder of the batched drivers that records nothing (and costs nothing).
+struct NoLaneRecorder {
+  template <class... Args>
+  void operator()(const Args&...) const {}
+};
+
+template <class Record>
+constexpr bool records_lanes = !std::is_same_v<std::decay_t<Record>, NoLaneRecorder>;
+
 // run_simulation (along the shared table) for `count` candidates through the Batch::size lanes of
 // `loop`, one result per candidate, each the one run_simulation gives that candidate alone, bit
 // for bit. `load(lane, candidate)` puts a candidate's gains into a lane of the loop's controller.
 // A lane whose candidate has diverged or finished takes the next pending candidate at once, from
 // rest, instead of idling (refill): lanes then run at different steps, each reading its own
 // step's references (lane_reference), until they meet again. Lanes with no candidate left stay
-// at rest.
-template <class Loop, class Load>
+// at rest. `record(samples, evaluation)`, when given, sees every counted sample
+// (LaneSamples).
+template <class Loop, class Load, class Record = NoLaneRecorder>
 std::vector<SimulationResult<double>> run_refilling_batch(const Loop& loop,
                                                           const ReferenceTable& table,
                                                           double divergence_angle,
-                                                          std::size_t count, Load&& load) {
+                                                          std::size_t count, Load&& load,
+                                                          Record&& record = Record{}) {
   using State = typename Loop::State;
   using Batch = typename State::value_type;
   using Mask = typename Batch::batch_bool_type;
@@ -74,9 +97,9 @@ std::vector<SimulationResult<double>> run_refilling_batch(const Loop& loop,
   if (count == 0) return results;
   const LaneMask<Batch> only;
 
-  std::array<std::size_t, kLanes> candidate;  // each lane's candidate while it runs
-  std::array<long, kLanes> step{};            // each lane's node: t_step
-  std::size_t next = 0;                       // the next pending candidate
+  std::array<std::size_t, kLanes> candidate{};  // each lane's candidate while it runs
+  std::array<long, kLanes> step{};              // each lane's node: t_step
+  std::size_t next = 0;                         // the next pending candidate
   Mask running(false);
   // Puts the next candidate, if any, into `lane`, at node 0; true if it did.
   auto refill = [&](std::size_t lane) {
@@ -160,6 +183,15 @@ std::vector<SimulationResult<double>> run_refilling_batch(const Loop& loop,
     for (int i = 0; i < kTracked; ++i) {
       const Batch& e = evaluation.control.error[i];
       sum_of_squares[i] = sum_of_squares[i] + select(running, e * e, Batch(0.0));
+    }
+    if constexpr (records_lanes<Record>) {
+      LaneSamples<kLanes> samples;
+      for (std::size_t lane = 0; lane < kLanes; ++lane) {
+        samples.counted[lane] = running.get(lane);
+        samples.candidate[lane] = candidate[lane];
+        samples.node[lane] = step[lane];
+      }
+      record(samples, evaluation);
     }
     running = running | refilled;
     // Candidates at their last node are done, and their lanes take the next ones at node 0.

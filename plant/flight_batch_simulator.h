@@ -25,13 +25,12 @@ namespace quadtune {
 // start (FlightStepper::restart), at the next tick, or with a sampled controller at the next
 // control instant; lanes then run at different steps, each reading its own step's references,
 // noise and wind. Lanes with no candidate left stay at rest. `ticks`, when given, receives the
-// steps the batch took.
-template <class Stepper, class Load>
-std::vector<SimulationResult<double>> run_refilling_flight_batch(Stepper& stepper,
-                                                                 double divergence_angle,
-                                                                 double hover_speed,
-                                                                 std::size_t count, Load&& load,
-                                                                 long* ticks = nullptr) {
+// steps the batch took. `record(samples, sample)`, when given, sees every counted sample
+// (LaneSamples, plant/batch_simulator.h).
+template <class Stepper, class Load, class Record = NoLaneRecorder>
+std::vector<SimulationResult<double>> run_refilling_flight_batch(
+    Stepper& stepper, double divergence_angle, double hover_speed, std::size_t count, Load&& load,
+    long* ticks = nullptr, Record&& record = Record{}) {
   using Batch = typename Stepper::Scalar;
   using Mask = typename Batch::batch_bool_type;
   constexpr std::size_t kLanes = Batch::size;
@@ -136,6 +135,15 @@ std::vector<SimulationResult<double>> run_refilling_flight_batch(Stepper& steppe
     Mask outside(false);
     for (const Batch& w : sample.commanded) outside = outside | (w < zero) | (w > upper);
     sums.saturated = sums.saturated + select(counted & outside, Batch(1.0), zero);
+    if constexpr (records_lanes<Record>) {
+      LaneSamples<kLanes> samples;
+      for (std::size_t lane = 0; lane < kLanes; ++lane) {
+        samples.counted[lane] = counted.get(lane);
+        samples.candidate[lane] = candidate[lane];
+        samples.node[lane] = n - stepper.start_of(lane);
+      }
+      record(samples, sample);
+    }
     // Candidates at their last node are done.
     if (n >= first_end) {
       for (std::size_t lane = 0; lane < kLanes; ++lane)

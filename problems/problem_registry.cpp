@@ -92,10 +92,17 @@ Problem as_generic_problem(std::shared_ptr<const QuadrotorTuningProblem> problem
   p.batch_objective = [problem](const PointSet& points, std::span<double> values) {
     evaluate_quadrotor_batch(*problem, points, values);
   };
+  // A single flight leaves the lanes to the points; a robust problem's point fills them with its
+  // variants.
+  p.lanes = problem->flights().size() == 1 ? batch_lane_count() : 1;
   p.residual_count = problem->residual_count();
   p.residual_groups = problem->residual_groups();
   p.residuals = [problem](std::span<const double> x, std::span<double> r, double& f) {
     return problem->residuals(x, r, f);
+  };
+  p.batch_residuals = [problem](const PointSet& points, std::span<const ResidualTarget> targets,
+                                std::span<ResidualOutcome> outcomes) {
+    evaluate_quadrotor_residual_batch(*problem, points, targets, outcomes);
   };
 #ifdef QUADTUNE_HAVE_CERES
   p.residual_jacobian = [problem](std::span<const double> x, std::span<double> r,

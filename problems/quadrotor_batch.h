@@ -40,7 +40,27 @@ std::vector<SimulationResult<double>> simulate_quadrotor_batch(
 // values[i] = problem(points[i]) for every point, through the lanes. Throws
 // std::invalid_argument, as the problem does, for a wrong dimension or a non-finite gain, before
 // anything is simulated.
+//
+// A robust problem's flights go through the lanes one of two ways, whichever takes fewer passes
+// of the lanes (variants_side_by_side): the points side by side, one pass per flight (8 points
+// fill the lanes), or each point's variants side by side, one pass per point and scenario (its
+// 16 variants fill them; a pass with a lane's own settings costs about 1.5 times one with shared
+// settings, BM_RobustStepPoint against BM_RobustStepBatch). So a few points, a partial batch
+// of the shared lanes or a single point, do not each take a pass per flight.
 void evaluate_quadrotor_batch(const QuadrotorTuningProblem& problem, const PointSet& points,
                               std::span<double> values);
+
+// QuadrotorTuningProblem::residuals at every point, through the lanes, bit for bit: targets[i]
+// receives point i's residuals unless its data is null, outcomes[i] its J and whether no flight
+// diverged. For a diverged flight the samples from its failing step on are left as they were.
+// Throws as evaluate_quadrotor_batch.
+void evaluate_quadrotor_residual_batch(const QuadrotorTuningProblem& problem,
+                                       const PointSet& points,
+                                       std::span<const ResidualTarget> targets,
+                                       std::span<ResidualOutcome> outcomes);
+
+// Whether evaluate_quadrotor_batch flies `points` points of `problem` with each point's variants
+// side by side rather than the points side by side.
+bool variants_side_by_side(const QuadrotorTuningProblem& problem, std::size_t points);
 
 }  // namespace quadtune

@@ -114,10 +114,8 @@ bool QuadrotorTuningProblem::residuals(std::span<const double> x, std::span<doub
   bool valid = true;
   for (std::size_t f = 0; f < flights_.size(); ++f) {
     const std::span<double> part = r.subspan(flight_residual_offset(f), flight_residual_count(f));
-    const SimulationResult<double> run =
-        simulate_residuals(flights_[f], flight_table(f), gains, definition_.fitness_loops, part);
-    if (flights_.size() > 1)
-      for (double& v : part) v *= scale;
+    const SimulationResult<double> run = simulate_residuals(flights_[f], flight_table(f), gains,
+                                                            definition_.fitness_loops, part, scale);
     j[f] = fitness_of(run);
     valid = valid && !run.diverged;
   }

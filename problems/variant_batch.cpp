@@ -49,6 +49,7 @@ LoopGains<Batch> broadcast(const LoopGains<double>& gains) {
 // variant has diverged or finished taking the next one (run_refilling_flight_batch, retarget).
 void fly_group(std::span<const ModelSettings> group, const ReferenceTable& table,
                const LoopGains<Batch>& gains, long table_steps,
+               std::span<const ResidualSink> residuals,
                std::vector<SimulationResult<double>>& out) {
   const ModelSettings& first = group.front();
   const QuadrotorParameters& p = first.plant.parameters;
@@ -69,11 +70,14 @@ void fly_group(std::span<const ModelSettings> group, const ReferenceTable& table
         stepper(std::span<const PlantSettings>(plants).first(lanes), pid, table,
                 std::span<const FlightDisturbances>(disturbances).first(lanes),
                 std::span<const ControlSchedule>(schedules).first(lanes));
-    return run_refilling_flight_batch(stepper, first.plant.divergence_angle, hover_rotor_speed(p),
-                                      group.size(), [&](std::size_t lane, std::size_t variant) {
-                                        stepper.retarget(lane, plants[variant],
-                                                         disturbances[variant], schedules[variant]);
-                                      });
+    auto load = [&](std::size_t lane, std::size_t variant) {
+      stepper.retarget(lane, plants[variant], disturbances[variant], schedules[variant]);
+    };
+    const double divergence = first.plant.divergence_angle, hover = hover_rotor_speed(p);
+    if (residuals.empty())
+      return run_refilling_flight_batch(stepper, divergence, hover, group.size(), load);
+    return run_refilling_flight_batch(stepper, divergence, hover, group.size(), load, nullptr,
+                                      LaneResidualRecorder(residuals));
   });
   out.insert(out.end(), results.begin(), results.end());
 }
@@ -88,10 +92,12 @@ bool can_share_lanes(const ModelSettings& a, const ModelSettings& b) {
 
 std::vector<SimulationResult<double>> simulate_variants_batch(
     std::span<const ModelSettings> settings, const ReferenceTable& table,
-    const LoopGains<double>& gains, long table_steps) {
+    const LoopGains<double>& gains, long table_steps, std::span<const ResidualSink> residuals) {
   if (table_steps == 0) table_steps = table.steps();
   if (table_steps < table.steps())
     throw std::invalid_argument("the disturbance tables must cover the flight");
+  if (!residuals.empty() && residuals.size() != settings.size())
+    throw std::invalid_argument("one residual sink per flight, or none");
   const LoopGains<Batch> lanes = broadcast(gains);
   std::vector<SimulationResult<double>> out;
   out.reserve(settings.size());
@@ -99,7 +105,8 @@ std::vector<SimulationResult<double>> simulate_variants_batch(
   while (first < settings.size()) {
     std::size_t end = first + 1;
     while (end < settings.size() && can_share_lanes(settings[first], settings[end])) ++end;
-    fly_group(settings.subspan(first, end - first), table, lanes, table_steps, out);
+    fly_group(settings.subspan(first, end - first), table, lanes, table_steps,
+              residuals.empty() ? residuals : residuals.subspan(first, end - first), out);
     first = end;
   }
   return out;

@@ -17,6 +17,7 @@
 #include "controllers/gains.h"
 #include "plant/reference_table.h"
 #include "plant/simulator.h"
+#include "problems/lane_residuals.h"
 #include "problems/model_settings.h"
 
 namespace quadtune {
@@ -33,8 +34,11 @@ bool can_share_lanes(const ModelSettings& a, const ModelSettings& b);
 // control instant. The disturbance tables read are those of flights of
 // `table_steps` steps (at least table.steps(); 0 means table.steps()): a longer flight's tables
 // begin with a shorter one's, so flights of several lengths can share one table per settings.
+// With `residuals` (one per settings, or empty), each flight's residual samples go to its sink
+// (problems/lane_residuals.h).
 std::vector<SimulationResult<double>> simulate_variants_batch(
     std::span<const ModelSettings> settings, const ReferenceTable& table,
-    const LoopGains<double>& gains, long table_steps = 0);
+    const LoopGains<double>& gains, long table_steps = 0,
+    std::span<const ResidualSink> residuals = {});
 
 }  // namespace quadtune

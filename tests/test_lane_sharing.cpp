@@ -407,11 +407,13 @@ TEST(LaneSharing, RecordsAreTheSameOnAndOffAtOneAndTwoJobs) {
 
 // The quadrotor's lanes are bit-identical to its scalar path (tests/test_one_arithmetic.cpp), so
 // sharing changes no record there either (robust:step's mean over its variants included): not J,
-// not the history, not the generalisation flights (which share lanes too).
+// not the history, not the generalisation flights (which share lanes too), not ceres's residuals.
 TEST(LaneSharing, QuadrotorRecordsAreTheSameOnAndOffAtOneAndTwoJobs) {
   std::string optimizers = R"({"name": "random", "options": {"batch_size": 3}}, {"name": "cmaes",
       "options": {"population": 4}})";
   if (registry().contains("nlopt:LN_BOBYQA")) optimizers += R"(, {"name": "nlopt:LN_BOBYQA"})";
+  // ceres's difference Jacobians and trial points share the lanes as batches of residuals.
+  if (registry().contains("ceres")) optimizers += R"(, {"name": "ceres"})";
   const std::string config = R"({"optimizers": [)" + optimizers +
                              R"(], "problems": ["step", "loop:yaw", {"name": "robust:step",
                                  "budget": 5, "seeds": 1}], "seeds": 2, "budget": 14,

@@ -198,14 +198,17 @@ TEST_P(EveryProblem, BatchIsTheScalarPathBitForBit) {
   expect_one_arithmetic(GetParam(), ModelSettings{});
 }
 
+// Every section-9 setting on at once, the effort term included.
+ModelSettings every_realism_setting() {
+  return with({"motor_tau=0.025", "control_rate=500", "control_delay=0.004", "noise_position=5e-3",
+               "noise_velocity=1e-2", "noise_angle=1e-3", "noise_rate=1e-2", "drag=0.15",
+               "wind_speed=3", "wind_direction=0.5", "turbulence=moderate", "mass_scale=1.1",
+               "Ixx_scale=0.9", "Iyy_scale=1.1", "Izz_scale=1.05", "thrust_scale=0.95",
+               "torque_scale=1.05", "effort_weight=0.1"});
+}
+
 TEST_P(EveryProblem, BatchIsTheScalarPathBitForBitUnderRealism) {
-  expect_one_arithmetic(
-      GetParam(),
-      with({"motor_tau=0.025", "control_rate=500", "control_delay=0.004", "noise_position=5e-3",
-            "noise_velocity=1e-2", "noise_angle=1e-3", "noise_rate=1e-2", "drag=0.15",
-            "wind_speed=3", "wind_direction=0.5", "turbulence=moderate", "mass_scale=1.1",
-            "Ixx_scale=0.9", "Iyy_scale=1.1", "Izz_scale=1.05", "thrust_scale=0.95",
-            "torque_scale=1.05", "effort_weight=0.1"}));
+  expect_one_arithmetic(GetParam(), every_realism_setting());
 }
 
 std::vector<std::string> quadrotor_problem_names() {
@@ -220,6 +223,97 @@ INSTANTIATE_TEST_SUITE_P(Quadrotor, EveryProblem, ::testing::ValuesIn(quadrotor_
                            for (char& c : name)
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return name;
+                         });
+
+// The index of the first value whose bits differ, or -1.
+long first_difference(std::span<const double> a, std::span<const double> b) {
+  if (a.size() != b.size()) return 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (bits(a[i]) != bits(b[i])) return static_cast<long>(i);
+  return -1;
+}
+
+// The residual form through the lanes (Problem::batch_residuals: what `ceres` evaluates its
+// difference Jacobians' stencils and its trial points with) is the scalar path's residuals bit for
+// bit: every residual (a diverged flight's samples from its failing step on left as they were on
+// both), the objective and the validity, with the residuals one point after another and
+// interleaved as the columns of a Jacobian are, in other lanes beside other companions, and
+// alone. The objective is the scalar objective's too.
+void expect_residuals_one_arithmetic(const std::string& name, const ModelSettings& settings,
+                                     std::size_t count) {
+  const auto quadrotor =
+      std::make_shared<const QuadrotorTuningProblem>(make_quadrotor_problem(name, settings));
+  const Problem problem = as_generic_problem(quadrotor);
+  ASSERT_TRUE(problem.batch_residuals);
+  const std::vector<double> coordinates = points_of(*quadrotor, count, 7 * count + name.size());
+  const std::size_t n = problem.dimension(), m = problem.residual_count;
+  constexpr double kUntouched = 0.75;
+  std::vector<double> scalar(count * m, kUntouched);
+  std::vector<ResidualOutcome> scalar_outcomes(count);
+  std::size_t invalid = 0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::span<const double> x = std::span<const double>(coordinates).subspan(i * n, n);
+    scalar_outcomes[i].valid = problem.residuals(x, std::span<double>(scalar).subspan(i * m, m),
+                                                 scalar_outcomes[i].objective);
+    EXPECT_EQ(scalar_outcomes[i].objective, problem.objective(x)) << name << " point " << i;
+    invalid += !scalar_outcomes[i].valid;
+  }
+  EXPECT_GE(invalid, 1u) << name;
+  EXPECT_LT(invalid, count) << name;
+
+  // Point order[k] at position k; interleaved: residual r of position k at r * count + k.
+  auto check = [&](const std::vector<std::size_t>& order, bool interleaved, const char* how) {
+    const std::size_t points = order.size();
+    std::vector<double> moved;
+    for (std::size_t i : order)
+      moved.insert(moved.end(), coordinates.begin() + static_cast<std::ptrdiff_t>(i * n),
+                   coordinates.begin() + static_cast<std::ptrdiff_t>((i + 1) * n));
+    std::vector<double> out(points * m, kUntouched);
+    std::vector<ResidualTarget> targets;
+    for (std::size_t k = 0; k < points; ++k)
+      targets.push_back(interleaved ? ResidualTarget{out.data() + k, points}
+                                    : ResidualTarget{out.data() + k * m, 1});
+    std::vector<ResidualOutcome> outcomes(points);
+    problem.batch_residuals(PointSet{moved, n}, targets, outcomes);
+    std::vector<double> own(m);
+    for (std::size_t k = 0; k < points; ++k) {
+      const std::size_t i = order[k];
+      for (std::size_t r = 0; r < m; ++r) own[r] = out[interleaved ? r * points + k : k * m + r];
+      EXPECT_EQ(outcomes[k].valid, scalar_outcomes[i].valid) << name << " point " << i << how;
+      EXPECT_EQ(bits(outcomes[k].objective), bits(scalar_outcomes[i].objective))
+          << name << " point " << i << how;
+      EXPECT_EQ(first_difference(own, std::span<const double>(scalar).subspan(i * m, m)), -1)
+          << name << " point " << i << how << ": the first residual that differs";
+    }
+  };
+  std::vector<std::size_t> in_order(count), reversed(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    in_order[i] = i;
+    reversed[i] = count - 1 - (i + 2) % count;
+  }
+  check(in_order, false, " in order");
+  check(reversed, true, " reversed and interleaved");
+  check({count - 1}, false, " alone");
+  check({1, 0, 2}, true, " with two companions");
+  check({5, 4, 3, 2, 1, 0}, false, " six together");  // a robust problem: one pass per flight
+}
+
+class ResidualProblems : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ResidualProblems, BatchResidualsAreTheScalarPathBitForBit) {
+  expect_residuals_one_arithmetic(GetParam(), ModelSettings{},
+                                  GetParam() == "step" ? 2 * kLanes + 3 : kLanes + 3);
+}
+
+TEST_P(ResidualProblems, BatchResidualsAreTheScalarPathBitForBitUnderRealism) {
+  expect_residuals_one_arithmetic(GetParam(), every_realism_setting(),
+                                  GetParam() == "step" ? 2 * kLanes + 3 : kLanes + 3);
+}
+
+INSTANTIATE_TEST_SUITE_P(Quadrotor, ResidualProblems,
+                         ::testing::Values("step", "robust:step+climb"), [](const auto& info) {
+                           return info.param == "step" ? std::string("step")
+                                                       : std::string("robust_step_climb");
                          });
 
 // Each section-9 setting alone on `step` (each takes its own code: lagged rotors, the sampled
