@@ -192,7 +192,8 @@ if(QUADTUNE_WITH_CERES)
   target_sources(quadtune PRIVATE problems/quadrotor_derivatives.cpp
     problems/quadrotor_derivatives_3.cpp problems/quadrotor_derivatives_12.cpp
     problems/quadrotor_derivatives_18.cpp optimizers/ceres_options.cpp
-    optimizers/ceres_optimizer.cpp)
+    optimizers/ceres_optimizer.cpp optimizers/difference_jacobian.cpp
+    optimizers/residual_normal_equations.cpp)
   if(QUADTUNE_SANITIZE)
     # Under UBSan, GCC spends minutes on the inlined Jet simulations (over 4 minutes for
     # Jet<18> at -O3, 8 s with ASan alone); without inlining they take seconds, still fully
@@ -309,13 +310,15 @@ set_target_properties(quadtune_cli PROPERTIES OUTPUT_NAME quadtune)
 target_link_libraries(quadtune_cli PRIVATE quadtune_cli_library quadtune_flags)
 
 # The tool's backend modules (QUADTUNE_TOOL_MODULES, cli/backend_modules.h): each compiles its
-# backend's one source again, position-independent and with its symbols hidden but the entry point,
+# backend's sources (`sources`, a list: ceres's adapter, its difference Jacobian and normal
+# equations) again,
+# position-independent and with its symbols hidden but the entry point,
 # beside the tool in the build tree and in lib/quadtune when installed. cli/backend_loaders.cpp,
 # linked ahead of libquadtune.a, takes the place of those sources in the tool, and --as-needed
 # leaves their libraries out.
 set(QUADTUNE_MODULES "")
-function(quadtune_backend_module name source)
-  add_library(quadtune_${name}_module MODULE ${source})
+function(quadtune_backend_module name sources)
+  add_library(quadtune_${name}_module MODULE ${sources})
   set_target_properties(quadtune_${name}_module PROPERTIES PREFIX "" OUTPUT_NAME quadtune-${name}
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
@@ -344,7 +347,8 @@ if(QUADTUNE_TOOL_MODULES)
   set_source_files_properties(cli/backend_modules.cpp PROPERTIES
     COMPILE_DEFINITIONS QUADTUNE_MODULE_DIR="${QUADTUNE_MODULE_DIR}")
   if(QUADTUNE_WITH_CERES)
-    quadtune_backend_module(ceres optimizers/ceres_optimizer.cpp Ceres::ceres)
+    quadtune_backend_module(ceres "optimizers/ceres_optimizer.cpp;optimizers/difference_jacobian.cpp;optimizers/residual_normal_equations.cpp"
+      Ceres::ceres)
   endif()
   if(QUADTUNE_WITH_PAGMO)
     # libpagmo.a is not position-independent, so the module links the shared libpagmo (whose

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <ctime>
 #include <exception>
 #include <memory>
 #include <span>
@@ -41,6 +42,13 @@
 
 namespace quadtune {
 namespace {
+
+// The CPU time of the calling thread, s.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 // Seconds per `count` units of work, reported by Google Benchmark as a time (e.g. "2.8m").
 benchmark::Counter seconds_per(double count) {
@@ -434,6 +442,28 @@ void tune_run(benchmark::State& state, const std::string& name) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(summary.evaluations));
 }
 
+// CPU time per evaluation of a whole run on `step` at budget 1000 (seed 1), optimizer and
+// evaluations together, outside a campaign (no lane sharing): `cpu_s_per_eval` of `ceres` (its
+// difference Jacobians' stencils and trial points as batches of residuals in the lanes) against
+// `cmaes` (a generation of 11 points a batch) in one run is the target, at most 1.5x.
+constexpr std::size_t kCpuPerEvaluationBudget = 1000;
+
+void cpu_per_evaluation(benchmark::State& state, const std::string& name) {
+  const Optimizer optimizer = builtin_optimizers().make(name);
+  const Problem step = make_problem("step");
+  double evaluations = 0, cpu_seconds = 0;
+  Summary summary;
+  for (auto _ : state) {
+    const double before = thread_cpu_seconds();
+    summary = minimize(optimizer, step, {kCpuPerEvaluationBudget, kTuneSeed, {}});
+    cpu_seconds += thread_cpu_seconds() - before;
+    evaluations += static_cast<double>(summary.evaluations);
+  }
+  state.counters["best_J"] = summary.best_f;
+  state.counters["evaluations"] = static_cast<double>(summary.evaluations);
+  state.counters["cpu_s_per_eval"] = cpu_seconds / evaluations;
+}
+
 // Thread scaling: `threads` independent runs on `step` (as campaign cells are) on as many threads.
 // Items per second are `step` evaluations per second over all threads. Two kinds of cell:
 // random search evaluates SIMD batches, LN_BOBYQA one scalar point at a time.
@@ -551,6 +581,12 @@ void register_optimizer_benchmarks() {
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()
         ->Iterations(1);
+  for (const char* name : {"cmaes", "ceres"})
+    if (registry.contains(name))
+      benchmark::RegisterBenchmark((std::string("BM_TuneCpuPerEvaluation/") + name).c_str(),
+                                   cpu_per_evaluation, std::string(name))
+          ->Unit(benchmark::kMillisecond)
+          ->Iterations(2);
 }
 
 }  // namespace

@@ -10,7 +10,9 @@
 #include <span>
 #include <vector>
 
+#include "optimizers/difference_jacobian.h"
 #include "optimizers/population.h"
+#include "optimizers/residual_normal_equations.h"
 
 namespace quadtune {
 
@@ -20,16 +22,23 @@ namespace {
 constexpr double kMinTrustRegionRadius = 1e-32;
 constexpr double kMaxTrustRegionRadius = 1e16;
 
-bool all_finite(std::span<const double> values) {
-  return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
+// Where each residual group ends: the problem's groups, or one group of all residuals.
+std::vector<std::size_t> group_ends(const std::vector<std::size_t>& groups,
+                                    std::size_t residual_count) {
+  if (groups.empty()) return {residual_count};
+  std::vector<std::size_t> ends;
+  std::size_t end = 0;
+  for (std::size_t size : groups) ends.push_back(end += size);
+  return ends;
 }
 
 // One point's residuals as the problem gives them (unweighted), with their Jacobian where it was
-// computed (row-major, residuals x dimension).
+// computed (row-major, residuals x dimension), and with compression each group's sum of squares.
 struct PointResiduals {
   std::vector<double> x;
   std::vector<double> residuals;
   std::vector<double> jacobian;
+  std::vector<double> squares;
   bool valid = false;  // the residuals are defined (the simulation did not diverge)
   bool has_jacobian = false;
   bool set = false;
@@ -42,26 +51,30 @@ struct PointResiduals {
 // Every residual evaluation of a run, counted through the context. The last point evaluated
 // and the last point differentiated are kept, so that Ceres asking again for a point it has just
 // seen (the Jacobian at an accepted trial point, or a new solve's first point) costs nothing.
-// The methods throw RunInterrupted like the context; the callbacks catch it.
+// The methods throw RunInterrupted like the context; the callbacks catch it. With compression,
+// the last Jacobian is kept as its groups' normal equations
+// (optimizers/residual_normal_equations.h), and every point's groups' sums of squares.
 class CountedResiduals {
  public:
   CountedResiduals(Context& context, CeresDerivatives derivatives, double relative_step,
-                   bool forward)
+                   bool forward, bool compress)
       : context_(context),
         derivatives_(derivatives),
-        relative_step_(relative_step),
         forward_(forward && derivatives == CeresDerivatives::kDifferences),
         n_(context.dimension()),
-        m_(context.problem().residual_count) {
+        m_(context.problem().residual_count),
+        differences_(context.lower(), context.upper(), relative_step, forward_, m_) {
     for (PointResiduals* p : {&last_, &last_jacobian_}) {
       p->x.resize(n_);
       p->residuals.resize(m_);
     }
     last_jacobian_.jacobian.resize(m_ * n_);
-    probe_x_.resize(n_);
-    probe_a_.resize(m_);
-    probe_b_.resize(m_);
+    if (speculation_possible()) speculative_.resize(m_ * n_);
+    if (compress) normal_.emplace(group_ends(context.problem().residual_groups, m_), n_);
   }
+
+  // The normal equations of the last Jacobian; with compression only.
+  const ResidualNormalEquations& normal() const { return *normal_; }
 
   bool exact() const { return derivatives_ == CeresDerivatives::kExact; }
   const Context& context() const { return context_; }
@@ -86,13 +99,39 @@ class CountedResiduals {
   // The evaluations of a difference Jacobian beyond the point's own: n forward, 2n central.
   std::size_t stencil_cost() const { return forward_ ? n_ : 2 * n_; }
 
-  // The residuals at x: one counted evaluation unless x was the last point seen.
+  // The residuals at x: one counted evaluation unless x was the last point seen. Evaluated as
+  // a batch (Problem::batch_residuals: the lanes, or a campaign's shared lanes): where the
+  // problem's lanes are free (Problem::lanes), with the first points of x's forward stencil,
+  // which the Jacobian at x needs if Ceres accepts x. Those are counted when it does
+  // (with_jacobian), so the record is the one evaluating them then would give.
   const PointResiduals& residuals(std::span<const double> x) {
     if (const PointResiduals* p = known(x)) return *p;
     last_.set = false;
+    speculated_ = 0;
     std::copy(x.begin(), x.end(), last_.x.begin());
-    double f = 0.0;
-    last_.valid = context_.evaluate_residuals(x, last_.residuals, f) && all_finite(last_.residuals);
+    const ResidualTarget target{last_.residuals.data(), 1};
+    ResidualOutcome outcome;
+    const std::size_t ahead = speculation();
+    if (ahead == 0) {
+      context_.evaluate_residuals(PointSet{last_.x, n_}, {&target, 1}, {&outcome, 1});
+    } else {
+      const std::vector<double>& stencil = differences_.stencil(last_.x, speculative_.data());
+      points_.assign(last_.x.begin(), last_.x.end());
+      points_.insert(points_.end(), stencil.begin(), stencil.begin() + ahead * n_);
+      targets_.assign(1, target);
+      targets_.insert(targets_.end(), differences_.targets().begin(),
+                      differences_.targets().begin() + ahead);
+      outcomes_.assign(1 + ahead, ResidualOutcome{});
+      evaluate_residual_batch(context_.problem(), PointSet{points_, n_}, targets_, outcomes_);
+      outcome = outcomes_[0];
+      context_.record_residuals(PointSet{last_.x, n_}, {&outcome, 1});
+      speculated_ = ahead;
+    }
+    last_.valid = outcome.valid && all_finite_values(last_.residuals);
+    if (normal_ && last_.valid) {
+      last_.squares.resize(normal_->groups());
+      normal_->squares(last_.residuals, last_.squares);
+    }
     last_.set = true;
     return last_;
   }
@@ -110,10 +149,10 @@ class CountedResiduals {
     if (exact()) {
       double f = 0.0;
       out.valid = context_.evaluate_residual_jacobian(x, out.residuals, out.jacobian, f) &&
-                  all_finite(out.residuals);
+                  all_finite_values(out.residuals);
       // A Jacobian with non-finite entries (say a Jet through sqrt at 0) is replaced by
       // differences, if the budget can pay for them.
-      if (out.valid && !all_finite(out.jacobian)) {
+      if (out.valid && !all_finite_values(out.jacobian)) {
         if (context_.remaining() < stencil_cost()) throw BudgetExhausted{};
         differences = true;
         ++replaced_jacobians_;
@@ -123,9 +162,11 @@ class CountedResiduals {
       out.valid = base.valid;
       std::copy(base.residuals.begin(), base.residuals.end(), out.residuals.begin());
     }
-    if (out.valid && differences) {
-      for (std::size_t j = 0; j < n_; ++j) difference_column(out, j);
-      out.valid = all_finite(out.jacobian);
+    if (out.valid && differences) out.valid = difference_jacobian(out);
+    speculated_ = 0;
+    if (out.valid && normal_) {
+      normal_->set(out.residuals, out.jacobian);
+      out.squares.assign(normal_->squares().begin(), normal_->squares().end());
     }
     out.has_jacobian = out.valid;
     out.set = true;
@@ -133,78 +174,61 @@ class CountedResiduals {
   }
 
  private:
-  // Column j of out.jacobian by differences of the residuals: one evaluation forward, two
-  // central.
-  void difference_column(PointResiduals& out, std::size_t j) {
-    const double xj = out.x[j];
-    const double lower = context_.lower()[j], upper = context_.upper()[j];
-    const double step =
-        std::min(relative_step_ * std::max(1.0, std::abs(xj)), 0.25 * (upper - lower));
-    if (forward_) {
-      forward_column(out, j, xj + step <= upper ? step : -step);
-      return;
-    }
-    // +1: central (x + h, x - h); otherwise one-sided towards `direction` (x + s h, x + 2 s h).
-    const bool central = xj + step <= upper && xj - step >= lower;
-    const double direction = central || xj + step <= upper ? 1.0 : -1.0;
-    const double h = (xj + direction * step) - xj;  // the step as represented
-    const double offset_b = central ? -h : 2.0 * h;
-    std::copy(out.x.begin(), out.x.end(), probe_x_.begin());
-    probe_x_[j] = xj + h;
-    double f = 0.0;
-    const bool valid_a = context_.evaluate_residuals(probe_x_, probe_a_, f) && all_finite(probe_a_);
-    probe_x_[j] = xj + offset_b;
-    const bool valid_b = context_.evaluate_residuals(probe_x_, probe_b_, f) && all_finite(probe_b_);
-    const std::vector<double>& r = out.residuals;
-    for (std::size_t i = 0; i < m_; ++i) {
-      double d = 0.0;
-      if (central && valid_a && valid_b)
-        d = (probe_a_[i] - probe_b_[i]) / (2.0 * h);
-      else if (!central && valid_a && valid_b)
-        d = (-3.0 * r[i] + 4.0 * probe_a_[i] - probe_b_[i]) / (2.0 * h);
-      else if (valid_a)
-        d = (probe_a_[i] - r[i]) / h;
-      else if (central && valid_b)
-        d = (r[i] - probe_b_[i]) / h;
-      out.jacobian[i * n_ + j] = d;
-    }
+  // How many stencil points to evaluate with a new point: the problem's free lanes, if the
+  // budget can pay for the point and its Jacobian (forward differences only).
+  std::size_t speculation() const {
+    if (!speculation_possible() || context_.remaining() < 1 + stencil_cost()) return 0;
+    return std::min(context_.problem().lanes - 1, n_);
   }
+  bool speculation_possible() const { return !exact() && forward_ && context_.problem().lanes > 1; }
 
-  // (r(x + h e_j) - r(x)) / h, h pointing into the box; a zero column where r(x + h e_j) is
-  // undefined.
-  void forward_column(PointResiduals& out, std::size_t j, double step) {
-    const double xj = out.x[j];
-    const double h = (xj + step) - xj;  // the step as represented
-    std::copy(out.x.begin(), out.x.end(), probe_x_.begin());
-    probe_x_[j] = xj + h;
-    double f = 0.0;
-    const bool valid = context_.evaluate_residuals(probe_x_, probe_a_, f) && all_finite(probe_a_);
-    for (std::size_t i = 0; i < m_; ++i)
-      out.jacobian[i * n_ + j] = valid ? (probe_a_[i] - out.residuals[i]) / h : 0.0;
+  // out.jacobian by differences at out.x, the stencil's points counted (and, but for those
+  // evaluated ahead with out.x, evaluated) as one batch. True if every value is finite.
+  bool difference_jacobian(PointResiduals& out) {
+    std::size_t done = 0;  // stencil points evaluated ahead
+    if (speculated_ > 0 && last_.at(out.x)) {
+      std::swap(out.jacobian, speculative_);  // holds their residuals; out's old one is free
+      done = speculated_;
+    }
+    const std::vector<double>& stencil = differences_.stencil(out.x, out.jacobian.data());
+    const std::size_t size = differences_.size();
+    outcomes_.resize(std::max(outcomes_.size(), 1 + size));
+    const std::span<ResidualOutcome> outcomes = std::span<ResidualOutcome>(outcomes_).subspan(1);
+    if (done > 0)
+      context_.record_residuals(PointSet{std::span<const double>(stencil).first(done * n_), n_},
+                                outcomes.first(done));
+    context_.evaluate_residuals(PointSet{std::span<const double>(stencil).subspan(done * n_), n_},
+                                differences_.targets().subspan(done),
+                                outcomes.subspan(done, size - done));
+    return differences_.finish(out.residuals, outcomes.first(size), out.jacobian);
   }
 
   Context& context_;
   CeresDerivatives derivatives_;
-  double relative_step_;
   bool forward_;  // forward differences (else central)
   std::size_t n_, m_;
   std::size_t replaced_jacobians_ = 0;
   PointResiduals last_, last_jacobian_;
-  std::vector<double> probe_x_, probe_a_, probe_b_;
+  DifferenceJacobian differences_;
+  // A batch's points, targets and outcomes (a new point and its stencil's first points; or a
+  // stencil, outcomes_[1...]).
+  std::vector<double> points_;
+  std::vector<ResidualTarget> targets_;
+  std::vector<ResidualOutcome> outcomes_;
+  // The residuals of stencil points evaluated ahead with last_ (the first speculated_ columns;
+  // residuals x dimension), and their outcomes in outcomes_[1...].
+  std::vector<double> speculative_;
+  std::size_t speculated_ = 0;
+  std::optional<ResidualNormalEquations> normal_;  // with compression
 };
 
 // The scale of each residual group: 1, or with IRLS 1/sqrt(2 ||r_g||) at the weighting point.
 class GroupScales {
  public:
-  GroupScales(const std::vector<std::size_t>& groups, std::size_t residual_count) {
-    if (groups.empty()) {
-      ends_.push_back(residual_count);
-    } else {
-      std::size_t end = 0;
-      for (std::size_t size : groups) ends_.push_back(end += size);
-    }
-    scales_.assign(ends_.size(), 1.0);
-  }
+  GroupScales(const std::vector<std::size_t>& groups, std::size_t residual_count)
+      : ends_(group_ends(groups, residual_count)), scales_(ends_.size(), 1.0) {}
+
+  std::span<const double> scales() const { return scales_; }
 
   // Weights 1/(2 ||r_g||) on ||r_g||^2, from the residuals r at the current point. A norm is
   // floored at 1e-12 of their sum, so a group that is already (almost) zero gets a large but
@@ -234,7 +258,9 @@ class GroupScales {
 };
 
 // The problem's residuals as one Ceres residual block on one parameter block. Returns false
-// where the residuals are undefined.
+// where the residuals are undefined. With compression the block has n + 1 residuals: at a point
+// with a Jacobian the compressed rows of its normal equations, elsewhere (a trial point, whose
+// residuals Ceres only takes the cost of) n zeros and the norm of the scaled residuals.
 //
 // Interruptions never reach Ceres as a failed Jacobian (which Ceres treats as fatal, and logs):
 // after a trial point's residuals, the run stops as budget exhausted if the remaining budget could
@@ -244,9 +270,9 @@ class GroupScales {
 class ResidualBlock final : public ceres::CostFunction {
  public:
   ResidualBlock(CountedResiduals& residuals, const GroupScales& scales, InterruptionLatch& latch,
-                std::size_t n, std::size_t m)
-      : residuals_(residuals), scales_(scales), latch_(latch), n_(n) {
-    set_num_residuals(static_cast<int>(m));
+                std::size_t n, std::size_t m, bool compressed)
+      : residuals_(residuals), scales_(scales), latch_(latch), n_(n), compressed_(compressed) {
+    set_num_residuals(static_cast<int>(compressed ? n + 1 : m));
     mutable_parameter_block_sizes()->push_back(static_cast<int>(n));
   }
 
@@ -274,8 +300,16 @@ class ResidualBlock final : public ceres::CostFunction {
   // The scaled residuals (and Jacobian) of p into Ceres' arrays; false if they are undefined.
   bool write(const PointResiduals& p, double* residuals, double* jacobian) const {
     if (!p.valid) return false;
-    scales_.apply(p.residuals, residuals, 1);
-    if (jacobian != nullptr) scales_.apply(p.jacobian, jacobian, n_);
+    if (!compressed_) {
+      scales_.apply(p.residuals, residuals, 1);
+      if (jacobian != nullptr) scales_.apply(p.jacobian, jacobian, n_);
+    } else if (jacobian == nullptr) {
+      std::fill(residuals, residuals + n_, 0.0);
+      residuals[n_] = scaled_residual_norm(scales_.scales(), p.squares);
+    } else {
+      residuals_.normal().compressed(scales_.scales(), {residuals, n_ + 1},
+                                     {jacobian, (n_ + 1) * n_});
+    }
     return true;
   }
 
@@ -283,6 +317,7 @@ class ResidualBlock final : public ceres::CostFunction {
   const GroupScales& scales_;
   InterruptionLatch& latch_;
   std::size_t n_;
+  bool compressed_;
 };
 
 // Ends a generation at every LM iteration (iteration 0 of a solve is its starting point, not an
@@ -308,10 +343,12 @@ class CeresRun {
       : context_(context),
         options_(options),
         irls_(options.irls && !context.problem().residual_groups.empty()),
+        compressed_(options.compress && context.problem().residual_count > context.dimension() + 1),
         residuals_(context, derivatives, options.numeric_relative_step,
-                   options.differences == "forward"),
+                   options.differences == "forward", compressed_),
         scales_(context.problem().residual_groups, context.problem().residual_count),
-        block_(residuals_, scales_, latch_, context.dimension(), context.problem().residual_count),
+        block_(residuals_, scales_, latch_, context.dimension(), context.problem().residual_count,
+               compressed_),
         iteration_end_(context, latch_),
         x_(options.start == "random" ? random_point() : context.start()),
         problem_(problem_options()) {
@@ -415,6 +452,7 @@ class CeresRun {
   const CeresOptions& options_;
   const bool irls_;
   InterruptionLatch latch_;
+  const bool compressed_;  // Ceres sees the normal equations' n + 1 rows, not the m residuals
   CountedResiduals residuals_;
   GroupScales scales_;
   ResidualBlock block_;

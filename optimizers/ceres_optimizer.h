@@ -19,6 +19,11 @@
 //                   column when both sides diverge.
 //                   Either way one more evaluation at the point unless it was just evaluated (it
 //                   always was at an accepted step, so an LM iteration costs n + 1 or 2n + 1).
+//                   The stencil's n or 2n points are evaluated as one batch of the problem's
+//                   batch residuals (Problem::batch_residuals: the quadrotor's SIMD lanes, and in
+//                   a campaign the shared lanes), each trial point as a batch of one; they are
+//                   counted and recorded point by point in the order of the columns, so the run
+//                   is the one the residuals taken one at a time give, bit for bit.
 //   ceres-autodiff  The problem's exact residual Jacobian (Problem::residual_jacobian, e.g.
 //                   forward-mode Jets): one evaluation and one gradient evaluation each. Where
 //                   it has non-finite entries (a guard: the quadrotor's no longer do), that
@@ -85,6 +90,7 @@ enum class CeresDerivatives {
 struct CeresOptions {
   bool irls = true;
   bool restarts = true;
+  bool compress = true;
   // The defaults by measurement on `step` (README, Optimizers): a random start per seed, forward
   // differences.
   std::string start = "random";
@@ -104,6 +110,9 @@ struct CeresOptions {
       "reweight each residual group by 1/sqrt(2 ||r_g||) so that LM descends f = sum ||r_g||, not "
       "sum ||r_g||^2 (no effect without groups)");
     v("restarts", restarts, "restart from a random point whenever Ceres stops before the budget");
+    v("compress", compress,
+      "give Ceres each Jacobian's normal equations (n + 1 rows) instead of the m residuals: the "
+      "same steps up to rounding, at a cost that does not grow with m");
     v("start", start, "centre (the problem's start, or the box centre) or random");
     v("max_iterations", max_iterations, "LM iterations per start");
     v("function_tolerance", function_tolerance, "Ceres: stop when |cost change| / cost is below");

@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -14,6 +16,7 @@
 #include "optimizers/minimize.h"
 #include "optimizers/observers.h"
 #include "optimizers/registry.h"
+#include "optimizers/residual_normal_equations.h"
 #include "optimizers/test_functions.h"
 #include "problems/problem_registry.h"
 
@@ -365,6 +368,153 @@ TEST(Ceres, AnObserverStopsTheRun) {
                              make_test_function("rosenbrock:2"), {100000, 1, {&early}});
   EXPECT_EQ(s.termination, Termination::kStoppedByObserver);
   EXPECT_EQ(s.evaluations, 2u);
+}
+
+// The compressed rows are the model they compress: for any step d, ||A d + a||^2 equals
+// sum_g w_g^2 ||J_g d + r_g||^2 to rounding, with a group whose Jacobian is rank-deficient (a
+// column of zeros, two equal columns), one where r lies outside J's range, and uneven weights.
+TEST(ResidualNormalEquations, CompressedRowsGiveTheSameModel) {
+  constexpr std::size_t n = 4;
+  const std::vector<std::size_t> ends = {30, 31, 80};
+  std::mt19937_64 random(11);
+  std::normal_distribution<double> normal;
+  std::vector<double> r(ends.back()), jacobian(ends.back() * n);
+  for (double& v : r) v = normal(random);
+  for (double& v : jacobian) v = normal(random);
+  for (std::size_t i = 0; i < 30; ++i) {
+    jacobian[i * n + 3] = 0.0;                  // gain 3 moves none of group 0's residuals
+    jacobian[i * n + 2] = jacobian[i * n + 1];  // and gains 1 and 2 move them alike
+  }
+  ResidualNormalEquations equations(ends, n);
+  for (bool rank_deficient : {false, true}) {
+    // Then gain 3 moves no residual at all: G itself is singular.
+    if (rank_deficient)
+      for (std::size_t i = 0; i < ends.back(); ++i) jacobian[i * n + 3] = 0.0;
+    equations.set(r, jacobian);
+    for (const std::vector<double>& w :
+         {std::vector<double>{1.0, 1.0, 1.0}, std::vector<double>{0.3, 40.0, 1e-3}}) {
+      std::vector<double> a(n + 1), compressed((n + 1) * n);
+      equations.compressed(w, a, compressed);
+      for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(compressed[n * n + i], 0.0);
+      for (int trial = 0; trial < 20; ++trial) {
+        std::vector<double> d(n);
+        for (double& v : d) v = trial == 0 ? 0.0 : 10.0 * normal(random);
+        double full = 0.0, small = 0.0;
+        for (std::size_t g = 0, begin = 0; g < ends.size(); begin = ends[g++])
+          for (std::size_t i = begin; i < ends[g]; ++i) {
+            double v = r[i];
+            for (std::size_t j = 0; j < n; ++j) v += jacobian[i * n + j] * d[j];
+            full += w[g] * w[g] * v * v;
+          }
+        for (std::size_t k = 0; k <= n; ++k) {
+          double v = a[k];
+          for (std::size_t j = 0; j < n; ++j) v += compressed[k * n + j] * d[j];
+          small += v * v;
+        }
+        EXPECT_NEAR(small, full, 1e-11 * full) << "weights " << w[1] << ", trial " << trial;
+      }
+      // A point without a Jacobian: the norm from the groups' squares alone.
+      std::vector<double> squares(ends.size());
+      equations.squares(r, squares);
+      double full = 0.0;
+      for (std::size_t g = 0, begin = 0; g < ends.size(); begin = ends[g++])
+        for (std::size_t i = begin; i < ends[g]; ++i) full += w[g] * w[g] * r[i] * r[i];
+      EXPECT_NEAR(scaled_residual_norm(w, squares), std::sqrt(full), 1e-13 * std::sqrt(full));
+    }
+  }
+}
+
+// Keeps every point evaluated.
+class Points : public Observer {
+ public:
+  bool on_evaluation(std::span<const double> x, double, const Progress&) override {
+    points.emplace_back(x.begin(), x.end());
+    return false;
+  }
+  std::vector<std::vector<double>> points;
+};
+
+// With compression (the default) Ceres solves the same LM step as from all the residuals, up to
+// rounding: on `step` from the centre, the first trial point (after the start and its 12-point
+// stencil) agrees with the uncompressed run's to 1e-6, with IRLS weights and without.
+TEST(Ceres, CompressedResidualsTakeTheSameStep) {
+  const Problem step = make_problem("step");
+  for (const char* irls : {"true", "false"}) {
+    std::vector<std::vector<double>> trial, start;
+    for (const char* compress : {"true", "false"}) {
+      Points points;
+      minimize(make("ceres", {{"start", "centre"}, {"irls", irls}, {"compress", compress}}), step,
+               {14, 1, {&points}});
+      ASSERT_EQ(points.points.size(), 14u) << compress;
+      trial.push_back(points.points.back());
+      start.push_back(points.points.front());
+    }
+    EXPECT_EQ(start[0], start[1]);
+    EXPECT_NE(trial[0], start[0]);  // a step was taken
+    for (std::size_t j = 0; j < trial[0].size(); ++j)
+      EXPECT_NEAR(trial[0][j], trial[1][j], 1e-6 * std::max(1.0, std::abs(trial[1][j])))
+          << "gain " << j << ", irls " << irls;
+  }
+}
+
+// Stops a run at its `at`-th evaluation.
+class StopAt : public Observer {
+ public:
+  explicit StopAt(std::size_t at) : at_(at) {}
+  bool on_evaluation(std::span<const double>, double, const Progress& p) override {
+    return p.evaluations >= at_;
+  }
+
+ private:
+  std::size_t at_;
+};
+
+void expect_same_record(const Summary& a, const Summary& b, const std::string& what) {
+  EXPECT_EQ(a.termination, b.termination) << what;
+  EXPECT_EQ(a.message, b.message) << what;
+  EXPECT_EQ(a.evaluations, b.evaluations) << what;
+  EXPECT_EQ(a.restarts, b.restarts) << what;
+  EXPECT_EQ(a.generations, b.generations) << what;
+  EXPECT_EQ(a.best_f, b.best_f) << what;
+  EXPECT_EQ(a.best_x, b.best_x) << what;
+  EXPECT_EQ(a.history, b.history) << what;
+}
+
+// `ceres` evaluates each difference Jacobian's stencil, and each trial point, as one batch of the
+// problem's batch residuals (the quadrotor's lanes), on `step` a trial point with the first 7
+// points of its forward stencil (Problem::lanes). Its record is the same, bit for bit, as with
+// the residuals taken one point at a time on the scalar path (the same problem without batch
+// residuals), and as without the stencil points evaluated ahead (lanes 1): forward and central
+// on `step`, forward on robust:step+climb, and stopped by an observer in the middle of a stencil
+// (the evaluations after the stop are not counted).
+TEST(Ceres, BatchedJacobiansGiveTheScalarPathsRecord) {
+  struct Case {
+    const char* problem;
+    const char* differences;
+    std::size_t budget;
+  };
+  for (const Case& c : {Case{"step", "forward", 60}, Case{"step", "central", 60},
+                        Case{"robust:step+climb", "forward", 27}}) {
+    const Problem batched = make_problem(c.problem);
+    ASSERT_TRUE(batched.batch_residuals);
+    Problem scalar = batched;
+    scalar.batch_residuals = nullptr;
+    const Optimizer ceres = make("ceres", {{"differences", c.differences}});
+    const std::string what = std::string(c.problem) + " " + c.differences;
+    Problem one_lane = batched;
+    one_lane.lanes = 1;
+    const Summary a = minimize(ceres, batched, {c.budget, 3, {}});
+    const Summary b = minimize(ceres, scalar, {c.budget, 3, {}});
+    EXPECT_GE(a.evaluations, c.budget - 13) << what;
+    expect_same_record(a, b, what);
+    expect_same_record(a, minimize(ceres, one_lane, {c.budget, 3, {}}), what + " in one lane");
+    StopAt stop_a(6), stop_b(6);  // the fifth point of the first stencil
+    const Summary sa = minimize(ceres, batched, {c.budget, 3, {&stop_a}});
+    const Summary sb = minimize(ceres, scalar, {c.budget, 3, {&stop_b}});
+    EXPECT_EQ(sa.termination, Termination::kStoppedByObserver) << what;
+    EXPECT_EQ(sa.evaluations, 6u) << what;
+    expect_same_record(sa, sb, what + " stopped");
+  }
 }
 
 }  // namespace
