@@ -148,7 +148,14 @@ set(QUADTUNE_OPTIMIZER_SOURCES
   optimizers/cmaes_termination.cpp
   optimizers/cmaes.cpp
   optimizers/lshade_memory.cpp
-  optimizers/lshade.cpp)
+  optimizers/lshade.cpp
+  optimizers/pareto.cpp
+  optimizers/pareto_archive.cpp
+  optimizers/multi_objective_problem.cpp
+  optimizers/multi_objective_context.cpp
+  optimizers/mo_test_functions.cpp
+  optimizers/nsga2.cpp
+  optimizers/scalarised.cpp)
 list(TRANSFORM QUADTUNE_OPTIMIZER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/)
 
 add_library(quadtune
@@ -167,7 +174,10 @@ add_library(quadtune
   problems/variant_batch.cpp
   problems/held_out.cpp
   problems/problem_registry.cpp
+  problems/mo_reference.cpp
+  problems/multi_objective_problems.cpp
   campaign/result_record.cpp
+  campaign/multi_objective_record.cpp
   campaign/tuning_run.cpp
   campaign/campaign_config.cpp
   campaign/campaign.cpp
@@ -210,7 +220,8 @@ if(QUADTUNE_WITH_NLOPT)
   target_link_libraries(quadtune PUBLIC NLopt::nlopt)
 endif()
 if(QUADTUNE_WITH_PAGMO)
-  target_sources(quadtune PRIVATE optimizers/pagmo_options.cpp optimizers/pagmo_adapter.cpp)
+  target_sources(quadtune PRIVATE optimizers/pagmo_options.cpp optimizers/pagmo_mo_options.cpp
+    optimizers/pagmo_adapter.cpp)
   # Every pagmo include is in pagmo_adapter.cpp, compiled as Debian's generic libpagmo is: without
   # AVX, so that Eigen allocates pagmo's cmaes and xnes members as libpagmo frees them (the last
   # -march wins). Under AddressSanitizer Eigen would switch to its own aligned allocator unless
@@ -240,6 +251,15 @@ file(READ ${QUADTUNE_REFERENCE_OPTIMA_FILE} QUADTUNE_REFERENCE_OPTIMA_JSON)
 set(QUADTUNE_REFERENCE_OPTIMA_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/generated/reference_optima_data.cpp)
 configure_file(reports/reference_optima_data.cpp.in ${QUADTUNE_REFERENCE_OPTIMA_SOURCE} @ONLY)
 
+# The frames of the multi-objective problems' hypervolumes (configs/mo_reference.json), compiled
+# into the library the same way.
+set(QUADTUNE_MO_REFERENCE_FILE ${CMAKE_CURRENT_SOURCE_DIR}/configs/mo_reference.json)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${QUADTUNE_MO_REFERENCE_FILE})
+file(READ ${QUADTUNE_MO_REFERENCE_FILE} QUADTUNE_MO_REFERENCE_JSON)
+set(QUADTUNE_MO_REFERENCE_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/generated/mo_reference_data.cpp)
+configure_file(problems/mo_reference_data.cpp.in ${QUADTUNE_MO_REFERENCE_SOURCE} @ONLY)
+target_sources(quadtune PRIVATE ${QUADTUNE_MO_REFERENCE_SOURCE})
+
 # The report (DESIGN.md section 7): its statistics and runtime profiles, reading the result files,
 # the tables, findings, figures (gnuplot) and the HTML and Markdown writers. The standard library
 # and nlohmann/json only, and no header of plant/, controllers/, optimizers/, problems/ or campaign/: the
@@ -250,6 +270,9 @@ add_library(quadtune_reports STATIC
   reports/runtime_profiles.cpp
   reports/campaign_data.cpp
   reports/held_out.cpp
+  reports/mo_data.cpp
+  reports/mo_analysis.cpp
+  reports/mo_sections.cpp
   reports/robustness.cpp
   reports/robustness_sections.cpp
   reports/benchmark_data.cpp
@@ -271,6 +294,7 @@ add_library(quadtune_reports STATIC
   reports/export_runs.cpp
   reports/ioh_export.cpp
   reports/coco_export.cpp
+  reports/biobj_export.cpp
   reports/csv_export.cpp
   ${QUADTUNE_REFERENCE_OPTIMA_SOURCE})
 add_library(quadtune::reports ALIAS quadtune_reports)
@@ -397,6 +421,7 @@ configure_package_config_file(cmake/quadtuneConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/quadtuneConfig.cmake INSTALL_DESTINATION ${QUADTUNE_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/quadtuneConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
-install(FILES configs/reference_optima.json DESTINATION ${CMAKE_INSTALL_DATADIR}/quadtune)
+install(FILES configs/reference_optima.json configs/mo_reference.json
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/quadtune)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/quadtuneConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/quadtuneConfigVersion.cmake DESTINATION ${QUADTUNE_CMAKE_DIR})

@@ -531,13 +531,15 @@ void register_optimizer_benchmarks() {
   const OptimizerRegistry registry = builtin_optimizers();
   for (const OptimizerInfo& info : registry.list()) {
     if (info.name.find('<') != std::string::npos) continue;  // a family, such as nlopt:<ALG>
+    if (!info.single_objective) continue;  // a multi-objective one (nsga2): no sphere to run on
     benchmark::RegisterBenchmark(("BM_OptimizerOverhead/" + info.name).c_str(), optimizer_overhead,
                                  info.name)
         ->Unit(benchmark::kMillisecond);
   }
   std::vector<std::string> tuned;
   for (const OptimizerInfo& info : registry.list())
-    if (info.name.find('<') == std::string::npos) tuned.push_back(info.name);
+    if (info.name.find('<') == std::string::npos && info.single_objective)
+      tuned.push_back(info.name);
   for (const char* member : {"nlopt:LN_BOBYQA", "nlopt:LN_SBPLX", "nlopt:GN_CRS2_LM"}) {
     try {
       registry.make(member);

@@ -31,6 +31,7 @@
 #include "campaign/version.h"
 #include "optimizers/context.h"
 #include "optimizers/observer.h"
+#include "problems/multi_objective_problems.h"
 #include "problems/problem_registry.h"
 #include "problems/quadrotor_batch.h"
 #include "util/file_text.h"
@@ -211,7 +212,12 @@ class CampaignProgress {
 
 // Here rather than in campaign_config.cpp, so that the parser links without the plant.
 CampaignConfig parse_campaign_config(const std::string& text, const OptimizerRegistry& registry) {
-  return parse_campaign_config(text, registry, [](const std::string& name) { make_problem(name); });
+  return parse_campaign_config(text, registry, [](const std::string& name) {
+    if (is_multi_objective_problem_name(name))
+      make_multi_objective_problem(name);
+    else
+      make_problem(name);
+  });
 }
 
 std::string compiler_description() {

@@ -3,6 +3,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "problems/multi_objective_names.h"
 #include "util/join.h"
 
 namespace quadtune {
@@ -46,7 +47,8 @@ CampaignOptimizer resolve(const std::string& name, std::vector<OptionAssignment>
                           const OptimizerRegistry& registry, const std::string& key) {
   try {
     const Optimizer optimizer = registry.make(name, options);
-    return {name, std::move(options), optimizer.options()};
+    return {name, std::move(options), optimizer.options(), optimizer.single_objective(),
+            optimizer.multi_objective()};
   } catch (const std::invalid_argument& e) {
     fail(key, std::string("is invalid: ") + e.what());
   }
@@ -187,6 +189,21 @@ CampaignConfig parse_campaign_config(const std::string& text, const OptimizerReg
       fail(key, "duplicates problem '" + name + "'");
     config.problems.push_back(name);
   }
+
+  // Every optimizer must solve every problem's kind, or each such cell would fail.
+  for (std::size_t i = 0; i < config.optimizers.size(); ++i)
+    for (const std::string& problem : config.problems) {
+      const CampaignOptimizer& o = config.optimizers[i];
+      const bool multi = is_multi_objective_problem_name(problem);
+      if (multi && !o.multi_objective)
+        fail("optimizers[" + std::to_string(i) + "]",
+             "'" + o.name + "' is single-objective, but problem '" + problem +
+                 "' is multi-objective (scalarised:" + o.name + " runs it on weighted ones)");
+      if (!multi && !o.single_objective)
+        fail(
+            "optimizers[" + std::to_string(i) + "]",
+            "'" + o.name + "' is multi-objective, but problem '" + problem + "' has one objective");
+    }
 
   if (doc.contains("seeds"))
     parse_seeds(doc["seeds"], "seeds", config.seed_count, config.seed_list);

@@ -32,6 +32,8 @@ struct CampaignOptimizer {
   std::string name;
   std::vector<OptionAssignment> options;    // as given
   nlohmann::ordered_json resolved_options;  // every option's value, defaults included
+  bool single_objective = true;             // the problems it solves (Optimizer)
+  bool multi_objective = false;
 };
 
 // What a problem's entry sets for its own cells instead of the campaign's values.
@@ -67,8 +69,9 @@ struct CampaignCell {
 
 // Parses and fully validates a config. Throws std::invalid_argument naming the offending key and
 // value (malformed JSON, unknown keys, wrong types, a budget below 1 or above 10^12, an empty list,
-// unknown optimizers, options or problems, duplicate cells, more than 10^6 cells), a problem's own
-// budget and seeds included. Each problem
+// unknown optimizers, options or problems, duplicate cells, more than 10^6 cells, an optimizer
+// that does not solve a problem's kind: single- or multi-objective), a problem's own budget and
+// seeds included. Each problem
 // is checked by making it once (problems/problem_registry.h).
 CampaignConfig parse_campaign_config(const std::string& text, const OptimizerRegistry& registry);
 

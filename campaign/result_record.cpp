@@ -46,6 +46,7 @@ nlohmann::ordered_json result_record(const Summary& s, const RecordExtras& extra
   }
   if (!extras.held_out.is_null()) r["held_out"] = extras.held_out;
   if (!extras.best_gains.empty()) r["best_gains"] = extras.best_gains;
+  if (!extras.multi_objective.is_null()) r["mo"] = extras.multi_objective;
   r["restarts"] = s.restarts;
   r["generations"] = s.generations;
   if (!s.message.empty()) r["message"] = s.message;

@@ -4,7 +4,8 @@
 // Readers must ignore fields they do not know; the required ones are
 //   optimizer, options, problem, seed, budget, evaluations, gradient_evaluations, best_f, best_x,
 //   termination, wall_s, history, generalisation (quadrotor problems only), version, host;
-// quadrotor problems also have held_out (their best point on the test set, MODEL.md section 10).
+// quadrotor problems also have held_out (their best point on the test set, MODEL.md section 10),
+// and multi-objective problems `mo` (campaign/multi_objective_record.h).
 
 #include <string>
 #include <utility>
@@ -24,6 +25,10 @@ struct RecordExtras {
   // test functions: the field is then omitted.
   nlohmann::ordered_json held_out;
   std::vector<double> best_gains;  // the full gain vector, for quadrotor problems
+  // A multi-objective run's front, hypervolume and three points
+  // (campaign/multi_objective_record.h); null for a single-objective run: the field `mo` is then
+  // omitted.
+  nlohmann::ordered_json multi_objective;
 };
 
 nlohmann::ordered_json result_record(const Summary& summary, const RecordExtras& extras = {});

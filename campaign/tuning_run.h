@@ -2,7 +2,8 @@
 
 // One optimizer on one named problem, with what its result record needs beyond the Summary: for
 // quadrotor problems, the full gain vector, the generalisation scores and the held-out test
-// (problems/held_out.h; not for a run stopped by an observer). `quadtune tune` and the campaign
+// (problems/held_out.h; not for a run stopped by an observer); for multi-objective problems (mo:P,
+// zdt1:N) the `mo` field (campaign/multi_objective_record.h). `quadtune tune` and the campaign
 // runner both run cells through here.
 
 #include <cstddef>

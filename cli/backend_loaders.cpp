@@ -16,6 +16,7 @@
 #include "optimizers/ceres_optimizer.h"
 #endif
 #ifdef QUADTUNE_HAVE_PAGMO
+#include "optimizers/pagmo_mo_optimizer.h"
 #include "optimizers/pagmo_optimizer.h"
 #endif
 #ifdef QUADTUNE_HAVE_MPI
@@ -42,10 +43,22 @@ Outcome run_ceres(Context& context, const CeresOptions& options, CeresDerivative
 #endif
 
 #ifdef QUADTUNE_HAVE_PAGMO
-Outcome PagmoOptimizer::run(Context& context) const {
+namespace {
+
+const PagmoBackend& pagmo_backend() {
   static const PagmoBackend& pagmo = backend<PagmoBackend>(
       QUADTUNE_PAGMO_MODULE, "quadtune_pagmo_backend", "the pagmo optimizers");
-  return pagmo.run(*this, context);
+  return pagmo;
+}
+
+}  // namespace
+
+Outcome PagmoOptimizer::run(Context& context) const {
+  return pagmo_backend().run(*this, context);
+}
+
+Outcome PagmoMoOptimizer::run(MultiObjectiveContext& context) const {
+  return pagmo_backend().run_multi(*this, context);
 }
 #endif
 

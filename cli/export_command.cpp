@@ -1,5 +1,6 @@
-// `quadtune export DIR --format ioh|coco|csv --out OUTDIR` (DESIGN.md section 5): a campaign's
-// runs in IOHprofiler's, COCO's or a long CSV format (reports/export.h).
+// `quadtune export DIR --format ioh|coco|csv|bbob-biobj --out OUTDIR` (DESIGN.md section 5): a
+// campaign's runs in IOHprofiler's, COCO's (single- or bi-objective) or a long CSV format
+// (reports/export.h).
 
 #include <fmt/core.h>
 
@@ -34,7 +35,7 @@ void add_export_command(CLI::App& app, CommandAction& action) {
       ->add_option("dir", options->campaign_dir,
                    "Campaign directory (campaign.json and results.jsonl)")
       ->required();
-  command->add_option("--format", options->format, "ioh, coco or csv")->required();
+  command->add_option("--format", options->format, "ioh, coco, csv or bbob-biobj")->required();
   command->add_option("--out", options->out_dir, "Output directory (new or empty)")->required();
   command->callback([&action, options] { action = [options] { return run_export(*options); }; });
 }

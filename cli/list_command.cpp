@@ -9,8 +9,10 @@
 #include <fmt/core.h>
 
 #include "cli/command.h"
+#include "optimizers/mo_test_functions.h"
 #include "optimizers/test_functions.h"
 #include "plant/trajectory.h"
+#include "problems/mo_reference.h"
 #include "problems/model_settings.h"
 #include "problems/problem_registry.h"
 #include "reports/format.h"
@@ -27,6 +29,7 @@ std::string reference_value(const std::string& problem) {
 
 struct ProblemRow {
   std::string name, dimension, description, f_ref;
+  bool multi_objective = false;  // no f_ref: a hypervolume frame (configs/mo_reference.json)
 };
 
 // Every problem, in the order both listings print them: the quadrotor problems, then the test
@@ -46,7 +49,25 @@ std::vector<ProblemRow> problem_rows() {
   for (const std::string& family : test_function_families())
     rows.push_back(
         {family + ":N", "N", test_function_description(family), reference_value(family + ":1")});
+  std::string listed;
+  for (const MultiObjectiveReferenceEntry& e : MultiObjectiveReferences::builtin().entries())
+    listed += (listed.empty() ? "" : ", ") + e.problem;
+  rows.push_back({"mo:P", "P's",
+                  "multi-objective: (J, effort) over the gains of any quadrotor problem P above, "
+                  "the effort the mean over the same flights as J (MODEL.md 9.6); hypervolume "
+                  "frames and reference fronts in configs/mo_reference.json" +
+                      (listed.empty() ? std::string() : " (" + listed + ")"),
+                  "", true});
+  for (const std::string& family : mo_test_function_families())
+    rows.push_back(
+        {family + ":N", "N", "multi-objective: " + mo_test_function_description(family), "", true});
   return rows;
+}
+
+// The description, with the kind of problem it solves where that is not single-objective alone.
+std::string described(const OptimizerInfo& info) {
+  if (!info.multi_objective) return info.description;
+  return info.description + " [" + objective_kind(info) + "]";
 }
 
 std::string option_list(const OptimizerInfo& info) {
@@ -61,7 +82,7 @@ int print_text(const OptimizerRegistry& registry) {
   fmt::print("optimizers (--option name.key=value):\n");
   auto print_info = [](const OptimizerInfo& info, const char* indent) {
     const std::string options = option_list(info);
-    fmt::print("{}{:<15} {}{}\n", indent, info.name, info.description,
+    fmt::print("{}{:<15} {}{}\n", indent, info.name, described(info),
                options.empty() ? "" : "; " + options);
   };
   for (const OptimizerInfo& info : registry.list()) {
@@ -70,8 +91,10 @@ int print_text(const OptimizerRegistry& registry) {
   }
   fmt::print("problems:\n");
   for (const ProblemRow& row : problem_rows())
-    fmt::print("  {:<18} {:>2} gains  {}; {}\n", row.name, row.dimension, row.description,
-               row.f_ref.empty() ? "f_ref not known" : "f_ref = " + row.f_ref);
+    fmt::print("  {:<18} {:>2} gains  {}{}\n", row.name, row.dimension, row.description,
+               row.multi_objective ? ""
+               : row.f_ref.empty() ? "; f_ref not known"
+                                   : "; f_ref = " + row.f_ref);
   fmt::print("scenarios:\n");
   for (const std::string& name : scenario_names())
     fmt::print("  {:<15} {}\n", name, scenario_description(name));
@@ -120,7 +143,7 @@ int print_markdown(const OptimizerRegistry& registry) {
     for (const OptionDoc& o : info.options)
       options += (options.empty() ? "" : " ") + code(o.key + "=" + o.default_value);
     if (options.empty()) options = info.members.empty() ? "none" : "each member's, below";
-    optimizers.push_back("| " + code(info.name) + " | " + cell(info.description) + " | " + options +
+    optimizers.push_back("| " + code(info.name) + " | " + cell(described(info)) + " | " + options +
                          " |");
   };
   for (const OptimizerInfo& info : registry.list()) {
@@ -133,7 +156,10 @@ int print_markdown(const OptimizerRegistry& registry) {
   for (const ProblemRow& row : problem_rows())
     problems.push_back("| " + code(row.name) + " | " + row.dimension + " | " +
                        cell(row.description) + " | " +
-                       (row.f_ref.empty() ? "not known" : row.f_ref) + " |");
+                       (row.multi_objective ? "none (multi-objective)"
+                        : row.f_ref.empty() ? "not known"
+                                            : row.f_ref) +
+                       " |");
   fmt::print("\n");
   print_block("problems", "| name | gains | what | f_ref |\n|---|---|---|---|", problems);
 

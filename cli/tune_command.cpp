@@ -74,11 +74,25 @@ int run_tune(const TuneOptions& options, const OptimizerRegistry& registry) {
   for (const auto& [scenario, j] : extras.generalisation)
     fmt::print("  on {:<8} J = {:.6g}{}\n", scenario, j,
                j >= settings.divergence_penalty ? " (diverged)" : "");
-  if (!extras.held_out.is_null()) {
-    const auto& h = extras.held_out;
-    fmt::print("  held out: {} of {} test flights diverged, survivors' mean J = {}\n",
+  auto print_held_out = [](const char* indent, const nlohmann::ordered_json& h) {
+    fmt::print("{}held out: {} of {} test flights diverged, survivors' mean J = {}\n", indent,
                h["failures"].get<std::size_t>(), h["flights"].get<std::size_t>(),
                h["mean_J"].is_null() ? "none" : fmt::format("{:.6g}", h["mean_J"].get<double>()));
+  };
+  const nlohmann::ordered_json& mo = extras.multi_objective;
+  if (mo.is_null()) {
+    if (!extras.held_out.is_null()) print_held_out("  ", extras.held_out);
+    return 0;
+  }
+  fmt::print("front: {} non-dominated points, hypervolume {}\n", mo["front"].size(),
+             mo["hypervolume"].is_null() ? "not measured (no reference)"
+                                         : fmt::format("{:.6g}", mo["hypervolume"].get<double>()));
+  for (const auto& [name, point] : mo["points"].items()) {
+    std::vector<std::string> f;
+    for (const auto& v : point["f"])
+      f.push_back(v.is_null() ? "inf" : fmt::format("{:.6g}", v.get<double>()));
+    fmt::print("  {:<12} ({})\n", name, fmt::join(f, ", "));
+    if (point.contains("held_out")) print_held_out("    ", point["held_out"]);
   }
   return 0;
 }
@@ -94,7 +108,8 @@ void add_tune_command(CLI::App& app, CommandAction& action, const OptimizerRegis
   tune->add_option("--problem", options->problem,
                    "Problem name: step, step18, loop:..., robust:S1+S2+... (robust:step, "
                    "robust:step+climb), sphere:N, rosenbrock:N, rastrigin:N, ackley:N, "
-                   "ellipsoid:N, ellipsoid_rotated:N (see `quadtune list`)")
+                   "ellipsoid:N, ellipsoid_rotated:N; multi-objective: mo:P for any of the "
+                   "quadrotor problems P, zdt1:N, zdt2:N (see `quadtune list`)")
       ->capture_default_str();
   tune->add_option("--budget", options->budget, "Objective evaluations allowed (at least 1)")
       ->capture_default_str();

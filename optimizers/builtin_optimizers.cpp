@@ -9,15 +9,19 @@
 #include "optimizers/fpa_yang.h"
 #include "optimizers/genetic_algorithm.h"
 #include "optimizers/lshade.h"
+#include "optimizers/nsga2.h"
 #ifdef QUADTUNE_HAVE_NLOPT
 #include "optimizers/nlopt_optimizer.h"
 #endif
 #ifdef QUADTUNE_HAVE_PAGMO
+#include "optimizers/pagmo_mo_optimizer.h"
 #include "optimizers/pagmo_optimizer.h"
 #endif
 #include "optimizers/pso.h"
 #include "optimizers/random_search.h"
 #include "optimizers/registry.h"
+#include "optimizers/scalarised.h"
+#include "util/join.h"
 
 namespace quadtune {
 
@@ -49,17 +53,45 @@ OptimizerRegistry builtin_optimizers() {
       });
 #endif
 #ifdef QUADTUNE_HAVE_PAGMO
+  std::vector<OptimizerInfo> pagmo_members = PagmoOptimizer::member_infos();
+  for (OptimizerInfo& info : PagmoMoOptimizer::member_infos())
+    pagmo_members.push_back(std::move(info));
+  OptimizerInfo pagmo_info{PagmoOptimizer::kName, PagmoOptimizer::kDescription, {}, pagmo_members};
+  pagmo_info.multi_objective = true;  // its nsga2, moead and nspso
   registry.add_family(
-      PagmoOptimizer::kPrefix,
-      {PagmoOptimizer::kName, PagmoOptimizer::kDescription, {}, PagmoOptimizer::member_infos()},
-      [](std::string_view member, std::span<const OptionAssignment> assignments) {
-        const PagmoOptions defaults = PagmoOptimizer::defaults(member);  // an unknown name first
-        PagmoOptimizer pagmo(OptimizerRegistry::resolve_options<PagmoOptions>(
-            std::string(PagmoOptimizer::kPrefix) + std::string(member), assignments, defaults));
-        const std::string name = pagmo.name();
+      PagmoOptimizer::kPrefix, std::move(pagmo_info),
+      [pagmo_members](std::string_view member, std::span<const OptionAssignment> assignments) {
+        const std::string name = std::string(PagmoOptimizer::kPrefix) + std::string(member);
+        if (PagmoMoOptimizer::is_member(member)) {
+          PagmoMoOptimizer pagmo(OptimizerRegistry::resolve_options<PagmoMoOptions>(
+              name, assignments, PagmoMoOptimizer::defaults(member)));
+          return Optimizer(std::move(pagmo), name);
+        }
+        PagmoOptions defaults;
+        try {
+          defaults = PagmoOptimizer::defaults(member);  // an unknown name first
+        } catch (const std::invalid_argument&) {
+          throw std::invalid_argument(
+              name + ": unknown pagmo algorithm (valid: " +
+              join_names(pagmo_members,
+                         [](const OptimizerInfo& i) {
+                           return i.name.substr(std::string_view(PagmoOptimizer::kPrefix).size());
+                         }) +
+              ")");
+        }
+        PagmoOptimizer pagmo(
+            OptimizerRegistry::resolve_options<PagmoOptions>(name, assignments, defaults));
         return Optimizer(std::move(pagmo), name);
       });
 #endif
+  registry.add<Nsga2>();
+  {
+    OptimizerInfo info{Scalarised::kName, Scalarised::kDescription,
+                       option_docs(ScalarisedOptions{})};
+    info.single_objective = false;
+    info.multi_objective = true;
+    registry.add_wrapper_family(Scalarised::kPrefix, std::move(info), &Scalarised::make);
+  }
   return registry;
 }
 

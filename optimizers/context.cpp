@@ -13,10 +13,7 @@ Context::Context(const Problem& problem, std::size_t budget, std::uint64_t seed,
       observers_(observers),
       best_f_(std::numeric_limits<double>::infinity()),
       started_(std::chrono::steady_clock::now()) {
-  start_ = problem.start;
-  if (start_.empty())
-    for (std::size_t i = 0; i < problem.dimension(); ++i)
-      start_.push_back(0.5 * (problem.lower[i] + problem.upper[i]));
+  start_ = start_or_centre(problem.start, problem.lower, problem.upper);
 }
 
 double Context::elapsed_seconds() const {

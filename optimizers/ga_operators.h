@@ -9,6 +9,7 @@
 //   - polynomial_mutation: polynomial mutation (Deb & Goyal 1996), in the bounded form of the same
 //     code (revision 1.1.6), whose perturbation is scaled by the distance to each bound, so that
 //     the mutant falls inside the box;
+//   - breed_pair: the two together, as `ga` and `nsga2` breed a pair of children;
 //   - tournament_select and keep_elites: selection and elitist replacement.
 //
 // Both variation operators also clamp their result into the box, only as a guard against rounding;
@@ -19,6 +20,7 @@
 #include <cstddef>
 #include <numeric>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "optimizers/population.h"
@@ -99,6 +101,45 @@ inline void polynomial_mutation(Random& random, std::span<double> x, std::span<c
   for (std::size_t j = 0; j < x.size(); ++j)
     if (random.uniform() < probability)
       x[j] = polynomial_mutate(random, x[j], lower[j], upper[j], eta);
+}
+
+// The variation of `ga` and `nsga2`: SBX with probability crossover_probability per pair, then
+// polynomial mutation of each child coordinate by coordinate.
+struct Variation {
+  double crossover_probability;
+  double crossover_eta;
+  double mutation_eta;
+  double mutation_probability;  // per coordinate
+};
+
+// "" when the variation's parameters are usable (given as an optimizer's options: crossover
+// probability, the two distribution indices and mutation_rate, the expected coordinates mutated
+// per child), else a one-line reason naming the option.
+inline std::string variation_error(double crossover_probability, double crossover_eta,
+                                   double mutation_eta, double mutation_rate) {
+  if (!(crossover_probability >= 0.0 && crossover_probability <= 1.0))
+    return "crossover_probability must be in [0, 1]";
+  if (!(crossover_eta > 0.0)) return "crossover_eta must be positive";
+  if (!(mutation_eta > 0.0)) return "mutation_eta must be positive";
+  if (!(mutation_rate >= 0.0)) return "mutation_rate must not be negative";
+  return "";
+}
+
+// Two children of two parents: crossed by SBX with probability crossover_probability (else
+// copies of the parents), then each mutated. The children may not alias the parents.
+inline void breed_pair(Random& random, std::span<const double> parent1,
+                       std::span<const double> parent2, std::span<const double> lower,
+                       std::span<const double> upper, const Variation& variation,
+                       std::span<double> child1, std::span<double> child2) {
+  if (random.uniform() < variation.crossover_probability) {
+    sbx_crossover(random, parent1, parent2, lower, upper, variation.crossover_eta, child1, child2);
+  } else {
+    std::ranges::copy(parent1, child1.begin());
+    std::ranges::copy(parent2, child2.begin());
+  }
+  for (const std::span<double> child : {child1, child2})
+    polynomial_mutation(random, child, lower, upper, variation.mutation_eta,
+                        variation.mutation_probability);
 }
 
 // Tournament selection with replacement: the best of `size` members drawn uniformly (the first

@@ -12,11 +12,10 @@ namespace quadtune {
 
 std::string GeneticAlgorithmOptions::validate() const {
   if (population < 2) return "population must be at least 2";
-  if (!(crossover_probability >= 0.0 && crossover_probability <= 1.0))
-    return "crossover_probability must be in [0, 1]";
-  if (!(crossover_eta > 0.0)) return "crossover_eta must be positive";
-  if (!(mutation_eta > 0.0)) return "mutation_eta must be positive";
-  if (!(mutation_rate >= 0.0)) return "mutation_rate must not be negative";
+  if (const std::string error =
+          variation_error(crossover_probability, crossover_eta, mutation_eta, mutation_rate);
+      !error.empty())
+    return error;
   if (elites >= population) return "elites must be less than population";
   if (tournament_size < 1 || tournament_size > population)
     return "tournament_size must be between 1 and population";
@@ -27,8 +26,9 @@ Outcome GeneticAlgorithm::run(Context& context) const {
   const std::size_t n = context.dimension();
   const std::span<const double> lower = context.lower();
   const std::span<const double> upper = context.upper();
-  const double mutation_probability =
-      std::min(1.0, options_.mutation_rate / static_cast<double>(n));
+  const Variation variation{options_.crossover_probability, options_.crossover_eta,
+                            options_.mutation_eta,
+                            std::min(1.0, options_.mutation_rate / static_cast<double>(n))};
   Random& random = context.random();
 
   Population current(options_.population, n);
@@ -47,16 +47,7 @@ Outcome GeneticAlgorithm::run(Context& context) const {
           current.point(tournament_select(random, current, options_.tournament_size));
       const auto parent2 =
           current.point(tournament_select(random, current, options_.tournament_size));
-      if (random.uniform() < options_.crossover_probability) {
-        sbx_crossover(random, parent1, parent2, lower, upper, options_.crossover_eta, child1,
-                      child2);
-      } else {
-        std::ranges::copy(parent1, child1.begin());
-        std::ranges::copy(parent2, child2.begin());
-      }
-      for (const std::span<double> child : {child1, child2})
-        polynomial_mutation(random, child, lower, upper, options_.mutation_eta,
-                            mutation_probability);
+      breed_pair(random, parent1, parent2, lower, upper, variation, child1, child2);
     }
     children.evaluate(context);
     keep_elites(current, children, options_.elites, next);

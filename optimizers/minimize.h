@@ -1,11 +1,14 @@
 #pragma once
 
-// Runs one optimizer on one problem under a budget and a seed, and returns its Summary.
+// Runs one optimizer on one problem under a budget and a seed, and returns its Summary (or, on a
+// multi-objective problem, its MultiObjectiveSummary).
 
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
+#include "optimizers/multi_objective_problem.h"
+#include "optimizers/multi_objective_summary.h"
 #include "optimizers/observer.h"
 #include "optimizers/optimizer.h"
 #include "optimizers/problem.h"
@@ -23,5 +26,10 @@ struct RunSettings {
 // with the best point seen. Throws std::invalid_argument for an invalid problem, or one the
 // optimizer cannot run on (Optimizer::check).
 Summary minimize(const Optimizer& optimizer, const Problem& problem, const RunSettings& settings);
+
+// The same on a multi-objective problem, with the same budgets, seeds, observers and
+// terminations; throws std::invalid_argument also for an optimizer that is not multi-objective.
+MultiObjectiveSummary minimize(const Optimizer& optimizer, const MultiObjectiveProblem& problem,
+                               const RunSettings& settings);
 
 }  // namespace quadtune

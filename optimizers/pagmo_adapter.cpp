@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -28,6 +29,9 @@
 #include <pagmo/algorithms/gwo.hpp>
 #include <pagmo/algorithms/ihs.hpp>
 #include <pagmo/algorithms/mbh.hpp>
+#include <pagmo/algorithms/moead.hpp>
+#include <pagmo/algorithms/nsga2.hpp>
+#include <pagmo/algorithms/nspso.hpp>
 #include <pagmo/algorithms/pso.hpp>
 #include <pagmo/algorithms/pso_gen.hpp>
 #include <pagmo/algorithms/sade.hpp>
@@ -42,6 +46,7 @@
 #include <pagmo/threading.hpp>
 #include <pagmo/types.hpp>
 
+#include "optimizers/pagmo_mo_optimizer.h"
 #include "optimizers/pagmo_optimizer.h"
 
 // Eigen (included by cmaes.hpp) must allocate here as it does inside libpagmo: plain malloc, at
@@ -54,25 +59,40 @@
 namespace quadtune {
 namespace {
 
-// pagmo's problem: every point through the run's Context, which counts the budget, records the
-// best and throws BudgetExhausted (or StopRequested) from inside evolve(). pagmo copies its
-// problem, so this holds a pointer; it is not thread-safe, which keeps pagmo's thread_bfe away.
+std::size_t objectives_of(const Context&) {
+  return 1;
+}
+std::size_t objectives_of(const MultiObjectiveContext& context) {
+  return context.objective_count();
+}
+
+// pagmo's problem: every point through the run's Context (or MultiObjectiveContext), which counts
+// the budget, records the best (or the front) and throws BudgetExhausted (or StopRequested) from
+// inside evolve(). pagmo copies its problem, so this holds a pointer; it is not thread-safe,
+// which keeps pagmo's thread_bfe away.
+template <class AnyContext>
 class ContextProblem {
  public:
   ContextProblem() = default;  // pagmo requires it
-  explicit ContextProblem(Context* context) : context_(context) {}
+  explicit ContextProblem(AnyContext* context) : context_(context) {}
 
   pagmo::vector_double fitness(const pagmo::vector_double& x) const {
-    return {context_->evaluate(x)};
+    pagmo::vector_double f(objectives_of(*context_));
+    if constexpr (std::is_same_v<AnyContext, Context>)
+      f[0] = context_->evaluate(x);
+    else
+      context_->evaluate(x, f);
+    return f;
   }
   // One batch through the problem's batch objective; at the budget, the points that fit are
   // evaluated and recorded, then BudgetExhausted is thrown (Context::evaluate).
   pagmo::vector_double batch_fitness(const pagmo::vector_double& points) const {
     const std::size_t n = context_->dimension();
-    pagmo::vector_double f(points.size() / n);
+    pagmo::vector_double f(points.size() / n * objectives_of(*context_));
     context_->evaluate(PointSet{points, n}, f);
     return f;
   }
+  pagmo::vector_double::size_type get_nobj() const { return objectives_of(*context_); }
   std::pair<pagmo::vector_double, pagmo::vector_double> get_bounds() const {
     return {context_->lower(), context_->upper()};
   }
@@ -80,7 +100,7 @@ class ContextProblem {
   std::string get_name() const { return context_->problem().name; }
 
  private:
-  Context* context_ = nullptr;
+  AnyContext* context_ = nullptr;
 };
 
 unsigned clamp_unsigned(std::size_t n) {
@@ -186,17 +206,38 @@ pagmo::algorithm make(const PagmoMbh& a, const Run& r) {
   return pagmo::algorithm(pagmo::mbh(compass(a, r), a.stop, a.perturb, r.seed));
 }
 
-unsigned draw_seed(Context& context) {
+// The multi-objective members: none stops by itself, so each gets generations for the whole
+// remaining budget; nspso's inertia schedule runs over exactly those (one swarm per generation).
+pagmo::algorithm make(const PagmoNsga2& a, const Run& r) {
+  pagmo::nsga2 nsga2(r.generations_of(r.population), a.cr, a.eta_c, a.m, a.eta_m, r.seed);
+  if (r.batch != nullptr) nsga2.set_bfe(*r.batch);
+  return pagmo::algorithm(std::move(nsga2));
+}
+pagmo::algorithm make(const PagmoMoead& a, const Run& r) {
+  return pagmo::algorithm(pagmo::moead(r.generations_of(r.population), a.weight_generation,
+                                       a.decomposition, a.neighbours, a.CR, a.F, a.eta_m, a.realb,
+                                       a.limit, a.preserve_diversity, r.seed));
+}
+pagmo::algorithm make(const PagmoNspso& a, const Run& r) {
+  pagmo::nspso nspso(r.generations_of(r.population), a.omega, a.c1, a.c2, a.chi, a.v_coeff,
+                     a.leader_selection_range, a.diversity_mechanism, /*memory=*/false, r.seed);
+  if (r.batch != nullptr) nspso.set_bfe(*r.batch);
+  return pagmo::algorithm(std::move(nspso));
+}
+
+template <class AnyContext>
+unsigned draw_seed(AnyContext& context) {
   return static_cast<unsigned>(context.random().next() >> 32);
 }
 
-}  // namespace
-
-Outcome PagmoOptimizer::run(Context& context) const {
-  const pagmo::problem problem{ContextProblem{&context}};
+// The driver of both kinds of run: populations evolved until the budget ends the run from inside
+// the context, each population with fresh seeds and a fresh algorithm (make_algorithm(run)).
+template <class AnyContext, class MakeAlgorithm>
+Outcome evolve_with_restarts(AnyContext& context, const pagmo::problem& problem,
+                             std::size_t population_size, bool batched, bool restarts,
+                             const std::string& name, MakeAlgorithm&& make_algorithm) {
   std::optional<pagmo::bfe> batch;
-  if (options_.batch) batch.emplace(pagmo::member_bfe{});
-  const std::size_t population_size = this->population_size(context.dimension());
+  if (batched) batch.emplace(pagmo::member_bfe{});
   while (true) {
     const std::size_t before = context.evaluations();
     // Both seeds come from the run's generator, in a fixed order; a fresh algorithm object
@@ -209,26 +250,47 @@ Outcome PagmoOptimizer::run(Context& context) const {
               : pagmo::population(problem, population_size, population_seed);
     if (context.remaining() == 0) throw BudgetExhausted{};
     const Run run{context.remaining(), population_size, context.dimension(), algorithm_seed,
-                  options_.batch ? &*batch : nullptr};
-    const pagmo::algorithm algorithm =
-        std::visit([&run](const auto& a) { return make(a, run); }, options_.algorithm);
+                  batch ? &*batch : nullptr};
+    const pagmo::algorithm algorithm = make_algorithm(run);
     algorithm.evolve(population);
     // evolve() had generations for the whole budget: it returned because it stopped by itself.
     if (context.remaining() == 0) throw BudgetExhausted{};
     // Cannot happen, since every population costs evaluations; kept so that no loop can spin.
     if (context.evaluations() == before)
-      return {Termination::kFailed, name() + ": a restart evaluated nothing"};
-    if (!options_.restarts)
-      return {Termination::kConverged, name() + ": stopped by itself with " +
+      return {Termination::kFailed, name + ": a restart evaluated nothing"};
+    if (!restarts)
+      return {Termination::kConverged, name + ": stopped by itself with " +
                                            std::to_string(context.remaining()) +
                                            " evaluations left"};
     context.add_restart();
   }
 }
 
+}  // namespace
+
+Outcome PagmoOptimizer::run(Context& context) const {
+  return evolve_with_restarts(context, pagmo::problem{ContextProblem<Context>{&context}},
+                              population_size(context.dimension()), options_.batch,
+                              options_.restarts, name(), [this](const Run& run) {
+                                return std::visit([&run](const auto& a) { return make(a, run); },
+                                                  options_.algorithm);
+                              });
+}
+
+Outcome PagmoMoOptimizer::run(MultiObjectiveContext& context) const {
+  return evolve_with_restarts(
+      context, pagmo::problem{ContextProblem<MultiObjectiveContext>{&context}}, options_.population,
+      options_.batch, options_.restarts, name(), [this](const Run& run) {
+        return std::visit([&run](const auto& a) { return make(a, run); }, options_.algorithm);
+      });
+}
+
 const PagmoBackend* quadtune_pagmo_backend() {
   static const PagmoBackend backend{
-      [](const PagmoOptimizer& optimizer, Context& context) { return optimizer.run(context); }};
+      [](const PagmoOptimizer& optimizer, Context& context) { return optimizer.run(context); },
+      [](const PagmoMoOptimizer& optimizer, MultiObjectiveContext& context) {
+        return optimizer.run(context);
+      }};
   return &backend;
 }
 

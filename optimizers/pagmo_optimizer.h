@@ -34,7 +34,8 @@
 //   mbh                  monotonic basin hopping (R. H. Leary, J. Global Optim. 18:367-383, 2000)
 //                        around compass_search, pagmo's default local search for it
 //
-// Not offered: nsga2, moead, maco and nspso (multi-objective), cstrs_self_adaptive (constrained
+// The multi-objective nsga2, moead and nspso are members too, in optimizers/pagmo_mo_optimizer.h.
+// Not offered: maco (multi-objective, for integer problems), cstrs_self_adaptive (constrained
 // problems only), and pagmo's nlopt and ipopt wrappers (not compiled into Debian's libpagmo).
 //
 // How pagmo's traps are handled (see /work/shared/notes/pagmo.md and pagmo_adapter.cpp):
@@ -449,8 +450,10 @@ class PagmoOptimizer {
 // The entry point of the quadtune tool's pagmo module (pagmo_adapter.cpp, the only unit that calls
 // pagmo): the tool loads PagmoOptimizer::run from it on first use (cli/backend_loaders.cpp), so
 // that a process that runs no pagmo optimizer never loads pagmo, Boost.Serialization and TBB.
+class PagmoMoOptimizer;  // optimizers/pagmo_mo_optimizer.h
 struct PagmoBackend {
   Outcome (*run)(const PagmoOptimizer&, Context&);
+  Outcome (*run_multi)(const PagmoMoOptimizer&, MultiObjectiveContext&);
 };
 extern "C" [[gnu::visibility("default")]] const PagmoBackend* quadtune_pagmo_backend();
 

@@ -7,31 +7,22 @@
 #include <stdexcept>
 #include <utility>
 
+#include "optimizers/pagmo_checks.h"
 #include "optimizers/pagmo_optimizer.h"
 #include "util/join.h"
 
 namespace quadtune {
 namespace {
 
-bool in(double x, double low, double high) {
-  return x >= low && x <= high;
-}
+using pagmo_checks::check;
+using pagmo_checks::first_error;
+using pagmo_checks::in;
 
 // -1 (pagmo's automatic value) or a value in [0, 1] (or (0, 1] when open_low).
 std::string automatic_or(const char* key, double x, bool open_low) {
   if (x == -1.0 || (in(x, 0, 1) && !(open_low && x == 0.0))) return "";
   return std::string(key) + " must be -1 (automatic) or in " + (open_low ? "(0, 1]" : "[0, 1]") +
          ", got " + std::to_string(x);
-}
-
-std::string first_error(std::initializer_list<std::string> errors) {
-  for (const std::string& e : errors)
-    if (!e.empty()) return e;
-  return "";
-}
-
-std::string check(bool ok, const std::string& message) {
-  return ok ? "" : message;
 }
 
 }  // namespace
@@ -220,42 +211,21 @@ std::size_t PagmoOptimizer::population_size(std::size_t dimension) const {
   return std::max<std::size_t>(5, 4 + static_cast<std::size_t>(std::floor(3.0 * std::log(n))));
 }
 
-namespace {
-
-template <std::size_t I = 0>
-bool select_member(std::string_view name, PagmoOptions& options) {
-  if constexpr (I < std::variant_size_v<PagmoAlgorithm>) {
-    using A = std::variant_alternative_t<I, PagmoAlgorithm>;
-    if (name != A::kName) return select_member<I + 1>(name, options);
-    options.algorithm.emplace<I>();
-    options.population = A::kDefaultPopulation;
-    return true;
-  }
-  return false;
-}
-
-template <std::size_t I = 0>
-void add_member_names(std::vector<std::string>& names) {
-  if constexpr (I < std::variant_size_v<PagmoAlgorithm>) {
-    names.emplace_back(std::variant_alternative_t<I, PagmoAlgorithm>::kName);
-    add_member_names<I + 1>(names);
-  }
-}
-
-}  // namespace
-
 std::vector<std::string> PagmoOptimizer::member_names() {
   std::vector<std::string> names;
-  add_member_names(names);
+  pagmo_checks::add_names<PagmoAlgorithm>(names);
   return names;
 }
 
 PagmoOptions PagmoOptimizer::defaults(std::string_view member) {
   PagmoOptions options;
-  if (!select_member(member, options))
+  if (!pagmo_checks::emplace_named(member, options.algorithm))
     throw std::invalid_argument(std::string(kPrefix) + std::string(member) +
                                 ": unknown pagmo algorithm (valid: " + join_names(member_names()) +
                                 ")");
+  options.population =
+      std::visit([](const auto& a) { return std::decay_t<decltype(a)>::kDefaultPopulation; },
+                 options.algorithm);
   return options;
 }
 

@@ -56,8 +56,9 @@ class MemberVectors {
   std::vector<double> data_;
 };
 
-// Fills x with a point drawn uniformly in the box.
-inline void sample_uniform(Context& context, std::span<double> x) {
+// Fills x with a point drawn uniformly in the box (of a Context or a MultiObjectiveContext).
+template <class AnyContext>
+void sample_uniform(AnyContext& context, std::span<double> x) {
   for (std::size_t j = 0; j < x.size(); ++j)
     x[j] = context.random().uniform(context.lower()[j], context.upper()[j]);
 }

@@ -29,6 +29,15 @@ std::string validate(const Problem& p) {
   return "";
 }
 
+std::vector<double> start_or_centre(const std::vector<double>& start,
+                                    const std::vector<double>& lower,
+                                    const std::vector<double>& upper) {
+  if (!start.empty()) return start;
+  std::vector<double> centre;
+  for (std::size_t i = 0; i < lower.size(); ++i) centre.push_back(0.5 * (lower[i] + upper[i]));
+  return centre;
+}
+
 void evaluate_batch(const Problem& problem, const PointSet& points, std::span<double> values) {
   if (problem.batch_objective) {
     problem.batch_objective(points, values);

@@ -65,6 +65,11 @@ struct Problem {
 // An empty string when the problem is usable, or a one-line reason why not.
 std::string validate(const Problem& problem);
 
+// `start` where it is given, or the centre of the box [lower, upper].
+std::vector<double> start_or_centre(const std::vector<double>& start,
+                                    const std::vector<double>& lower,
+                                    const std::vector<double>& upper);
+
 // The batch objective of `problem`, or a loop over its objective when it has none.
 void evaluate_batch(const Problem& problem, const PointSet& points, std::span<double> values);
 

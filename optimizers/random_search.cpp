@@ -16,4 +16,16 @@ Outcome RandomSearch::run(Context& context) const {
   }
 }
 
+Outcome RandomSearch::run(MultiObjectiveContext& context) const {
+  const std::size_t n = context.dimension();
+  std::vector<double> points(options_.batch_size * n);
+  std::vector<double> values(options_.batch_size * context.objective_count());
+  while (true) {
+    for (std::size_t i = 0; i < options_.batch_size; ++i)
+      sample_uniform(context, std::span<double>(points).subspan(i * n, n));
+    context.evaluate(PointSet{points, n}, values);
+    context.end_generation();
+  }
+}
+
 }  // namespace quadtune

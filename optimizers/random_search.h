@@ -1,7 +1,8 @@
 #pragma once
 
 // `random`: uniform sampling in the box, in batches. The floor that every other optimizer must
-// beat. Bounds: samples are drawn inside the box, so none is ever violated.
+// beat, on single- and on multi-objective problems (there its front is the non-dominated set of
+// the samples). Bounds: samples are drawn inside the box, so none is ever violated.
 
 #include <cstddef>
 #include <string>
@@ -31,6 +32,7 @@ class RandomSearch {
   explicit RandomSearch(const Options& options) : options_(options) {}
   const Options& options() const { return options_; }
   Outcome run(Context& context) const;
+  Outcome run(MultiObjectiveContext& context) const;
 
  private:
   Options options_;

@@ -11,8 +11,19 @@ void OptimizerRegistry::add(OptimizerInfo info, Factory factory) {
 }
 
 void OptimizerRegistry::add_family(std::string prefix, OptimizerInfo info, FamilyFactory factory) {
-  families_.push_back({std::move(prefix), std::move(factory)});
+  families_.push_back({std::move(prefix), std::move(factory), {}});
   infos_.push_back(std::move(info));
+}
+
+void OptimizerRegistry::add_wrapper_family(std::string prefix, OptimizerInfo info,
+                                           WrapperFactory factory) {
+  families_.push_back({std::move(prefix), {}, std::move(factory)});
+  infos_.push_back(std::move(info));
+}
+
+std::string objective_kind(const OptimizerInfo& info) {
+  if (info.single_objective && info.multi_objective) return "single- and multi-objective";
+  return info.multi_objective ? "multi-objective" : "single-objective";
 }
 
 bool OptimizerRegistry::contains(std::string_view name) const {
@@ -21,7 +32,7 @@ bool OptimizerRegistry::contains(std::string_view name) const {
   for (const Family& f : families_) {
     if (name.substr(0, f.prefix.size()) != f.prefix) continue;
     try {
-      f.factory(name.substr(f.prefix.size()), {});
+      f.make(*this, name.substr(f.prefix.size()), {});
       return true;
     } catch (const std::invalid_argument&) {
     }
@@ -35,7 +46,7 @@ Optimizer OptimizerRegistry::make(std::string_view name,
     if (e.name == name) return e.factory(options);
   for (const Family& f : families_)
     if (name.substr(0, f.prefix.size()) == f.prefix)
-      return f.factory(name.substr(f.prefix.size()), options);
+      return f.make(*this, name.substr(f.prefix.size()), options);
   const std::string valid = join_names(infos_, [](const OptimizerInfo& i) { return i.name; });
   throw std::invalid_argument("unknown optimizer '" + std::string(name) + "' (valid: " + valid +
                               ")");

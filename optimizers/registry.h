@@ -5,7 +5,9 @@
 //
 // Adding an optimizer to quadtune takes two new files and three edits (docs/development.md):
 // optimizers/NAME.h and NAME.cpp; the include and an `add<...>()` line in builtin_optimizers.cpp,
-// the .cpp in QUADTUNE_OPTIMIZER_SOURCES (CMakeLists.txt), and an entry in tests/optimizer_cases.h.
+// the .cpp in QUADTUNE_OPTIMIZER_SOURCES (CMakeLists.txt), and an entry in tests/optimizer_cases.h
+// (for a multi-objective optimizer, one with run(MultiObjectiveContext&), in
+// tests/multi_objective_cases.h).
 // Out of tree, no edit:
 //
 //   quadtune::OptimizerRegistry registry = quadtune::builtin_optimizers();
@@ -32,7 +34,13 @@ struct OptimizerInfo {
   std::vector<OptionDoc> options;  // with their defaults
   // A family's members, where it can list them (e.g. pagmo:de), each with its own options.
   std::vector<OptimizerInfo> members = {};
+  // The problems it solves: single-objective (Problem), multi-objective (MultiObjectiveProblem).
+  bool single_objective = true;
+  bool multi_objective = false;
 };
+
+// "single-objective", "multi-objective" or "single- and multi-objective".
+std::string objective_kind(const OptimizerInfo& info);
 
 class OptimizerRegistry {
  public:
@@ -42,17 +50,29 @@ class OptimizerRegistry {
   using FamilyFactory =
       std::function<Optimizer(std::string_view member, std::span<const OptionAssignment>)>;
 
+  // Makes a member of a family that wraps other optimizers of this registry (e.g.
+  // "scalarised:" + "cmaes").
+  using WrapperFactory = std::function<Optimizer(const OptimizerRegistry&, std::string_view member,
+                                                 std::span<const OptionAssignment>)>;
+
   template <class Algorithm>
   void add() {
-    add(OptimizerInfo{Algorithm::kName, Algorithm::kDescription,
-                      option_docs(typename Algorithm::Options{})},
-        [](std::span<const OptionAssignment> assignments) {
-          return Optimizer(Algorithm(
-              resolve_options<typename Algorithm::Options>(Algorithm::kName, assignments)));
-        });
+    OptimizerInfo info{Algorithm::kName, Algorithm::kDescription,
+                       option_docs(typename Algorithm::Options{})};
+    info.single_objective = requires(const Algorithm& a, Context& c) {
+      a.run(c);
+    };
+    info.multi_objective = requires(const Algorithm& a, MultiObjectiveContext& c) {
+      a.run(c);
+    };
+    add(std::move(info), [](std::span<const OptionAssignment> assignments) {
+      return Optimizer(
+          Algorithm(resolve_options<typename Algorithm::Options>(Algorithm::kName, assignments)));
+    });
   }
   void add(OptimizerInfo info, Factory factory);
   void add_family(std::string prefix, OptimizerInfo info, FamilyFactory factory);
+  void add_wrapper_family(std::string prefix, OptimizerInfo info, WrapperFactory factory);
 
   // Throws std::invalid_argument for an unknown name (listing the valid ones), an unknown option
   // or an invalid value.
@@ -89,7 +109,12 @@ class OptimizerRegistry {
   };
   struct Family {
     std::string prefix;
-    FamilyFactory factory;
+    FamilyFactory factory;  // one of the two
+    WrapperFactory wrapper;
+    Optimizer make(const OptimizerRegistry& registry, std::string_view member,
+                   std::span<const OptionAssignment> assignments) const {
+      return factory ? factory(member, assignments) : wrapper(registry, member, assignments);
+    }
   };
   std::vector<OptimizerInfo> infos_;
   std::vector<Entry> entries_;

@@ -83,30 +83,39 @@ std::size_t batch_lane_count() {
 
 std::vector<SimulationResult<double>> simulate_quadrotor_batch(
     const ModelSettings& settings, const ReferenceTable& table,
-    std::span<const LoopGains<double>> gains) {
+    std::span<const LoopGains<double>> gains, bool flight_metrics) {
   if (gains.empty()) return {};
-  if (!needs_flight_loop(settings)) return simulate_refilling(settings, table, gains);
+  if (!flight_metrics && !needs_flight_loop(settings))
+    return simulate_refilling(settings, table, gains);
   return fly_refilling(settings, table, gains);
+}
+
+std::vector<SimulationResult<double>> simulate_problem_batch(const QuadrotorTuningProblem& problem,
+                                                             const PointSet& points,
+                                                             bool flight_metrics) {
+  std::vector<LoopGains<double>> gains;
+  gains.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) gains.push_back(problem.loop_gains(points[i]));
+  // One pass of the lanes per flight (a robust problem's variants and scenarios).
+  const std::vector<ModelSettings>& flights = problem.flights();
+  std::vector<SimulationResult<double>> out(points.size() * flights.size());
+  for (std::size_t f = 0; f < flights.size(); ++f) {
+    std::vector<SimulationResult<double>> runs =
+        simulate_quadrotor_batch(flights[f], problem.flight_table(f), gains, flight_metrics);
+    for (std::size_t i = 0; i < runs.size(); ++i) out[i * flights.size() + f] = std::move(runs[i]);
+  }
+  return out;
 }
 
 void evaluate_quadrotor_batch(const QuadrotorTuningProblem& problem, const PointSet& points,
                               std::span<double> values) {
-  std::vector<LoopGains<double>> gains;
-  gains.reserve(points.size());
-  for (std::size_t i = 0; i < points.size(); ++i) gains.push_back(problem.loop_gains(points[i]));
-  // One pass of the lanes per flight (a robust problem's variants and scenarios); a point's J is
-  // the mean of its flights', as on the scalar path.
-  const std::vector<ModelSettings>& flights = problem.flights();
-  std::vector<double> j(points.size() * flights.size());
-  for (std::size_t f = 0; f < flights.size(); ++f) {
-    const std::vector<SimulationResult<double>> runs =
-        simulate_quadrotor_batch(flights[f], problem.flight_table(f), gains);
-    for (std::size_t i = 0; i < runs.size(); ++i)
-      j[i * flights.size() + f] = problem.fitness_of(runs[i]);
-  }
+  // A point's J is the mean of its flights', as on the scalar path.
+  const std::size_t flights = problem.flights().size();
+  const std::vector<SimulationResult<double>> runs = simulate_problem_batch(problem, points);
+  std::vector<double> j(runs.size());
+  for (std::size_t k = 0; k < runs.size(); ++k) j[k] = problem.fitness_of(runs[k]);
   for (std::size_t i = 0; i < points.size(); ++i)
-    values[i] =
-        mean_fitness(std::span<const double>(j).subspan(i * flights.size(), flights.size()));
+    values[i] = mean_fitness(std::span<const double>(j).subspan(i * flights, flights));
 }
 
 }  // namespace quadtune

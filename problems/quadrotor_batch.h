@@ -32,10 +32,20 @@ namespace quadtune {
 // Candidates per SIMD batch: 8 with AVX-512, 4 with AVX2, 2 with SSE2.
 std::size_t batch_lane_count();
 
-// simulate_quadrotor for each set of gains, the sets side by side in SIMD lanes.
+// simulate_quadrotor for each set of gains, the sets side by side in SIMD lanes. With
+// `flight_metrics`, settings that would fly the idealised loop fly the flight loop, which gives
+// the same runs bit for bit and measures the effort and saturation (MODEL.md 9.6).
 std::vector<SimulationResult<double>> simulate_quadrotor_batch(
     const ModelSettings& settings, const ReferenceTable& table,
-    std::span<const LoopGains<double>> gains);
+    std::span<const LoopGains<double>> gains, bool flight_metrics = false);
+
+// The run of every flight of `problem` (QuadrotorTuningProblem::flights()) at every point, point
+// after point (runs[i * flights + f]), each flight one pass of the points through the lanes.
+// Throws std::invalid_argument, as the problem does, for a wrong dimension or a non-finite gain,
+// before anything is simulated.
+std::vector<SimulationResult<double>> simulate_problem_batch(const QuadrotorTuningProblem& problem,
+                                                             const PointSet& points,
+                                                             bool flight_metrics = false);
 
 // values[i] = problem(points[i]) for every point, through the lanes. Throws
 // std::invalid_argument, as the problem does, for a wrong dimension or a non-finite gain, before

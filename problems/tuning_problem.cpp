@@ -134,24 +134,30 @@ double QuadrotorTuningProblem::fitness_of(const SimulationResult<double>& run) c
                  settings_.effort_weight);
 }
 
-std::vector<double> QuadrotorTuningProblem::flight_fitness(std::span<const double> x) const {
+std::vector<SimulationResult<double>> QuadrotorTuningProblem::flight_runs(
+    std::span<const double> x, bool flight_metrics) const {
   const LoopGains<double> gains = loop_gains(x);
-  std::vector<double> j;
-  j.reserve(flights_.size());
   if (flights_.size() > 1) {
     // A robust problem's variants side by side in SIMD lanes (problems/variant_batch.h), one
     // scenario at a time: 16 training variants are 2 passes of 8 lanes instead of 16 flights.
+    std::vector<SimulationResult<double>> runs;
+    runs.reserve(flights_.size());
     const std::size_t per_scenario = flights_.size() / tables_.size();
     for (std::size_t s = 0; s < tables_.size(); ++s) {
       const std::span<const ModelSettings> variants =
           std::span<const ModelSettings>(flights_).subspan(s * per_scenario, per_scenario);
-      for (const SimulationResult<double>& run :
-           simulate_variants_batch(variants, *tables_[s], gains))
-        j.push_back(fitness_of(run));
+      for (SimulationResult<double>& run : simulate_variants_batch(variants, *tables_[s], gains))
+        runs.push_back(std::move(run));
     }
-    return j;
+    return runs;
   }
-  j.push_back(fitness_of(simulate_quadrotor(flights_.front(), reference_table(), gains)));
+  if (flight_metrics) return {simulate_flight(flights_.front(), reference_table(), gains)};
+  return {simulate_quadrotor(flights_.front(), reference_table(), gains)};
+}
+
+std::vector<double> QuadrotorTuningProblem::flight_fitness(std::span<const double> x) const {
+  std::vector<double> j;
+  for (const SimulationResult<double>& run : flight_runs(x)) j.push_back(fitness_of(run));
   return j;
 }
 

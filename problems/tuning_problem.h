@@ -63,6 +63,13 @@ class QuadrotorTuningProblem {
   // the variants side by side in SIMD lanes, each its scalar flight's J to about 1e-13).
   std::vector<double> flight_fitness(std::span<const double> x) const;
 
+  // The run of each flight at x, in flights()' order, as flight_fitness flies them. With
+  // `flight_metrics`, a flight whose settings would fly the idealised loop flies the flight loop
+  // instead, which gives the same run bit for bit and measures the effort and saturation
+  // (MODEL.md 9.6; a robust problem's flights always do).
+  std::vector<SimulationResult<double>> flight_runs(std::span<const double> x,
+                                                    bool flight_metrics = false) const;
+
   // The closed-loop run of flight `flight` at x; without one, the run under settings() on the
   // first scenario, which for a robust problem is its nominal flight (not part of its fitness).
   SimulationResult<double> simulate(std::span<const double> x) const;

@@ -90,6 +90,7 @@ RunRecord parse_record(const nlohmann::json& j) {
       r.generalisation[scenario] =
           value.is_number() ? value.get<double>() : std::numeric_limits<double>::infinity();
   r.held_out = parse_held_out(j);
+  r.multi_objective = parse_multi_objective(j);
   return r;
 }
 

@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "reports/held_out.h"
+#include "reports/mo_data.h"
 
 namespace quadtune::reports {
 
@@ -37,6 +38,8 @@ struct RunRecord {
   std::string termination;
   std::map<std::string, double> generalisation;
   std::optional<HeldOut> held_out;  // the test set (reports/held_out.h); absent in older records
+  // A multi-objective run's front, hypervolume and points (reports/mo_data.h); absent otherwise.
+  std::optional<MultiObjectiveRecord> multi_objective;
 
   // The run's best point is diverged: no finite J, or J at the divergence penalty.
   bool diverged() const;

@@ -24,10 +24,6 @@ namespace fs = std::filesystem;
 
 constexpr const char* kSuite = "quadtune";
 
-unsigned long long count(double evaluations) {
-  return static_cast<unsigned long long>(std::llround(evaluations));
-}
-
 std::string header(const ExportFunction& f) {
   char fopt[64];
   std::snprintf(fopt, sizeof(fopt), "%13.12e", f.f_opt);
@@ -44,23 +40,6 @@ std::string data_line(double evaluations, double best, double f_opt) {
   std::snprintf(text, sizeof(text), "%llu 0 %+10.9e %+10.9e %+10.9e\n", count(evaluations),
                 best - f_opt, best, best);
   return text;
-}
-
-// The evaluations of the .tdat lines: floor(10^(i/20)) and {1, 2, 5} n 10^k up to the run's
-// evaluations, and the last one.
-std::set<unsigned long long> tdat_evaluations(std::size_t dimension, double evaluations) {
-  const unsigned long long last = count(evaluations);
-  std::set<unsigned long long> out;
-  for (int i = 0;; ++i) {
-    const auto e = static_cast<unsigned long long>(std::floor(std::pow(10.0, i / 20.0) + 1e-9));
-    if (e > last) break;
-    out.insert(e);
-  }
-  for (unsigned long long scale = 1; scale <= last; scale *= 10)
-    for (unsigned long long base : {1ULL, 2ULL, 5ULL})
-      if (const unsigned long long e = base * dimension * scale; e >= 1 && e <= last) out.insert(e);
-  if (last >= 1) out.insert(last);
-  return out;
 }
 
 std::string dat_run(const RunRecord& r, const ExportFunction& f) {
@@ -83,14 +62,6 @@ std::string tdat_run(const RunRecord& r, const ExportFunction& f) {
                       best ? *best : std::numeric_limits<double>::infinity(), f.f_opt);
   }
   return text;
-}
-
-// A value inside the .info's single quotes.
-std::string quoted(std::string text) {
-  for (char& c : text)
-    if (c == '\'' || c == '\n') c = '"';
-  text.insert(0, 1, '\'');
-  return text + '\'';
 }
 
 }  // namespace

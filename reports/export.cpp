@@ -11,7 +11,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kFormats[] = {"ioh", "coco", "csv"};
+constexpr const char* kFormats[] = {"ioh", "coco", "csv", "bbob-biobj"};
 
 void check_format(const std::string& format) {
   for (const char* f : kFormats)
@@ -57,7 +57,9 @@ ExportOutcome export_campaign(const ExportOptions& options, const ReferenceOptim
     outcome.warnings.insert(outcome.warnings.end(), catalogue.without_reference.begin(),
                             catalogue.without_reference.end());
   for (const RunRecord& r : data.records) {
-    if (r.best_f && !r.history.empty())
+    if (options.format == "bbob-biobj")
+      outcome.runs += r.multi_objective ? 1 : 0;
+    else if (r.best_f && !r.history.empty())
       ++outcome.runs;
     else if (options.format != "csv")
       outcome.warnings.push_back(r.optimizer + " with seed " + std::to_string(r.seed) + " on " +
@@ -70,6 +72,8 @@ ExportOutcome export_campaign(const ExportOptions& options, const ReferenceOptim
     outcome.files = write_ioh(data, catalogue, staging.path());
   else if (options.format == "coco")
     outcome.files = write_coco(data, catalogue, staging.path());
+  else if (options.format == "bbob-biobj")
+    outcome.files = write_biobj(data, staging.path());
   else
     outcome.files = write_csv(data, staging.path());
   staging.commit(target);

@@ -7,7 +7,9 @@
 //   coco  COCO's bbob-new2 format (.info, .dat, .tdat), which cocopp reads: one folder per
 //         optimizer, the runs as repeated instances, f_opt the problem's f_ref;
 //   csv   one long table, one row per (run, improvement), for IOHanalyzer's custom csv import
-//         and any data frame.
+//         and any data frame;
+//   bbob-biobj  the multi-objective runs (mo:P, zdt1:N) in COCO's bi-objective format, the
+//         hypervolume gap to the reference front as the indicator (reports/biobj_export.cpp).
 // OUTDIR is built in a hidden folder beside it and renamed into place when complete.
 
 #include <filesystem>
@@ -21,7 +23,7 @@ namespace quadtune::reports {
 struct ExportOptions {
   std::filesystem::path campaign_dir;
   std::filesystem::path out_dir;
-  std::string format;  // "ioh", "coco" or "csv"
+  std::string format;  // "ioh", "coco", "csv" or "bbob-biobj"
 };
 
 struct ExportOutcome {
@@ -31,7 +33,7 @@ struct ExportOutcome {
   std::vector<std::string> warnings;  // one line each
 };
 
-// The formats, for messages: "ioh, coco, csv".
+// The formats, for messages: "ioh, coco, csv, bbob-biobj".
 std::string export_format_names();
 
 // Throws std::invalid_argument with one line for bad input: an unknown format, a missing or

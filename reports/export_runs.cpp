@@ -1,6 +1,7 @@
 #include "reports/export_runs.h"
 
 #include <cctype>
+#include <cmath>
 #include <limits>
 #include <set>
 #include <stdexcept>
@@ -23,6 +24,32 @@ std::string file_slug(const std::string& name) {
   }
   while (!out.empty() && out.back() == '-') out.pop_back();
   return out.empty() ? "unnamed" : out;
+}
+
+unsigned long long count(double evaluations) {
+  return static_cast<unsigned long long>(std::llround(evaluations));
+}
+
+std::set<unsigned long long> tdat_evaluations(std::size_t dimension, double evaluations) {
+  const unsigned long long last = count(evaluations);
+  std::set<unsigned long long> out;
+  for (int i = 0;; ++i) {
+    const auto e = static_cast<unsigned long long>(std::floor(std::pow(10.0, i / 20.0) + 1e-9));
+    if (e > last) break;
+    out.insert(e);
+  }
+  for (unsigned long long scale = 1; scale <= last; scale *= 10)
+    for (unsigned long long base : {1ULL, 2ULL, 5ULL})
+      if (const unsigned long long e = base * dimension * scale; e >= 1 && e <= last) out.insert(e);
+  if (last >= 1) out.insert(last);
+  return out;
+}
+
+std::string quoted(std::string text) {
+  for (char& c : text)
+    if (c == '\'' || c == '\n') c = '"';
+  text.insert(0, 1, '\'');
+  return text + '\'';
 }
 
 ExportCatalogue export_catalogue(const CampaignData& data, const ReferenceOptima& optima) {

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -59,6 +60,16 @@ std::size_t dimension_of(const RunRecord& record);
 // not already there.
 std::vector<std::pair<double, double>> logged_points(const RunRecord& record);
 
+// A record's evaluation count as an integer.
+unsigned long long count(double evaluations);
+
+// The evaluations of COCO's .tdat lines: floor(10^(i/20)) and {1,2,5} n 10^k up to the run's
+// evaluations, and the last one.
+std::set<unsigned long long> tdat_evaluations(std::size_t dimension, double evaluations);
+
+// A value inside the .info's single quotes.
+std::string quoted(std::string text);
+
 // Writes `text` to `path`, creating its folder; throws std::runtime_error if it cannot.
 void write_export_file(const std::filesystem::path& path, const std::string& text);
 
@@ -68,5 +79,8 @@ std::size_t write_ioh(const CampaignData& data, const ExportCatalogue& catalogue
 std::size_t write_coco(const CampaignData& data, const ExportCatalogue& catalogue,
                        const std::filesystem::path& dir);
 std::size_t write_csv(const CampaignData& data, const std::filesystem::path& dir);
+// The multi-objective records in bbob-biobj's format (reports/biobj_export.cpp); throws
+// std::invalid_argument when the campaign has none.
+std::size_t write_biobj(const CampaignData& data, const std::filesystem::path& dir);
 
 }  // namespace quadtune::reports

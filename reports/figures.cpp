@@ -219,6 +219,70 @@ GnuplotFigure convergence_figure(const Labels& labels, const std::vector<BandSer
   return figure;
 }
 
+namespace {
+
+// A staircase's value at x: the second objective of its last point at or before x, or `top` where
+// it has none (not attained), never above `top`.
+double staircase_at(const std::vector<std::array<double, 2>>& s, double x, double top) {
+  double y = top;
+  for (const auto& p : s) {
+    if (p[0] > x) break;
+    y = p[1];
+  }
+  return std::min(y, top);
+}
+
+}  // namespace
+
+GnuplotFigure attainment_figure(const Labels& labels, const std::vector<AttainmentSeries>& series,
+                                double x_min, double x_max, double y_min, double y_max,
+                                bool log_x) {
+  GnuplotFigure figure;
+  std::ostringstream script = numbers();
+  script << gnuplot_preamble(900, 600) << axes(labels) << (log_x ? "set logscale x\n" : "")
+         << "set xrange [" << x_min << ":" << x_max << "]\nset yrange [" << y_min << ":" << y_max
+         << "]\nset key top right\n";
+  std::vector<std::string> bands, lines;
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    const AttainmentSeries& s = series[i];
+    // The band as (x, 25% surface, 75% surface) with both steps at every breakpoint.
+    std::vector<double> xs;
+    for (const auto* surface : {&s.best, &s.worst})
+      for (const auto& p : *surface)
+        if (p[0] < x_max) xs.push_back(std::max(p[0], x_min));
+    std::sort(xs.begin(), xs.end());
+    xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+    xs.push_back(x_max);
+    std::ostringstream band = numbers();
+    double low = y_max, high = y_max;
+    for (double x : xs) {
+      band << x << ' ' << low << ' ' << high << '\n';
+      low = staircase_at(s.best, x, y_max);
+      high = staircase_at(s.worst, x, y_max);
+      band << x << ' ' << low << ' ' << high << '\n';
+    }
+    const std::string band_file = "band-" + std::to_string(i) + ".dat";
+    figure.data_files.emplace_back(band_file, band.str());
+    bands.push_back(gnuplot_quote(band_file) + " using 1:2:3 with filledcurves fc rgb " +
+                    gnuplot_quote(s.colour) + " fs transparent solid 0.15 noborder notitle");
+    // The median as steps: down from the top at its first point, right after its last.
+    std::ostringstream median = numbers();
+    if (!s.median.empty()) {
+      median << std::max(s.median.front()[0], x_min) << ' ' << y_max << '\n';
+      for (const auto& p : s.median) median << std::max(p[0], x_min) << ' ' << p[1] << '\n';
+      median << x_max << ' ' << s.median.back()[1] << '\n';
+    }
+    const std::string median_file = data_name(i);
+    figure.data_files.emplace_back(median_file, median.str());
+    if (!s.median.empty())
+      lines.push_back(gnuplot_quote(median_file) + " using 1:2 with steps " + line_style(s.colour) +
+                      " title " + gnuplot_quote(s.label));
+  }
+  bands.insert(bands.end(), lines.begin(), lines.end());
+  figure.script = script.str() + plot_command("plot", lines.empty() ? lines : bands);
+  return figure;
+}
+
 GnuplotFigure box_figure(const Labels& labels, const std::vector<BoxSeries>& series) {
   GnuplotFigure figure;
   bool positive = true;

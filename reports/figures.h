@@ -5,6 +5,7 @@
 // attitude against its commands, 3D path against the reference; paper Fig. 3-11). Every series
 // carries its optimizer's colour, the same in every figure.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,17 @@ struct BoxSeries {
 };
 // One box per optimizer, log y where every value is positive.
 GnuplotFigure box_figure(const Labels& labels, const std::vector<BoxSeries>& series);
+
+// One optimizer's empirical attainment surfaces (reports/mo_analysis.h): its median as a line,
+// the band between its 25% and 75% surfaces shaded.
+struct AttainmentSeries {
+  std::string label, colour;
+  std::vector<std::array<double, 2>> best, median, worst;  // staircases, by the first objective
+};
+// The attainment surfaces in objective space, clipped to [x_min, x_max] x [y_min, y_max] (a
+// surface that is not attained below y_max is drawn at it); log x where asked.
+GnuplotFigure attainment_figure(const Labels& labels, const std::vector<AttainmentSeries>& series,
+                                double x_min, double x_max, double y_min, double y_max, bool log_x);
 
 struct FlightSeries {
   std::string label, colour;

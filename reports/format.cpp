@@ -1,5 +1,7 @@
 #include "reports/format.h"
 
+#include <cctype>
+
 #include <cmath>
 #include <cstdio>
 
@@ -53,6 +55,12 @@ std::string format_tolerance(double tau) {
 
 std::string format_percent(double fraction) {
   return format_number(100.0 * fraction, 3) + "%";
+}
+
+std::string slug(const std::string& text) {
+  std::string out;
+  for (char c : text) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '-';
+  return out;
 }
 
 }  // namespace quadtune::reports

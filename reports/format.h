@@ -24,5 +24,7 @@ std::string format_point(const std::vector<double>& x);
 std::string format_tolerance(double tau);
 // "60%".
 std::string format_percent(double fraction);
+// A name usable in a file name: letters, digits and '-' only.
+std::string slug(const std::string& text);
 
 }  // namespace quadtune::reports

@@ -18,6 +18,8 @@
 #include "reports/gnuplot.h"
 #include "reports/html_writer.h"
 #include "reports/markdown_writer.h"
+#include "reports/mo_analysis.h"
+#include "reports/mo_sections.h"
 #include "reports/profile_sets.h"
 #include "reports/robustness.h"
 #include "reports/robustness_sections.h"
@@ -29,13 +31,6 @@ namespace quadtune::reports {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A name usable in a file name: letters, digits and '-' only.
-std::string slug(const std::string& text) {
-  std::string out;
-  for (char c : text) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '-';
-  return out;
-}
 
 // Refuses to replace a folder that is neither empty nor a report.
 void check_replaceable(const fs::path& dir) {
@@ -65,16 +60,25 @@ class ReportBuilder {
   Document build() {
     Document doc;
     doc.title = "quadtune report: " + data_.directory.filename().string();
-    std::vector<ProblemAnalysis> problems;
+    // Multi-objective problems have their own part (reports/mo_sections.h); the rest is theirs.
+    std::vector<std::string> single, multi;
     for (const std::string& problem : data_.problems)
-      problems.push_back(analyse_problem(data_, problem));
+      (is_multi_objective(data_, problem) ? multi : single).push_back(problem);
+    std::vector<ProblemAnalysis> problems;
+    for (const std::string& problem : single) problems.push_back(analyse_problem(data_, problem));
     const std::optional<CrossProblemRanking> ranking = rank_across_problems(problems);
 
-    Section overview{2, ranking_finding(problems, ranking), "overall ranking", {}, {}, {}};
+    Section overview{2,
+                     problems.empty() ? "Every problem of the campaign is multi-objective"
+                                      : ranking_finding(problems, ranking),
+                     "overall ranking",
+                     {},
+                     {},
+                     {}};
     overview.notes.push_back(std::to_string(data_.records.size()) + " runs of " +
                              std::to_string(data_.optimizers.size()) + " optimizers on " +
-                             std::to_string(problems.size()) +
-                             (problems.size() == 1 ? " problem" : " problems") + ", from " +
+                             std::to_string(data_.problems.size()) +
+                             (data_.problems.size() == 1 ? " problem" : " problems") + ", from " +
                              data_.directory.string() + ".");
     if (ranking) overview.tables.push_back(ranking_table(*ranking));
     for (const std::string& warning : data_.warnings)
@@ -89,7 +93,7 @@ class ReportBuilder {
             a.below_reference.front().optimizer + "; update " + kReferenceOptimaFile +
             " (see the problem's fixed-target section).");
     doc.sections.push_back(std::move(overview));
-    for (const std::string& problem : data_.problems)
+    for (const std::string& problem : single)
       if (std::optional<ProblemRobustness> r = analyse_robustness(data_, problem))
         robustness_.emplace(problem, std::move(*r));
     // The headline: nominal against robust training, where the campaign has both.
@@ -98,11 +102,18 @@ class ReportBuilder {
     if (nominal != robustness_.end() && robust != robustness_.end())
       doc.sections.push_back(
           training_section(compare_training(data_, nominal->second, robust->second)));
-    if (data_.problems.size() > 1)
-      doc.sections.push_back(
-          profiles(profile_set(data_, data_.problems, "all problems"), "all", 2));
+    if (single.size() > 1)
+      doc.sections.push_back(profiles(profile_set(data_, single, "all problems"), "all", 2));
 
     for (const ProblemAnalysis& a : problems) add_problem(doc, a);
+    // The rank-sum tests' baseline: the best by median hypervolume (a `--baseline` goes here).
+    for (const std::string& problem : multi)
+      for (Section& s : multi_objective_sections(
+               analyse_multi_objective(data_, problem, ""), colours_,
+               [this](const GnuplotFigure&f, const std::string&name, const std::string&caption) {
+                 return render(f, name, caption);
+               }))
+        doc.sections.push_back(std::move(s));
     doc.provenance = provenance();
     doc.config_json = data_.config.dump(2);
     return doc;

@@ -43,7 +43,11 @@ add_executable(quadtune-tests
   test_robust_scenarios.cpp
   test_held_out.cpp
   test_robustness_report.cpp
-  test_backend_modules.cpp)
+  test_backend_modules.cpp
+  test_pareto.cpp
+  test_multi_objective_suite.cpp
+  test_multi_objective_problems.cpp
+  test_multi_objective_campaign.cpp)
 if(QUADTUNE_WITH_CERES)
   target_sources(quadtune-tests PRIVATE test_ceres.cpp test_quadrotor_derivatives.cpp)
 endif()

@@ -388,7 +388,7 @@ const BadInput kBadInputs[] = {
 #endif
 #endif
 #ifdef QUADTUNE_HAVE_PAGMO
-    {"unknown_pagmo_algorithm", "tune --optimizer pagmo:nsga2 --problem sphere:2",
+    {"unknown_pagmo_algorithm", "tune --optimizer pagmo:maco --problem sphere:2",
      "unknown pagmo algorithm (valid: cmaes, xnes, de"},
     {"invalid_pagmo_option", "tune --optimizer pagmo:de --problem sphere:2 --option pagmo:de.F=1.5",
      "pagmo:de: F must lie in [0, 1]"},

@@ -417,7 +417,7 @@ TEST(Export, BadInputExitsWithStatusTwoAndLeavesNothing) {
   const fs::path out = root / "out";
   const std::string dir = campaign().string();
   expect_refused("export " + dir + " --format nevergrad --out " + out.string(),
-                 "unknown export format 'nevergrad' (valid: ioh, coco, csv)", out);
+                 "unknown export format 'nevergrad' (valid: ioh, coco, csv, bbob-biobj)", out);
   expect_refused("export " + dir + " --out " + out.string(), "--format is required", out);
   expect_refused("export " + dir + " --format ioh", "--out is required", out);
   expect_refused("export " + (root / "nowhere").string() + " --format csv --out " + out.string(),

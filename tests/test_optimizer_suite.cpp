@@ -16,7 +16,7 @@
 #include "optimizers/minimize.h"
 #include "optimizers/test_functions.h"
 #include "tests/optimizer_cases.h"
-#include "util/join.h"
+#include "tests/suite_helpers.h"
 
 namespace quadtune {
 namespace {
@@ -93,13 +93,7 @@ TEST_P(OptimizerSuite, IsRegistered) {
 }
 
 TEST_P(OptimizerSuite, RejectsInvalidOptions) {
-  const OptimizerRegistry registry = builtin_optimizers();
-  ASSERT_FALSE(GetParam().invalid_options.empty()) << "list at least one invalid option";
-  for (const auto& assignments : GetParam().invalid_options)
-    EXPECT_THROW(registry.make(GetParam().name, assignments), std::invalid_argument) << join_names(
-        assignments, [](const OptionAssignment& a) { return a.first + "=" + a.second; });
-  EXPECT_THROW(registry.make(GetParam().name, std::vector<OptionAssignment>{{"no_such_key", "1"}}),
-               std::invalid_argument);
+  quadtune::testing::expect_invalid_options_rejected(GetParam().name, GetParam().invalid_options);
 }
 
 TEST_P(OptimizerSuite, ZeroBudgetMakesNoEvaluation) {
@@ -200,11 +194,7 @@ TEST_P(OptimizerSuite, ConvergesOnRosenbrock5) {
 
 INSTANTIATE_TEST_SUITE_P(Registered, OptimizerSuite, ::testing::ValuesIn(optimizer_cases()),
                          [](const auto& info) {
-                           std::string name = info.param.name;
-                           std::replace_if(
-                               name.begin(), name.end(), [](char c) { return !std::isalnum(c); },
-                               '_');
-                           return name;
+                           return quadtune::testing::case_name(info.param.name);
                          });
 
 // Every registered optimizer has a case, so none escapes the suite.
@@ -212,6 +202,8 @@ TEST(OptimizerSuiteCoverage, EveryRegisteredOptimizerHasACase) {
   const OptimizerRegistry registry = builtin_optimizers();
   for (const OptimizerInfo& info : registry.list()) {
     if (info.name.find('<') != std::string::npos) continue;  // a family such as nlopt:<ALGORITHM>
+    // Multi-objective optimizers have their cases in tests/multi_objective_cases.h.
+    if (!info.single_objective) continue;
     const bool listed = std::any_of(optimizer_cases().begin(), optimizer_cases().end(),
                                     [&](const OptimizerCase& c) { return c.name == info.name; });
     EXPECT_TRUE(listed) << info.name << " has no entry in tests/optimizer_cases.h";

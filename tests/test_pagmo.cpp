@@ -74,7 +74,8 @@ TEST(Pagmo, ListsEveryMember) {
     return i.name == "pagmo:<algorithm>";
   });
   ASSERT_NE(family, list.end());
-  ASSERT_EQ(family->members.size(), members.size());
+  // The single-objective members, then the multi-objective nsga2, moead and nspso.
+  ASSERT_EQ(family->members.size(), members.size() + 3);
   for (std::size_t i = 0; i < members.size(); ++i) {
     EXPECT_EQ(family->members[i].name, "pagmo:" + members[i]);
     EXPECT_TRUE(registry.contains("pagmo:" + members[i]));
@@ -87,7 +88,13 @@ TEST(Pagmo, ListsEveryMember) {
   };
   EXPECT_TRUE(has("F") && has("CR") && has("variant") && has("population") && has("restarts"));
   EXPECT_FALSE(has("omega"));
-  EXPECT_FALSE(registry.contains("pagmo:nsga2"));
+  for (const char* m : {"nsga2", "moead", "nspso"}) {
+    const std::string name = "pagmo:" + std::string(m);
+    EXPECT_TRUE(registry.contains(name));
+    EXPECT_TRUE(registry.make(name).multi_objective()) << name;
+    EXPECT_FALSE(registry.make(name).single_objective()) << name;
+  }
+  EXPECT_FALSE(registry.contains("pagmo:maco"));
 }
 
 TEST(Pagmo, EveryMemberKeepsTheExactBudgetAndTheBox) {
@@ -261,7 +268,7 @@ TEST(Pagmo, InvalidOptionsGetOneClearMessage) {
     return error_of([&] { make(member, options); });
   };
   EXPECT_NE(error_of([] {
-              builtin_optimizers().make("pagmo:nsga2");
+              builtin_optimizers().make("pagmo:maco");
             }).find("unknown pagmo algorithm (valid: cmaes, xnes, de, sade"),
             std::string::npos);
   EXPECT_EQ(message("de", {{"F", "1.5"}}), "pagmo:de: F must lie in [0, 1]");
