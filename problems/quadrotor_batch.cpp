@@ -88,9 +88,12 @@ template <class Record>
 std::vector<SimulationResult<double>> simulate_batch(const ModelSettings& settings,
                                                      const ReferenceTable& table,
                                                      std::span<const LoopGains<double>> gains,
-                                                     Record&& record) {
+                                                     Record&& record, bool flight_metrics = false) {
   if (gains.empty()) return {};
-  if (!needs_flight_loop(settings)) return simulate_refilling(settings, table, gains, record);
+  // The flight loop gives the idealised loop's runs bit for bit, and measures effort and
+  // saturation too (MODEL.md 9.6).
+  if (!flight_metrics && !needs_flight_loop(settings))
+    return simulate_refilling(settings, table, gains, record);
   return fly_refilling(settings, table, gains, record);
 }
 
@@ -124,7 +127,8 @@ std::size_t side_by_side_count(const QuadrotorTuningProblem& problem, std::size_
 // `targets` (one per point, or empty) each flight's residuals into its point's target.
 std::vector<SimulationResult<double>> fly_points(const QuadrotorTuningProblem& problem,
                                                  std::span<const LoopGains<double>> gains,
-                                                 std::span<const ResidualTarget> targets) {
+                                                 std::span<const ResidualTarget> targets,
+                                                 bool flight_metrics = false) {
   const std::vector<ModelSettings>& flights = problem.flights();
   const std::size_t flight_count = flights.size(), count = gains.size();
   std::vector<SimulationResult<double>> runs(count * flight_count);
@@ -149,8 +153,9 @@ std::vector<SimulationResult<double>> fly_points(const QuadrotorTuningProblem& p
     for (std::size_t i = 0; i < sinks.size(); ++i) sinks[i] = sink(i, f);
     std::vector<SimulationResult<double>> flown =
         residuals ? simulate_batch(flights[f], problem.flight_table(f), together,
-                                   LaneResidualRecorder(sinks))
-                  : simulate_batch(flights[f], problem.flight_table(f), together, NoLaneRecorder{});
+                                   LaneResidualRecorder(sinks), flight_metrics)
+                  : simulate_batch(flights[f], problem.flight_table(f), together, NoLaneRecorder{},
+                                   flight_metrics);
     for (std::size_t i = 0; i < flown.size(); ++i) runs[i * flight_count + f] = std::move(flown[i]);
   }
   // The others with their variants side by side, one scenario at a time.
@@ -197,8 +202,14 @@ bool variants_side_by_side(const QuadrotorTuningProblem& problem, std::size_t po
 
 std::vector<SimulationResult<double>> simulate_quadrotor_batch(
     const ModelSettings& settings, const ReferenceTable& table,
-    std::span<const LoopGains<double>> gains) {
-  return simulate_batch(settings, table, gains, NoLaneRecorder{});
+    std::span<const LoopGains<double>> gains, bool flight_metrics) {
+  return simulate_batch(settings, table, gains, NoLaneRecorder{}, flight_metrics);
+}
+
+std::vector<SimulationResult<double>> simulate_problem_batch(const QuadrotorTuningProblem& problem,
+                                                             const PointSet& points,
+                                                             bool flight_metrics) {
+  return fly_points(problem, gains_of(problem, points), {}, flight_metrics);
 }
 
 void evaluate_quadrotor_batch(const QuadrotorTuningProblem& problem, const PointSet& points,

@@ -120,6 +120,7 @@ RunRecord parse_record(const nlohmann::json& j) {
           value.is_number() ? value.get<double>() : std::numeric_limits<double>::infinity();
   r.held_out = parse_held_out(j);
   r.cost = parse_cost(j);
+  r.multi_objective = parse_multi_objective(j);
   return r;
 }
 

@@ -19,24 +19,20 @@
 #include "reports/gnuplot.h"
 #include "reports/html_writer.h"
 #include "reports/markdown_writer.h"
+#include "reports/mo_analysis.h"
+#include "reports/mo_sections.h"
 #include "reports/profile_sets.h"
 #include "reports/robustness.h"
 #include "reports/robustness_sections.h"
 #include "reports/staging_dir.h"
 #include "reports/tables.h"
 #include "util/file_text.h"
+#include "util/join.h"
 
 namespace quadtune::reports {
 namespace {
 
 namespace fs = std::filesystem;
-
-// A name usable in a file name: letters, digits and '-' only.
-std::string slug(const std::string& text) {
-  std::string out;
-  for (char c : text) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '-';
-  return out;
-}
 
 // Refuses to replace a folder that is neither empty nor a report.
 void check_replaceable(const fs::path& dir) {
@@ -69,8 +65,12 @@ class ReportBuilder {
     doc.title = "quadtune report: " +
                 (data_.name.empty() ? fs::absolute(data_.directory).lexically_normal().string()
                                     : data_.name);
-    std::vector<ProblemAnalysis> problems;
+    // Multi-objective problems have their own part (reports/mo_sections.h); the rest is theirs.
+    std::vector<std::string> single, multi;
     for (const std::string& problem : data_.problems)
+      (is_multi_objective(data_, problem) ? multi : single).push_back(problem);
+    std::vector<ProblemAnalysis> problems;
+    for (const std::string& problem : single)
       problems.push_back(analyse_problem(data_, problem, options_));
     const std::optional<CrossProblemRanking> ranking = rank_across_problems(problems);
     for (const ProblemAnalysis& a : problems)
@@ -85,8 +85,8 @@ class ReportBuilder {
 
     doc.first.lead.push_back(std::to_string(data_.records.size()) + " runs of " +
                              std::to_string(data_.optimizers.size()) + " optimizers on " +
-                             std::to_string(problems.size()) +
-                             (problems.size() == 1 ? " problem" : " problems") + ", from " +
+                             std::to_string(data_.problems.size()) +
+                             (data_.problems.size() == 1 ? " problem" : " problems") + ", from " +
                              data_.directory.string() + ".");
     for (const std::string& warning : data_.warnings)
       doc.first.lead.push_back("Warning: " + warning);
@@ -101,6 +101,10 @@ class ReportBuilder {
             " (see the problem's fixed-target section).");
     doc.first.answers = answers_table(problems, robustness_);
     doc.first.headlines = headlines(problems, ranking, training);
+    if (!multi.empty())
+      doc.first.lead.push_back("Multi-objective problems (" + join_in_words(multi) +
+                               ") have their own part: hypervolume, attainment surfaces and the "
+                               "front's test set.");
 
     if (training) doc.sections.push_back(training_section(*training));
     if (problems.size() > 1) {
@@ -115,10 +119,17 @@ class ReportBuilder {
         across.tables.push_back(ranking_table(*ranking));
       }
       doc.sections.push_back(std::move(across));
-      doc.sections.push_back(
-          profiles(profile_set(data_, data_.problems, "all problems"), "all", 3));
+      doc.sections.push_back(profiles(profile_set(data_, single, "all problems"), "all", 3));
     }
     for (const ProblemAnalysis& a : problems) add_problem(doc, a);
+    // The rank-sum tests' baseline: --baseline where it ran, else the best by median hypervolume.
+    for (const std::string& problem : multi)
+      for (Section& s : multi_objective_sections(
+               analyse_multi_objective(data_, problem, options_.baseline), colours_,
+               [this](const GnuplotFigure&f, const std::string&name, const std::string&caption) {
+                 return render(f, name, caption);
+               }))
+        doc.sections.push_back(std::move(s));
     doc.provenance = provenance();
     doc.config_json = data_.config.dump(2);
     return doc;
