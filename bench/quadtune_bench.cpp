@@ -39,16 +39,10 @@
 #include "problems/robust_problem.h"
 #include "problems/variants.h"
 #include "util/large_allocations.h"
+#include "util/thread_cpu.h"
 
 namespace quadtune {
 namespace {
-
-// The CPU time of the calling thread, s.
-double thread_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 // Seconds per `count` units of work, reported by Google Benchmark as a time (e.g. "2.8m").
 benchmark::Counter seconds_per(double count) {

@@ -151,16 +151,27 @@ class StopHost : public ExternalWorkHost {
 };
 
 // With lane sharing: once its run has ended, a cell holds a core for its record's extra flights
-// (the generalisation scores), simulation that does not go through the shared lanes.
+// (the generalisation scores), simulation that does not go through the shared lanes. What the
+// run's points cost in the lanes is taken first, for the record's cost.lanes.
 class HoldCoreAtEnd : public Observer {
  public:
   explicit HoldCoreAtEnd(SharedEvaluator::Cell* cell) : cell_(cell) {}
   void on_end(const Summary&) override {
-    if (cell_) cell_->hold_core();
+    if (!cell_) return;
+    usage_ = cell_->lane_usage();
+    cell_->hold_core();
+  }
+  // The lanes' part of a record's cost (docs/cli.md, result record): null without lane sharing.
+  nlohmann::ordered_json lanes_json() const {
+    if (!usage_) return nullptr;
+    return {{"points", usage_->points},
+            {"batch_cpu_s", usage_->batch_cpu_s},
+            {"wait_s", usage_->wait_s}};
   }
 
  private:
   SharedEvaluator::Cell* cell_;
+  std::optional<SharedEvaluator::Cell::LaneUsage> usage_;
 };
 
 // Progress on stderr (campaign/campaign_progress.h): cells done of the total, evaluations per
@@ -386,6 +397,9 @@ std::exception_ptr run_cells(const CampaignConfig& config, const OptimizerRegist
         // Stopped in the middle: abandoned, to run again on resume.
         if (run.summary.termination == Termination::kStoppedByObserver) continue;
         nlohmann::ordered_json record = result_record(run.summary, run.extras);
+        if (const nlohmann::ordered_json used = extras.lanes_json();
+            !used.is_null() && record.contains("cost"))
+          record["cost"]["lanes"] = used;
         record["repetition"] = cell.repetition;
         record["campaign_seed"] = config.seed;
         std::lock_guard<std::mutex> lock(mutex);

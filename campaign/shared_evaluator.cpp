@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "optimizers/context.h"
+#include "util/thread_cpu.h"
 
 namespace quadtune {
 namespace {
@@ -11,6 +12,7 @@ namespace {
 // The evaluator whose Cell lives on this thread, if any, and whether that cell holds a core.
 thread_local SharedEvaluator* current_evaluator = nullptr;
 thread_local bool current_holds_core = false;
+thread_local SharedEvaluator::Cell* current_cell = nullptr;
 
 }  // namespace
 
@@ -29,6 +31,7 @@ struct SharedEvaluator::Request {
   std::span<const ResidualTarget> targets;  // with residuals
   std::span<ResidualOutcome> outcomes;      // with residuals
   std::size_t remaining = 0;
+  SharedEvaluator::Cell* owner = nullptr;  // the submitting thread's cell, if any
   bool done = false;
   std::exception_ptr error;  // the first point's failure, or the stop
 };
@@ -58,6 +61,7 @@ struct SharedEvaluator::Batch {
   std::vector<ResidualTarget> targets;  // with residuals: each point's, or none
   std::vector<ResidualOutcome> outcomes;
   std::vector<std::exception_ptr> errors;  // per point, when the batch failed
+  double cpu_s = 0.0;                      // the thread CPU time run() took
 };
 
 // Holds a core token for its lifetime.
@@ -105,11 +109,18 @@ SharedEvaluator::Cell::Cell(SharedEvaluator& evaluator)
   std::lock_guard<std::mutex> lock(evaluator_.mutex_);
   ++evaluator_.active_cells_;
   current_evaluator = &evaluator_;
+  current_cell = this;
+}
+
+SharedEvaluator::Cell::LaneUsage SharedEvaluator::Cell::lane_usage() const {
+  std::lock_guard<std::mutex> lock(evaluator_.mutex_);
+  return usage_;
 }
 
 SharedEvaluator::Cell::~Cell() {
   current_evaluator = previous_;
   current_holds_core = false;
+  current_cell = nullptr;
   {
     std::lock_guard<std::mutex> lock(evaluator_.mutex_);
     --evaluator_.active_cells_;
@@ -264,6 +275,8 @@ void SharedEvaluator::submit(Group& group, Request& request) {
   const PointSet& points = request.points;
   if (points.size() == 0) return;
   request.remaining = points.size();
+  request.owner = current_cell;
+  const auto submitted = std::chrono::steady_clock::now();
   std::unique_lock<std::mutex> lock(mutex_);
   if (stopped_) throw StopRequested{};
   const auto now = std::chrono::steady_clock::now();
@@ -275,6 +288,9 @@ void SharedEvaluator::submit(Group& group, Request& request) {
   if (current_holds_core) release_core();
   work_changed_.notify_all();
   request.changed.wait(lock, [&] { return request.done; });
+  if (request.owner)
+    request.owner->usage_.wait_s +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - submitted).count();
   if (current_holds_core) acquire_core(lock);
   lock.unlock();
   if (request.error) std::rethrow_exception(request.error);
@@ -368,6 +384,12 @@ bool SharedEvaluator::take_batch(Batch& batch, std::chrono::steady_clock::time_p
 }
 
 void SharedEvaluator::run(Batch& batch) {
+  const double cpu_from = thread_cpu_seconds();
+  struct Stamp {  // on every way out, a failure's included
+    Batch& batch;
+    double from;
+    ~Stamp() { batch.cpu_s = thread_cpu_seconds() - from; }
+  } stamp{batch, cpu_from};
   const Problem& problem = batch.group->problem;
   const std::size_t dimension = problem.dimension();
   // Points [first, first + count) of the batch.
@@ -405,6 +427,10 @@ void SharedEvaluator::finish(Batch& batch) {
   for (std::size_t i = 0; i < batch.points.size(); ++i) {
     const Pending& p = batch.points[i];
     Request& request = *p.request;
+    if (request.owner) {
+      ++request.owner->usage_.points;
+      request.owner->usage_.batch_cpu_s += batch.cpu_s / static_cast<double>(batch.points.size());
+    }
     if (request.targets.empty())
       request.values[p.index] = batch.values[i];
     else

@@ -83,6 +83,17 @@ class SharedEvaluator {
     // evaluation, such as the generalisation flights of the cell's record.
     void hold_core();
 
+    // What this cell's points cost in the shared lanes so far: how many were evaluated, their
+    // share of the batches' CPU time (each batch's thread CPU time split evenly over its points),
+    // and the wall time the cell's thread waited in evaluate() for them (its batches' flying
+    // included, and the wait for other cells' points to fill them).
+    struct LaneUsage {
+      std::size_t points = 0;
+      double batch_cpu_s = 0.0;
+      double wait_s = 0.0;
+    };
+    LaneUsage lane_usage() const;
+
     void enter_external_work() override;
     void leave_external_work() override;
     // Throws StopRequested once the evaluator is stopped.
@@ -94,6 +105,8 @@ class SharedEvaluator {
     SharedEvaluator& evaluator_;
     SharedEvaluator* previous_;
     bool holds_core_ = false;
+    friend class SharedEvaluator;  // which adds to usage_
+    LaneUsage usage_;              // under the evaluator's mutex
     ScopedExternalWorkHost host_{this};
   };
 

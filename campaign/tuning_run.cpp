@@ -19,6 +19,7 @@
 #include "problems/mo_reference.h"
 #include "problems/multi_objective_problems.h"
 #include "problems/problem_registry.h"
+#include "util/thread_cpu.h"
 
 namespace quadtune {
 namespace {
@@ -46,14 +47,6 @@ std::vector<std::pair<std::string, double>> generalisation_in_lanes(
     out.emplace_back(scenario, shared.objective(gains));
   }
   return out;
-}
-
-// This thread's CPU time in seconds (CLOCK_THREAD_CPUTIME_ID): what the thread ran, whatever else
-// the machine ran beside it, so that a cell's cost does not depend on its neighbours.
-double thread_cpu_seconds() {
-  timespec t{};
-  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
 // The cost of one reading of the clock (a system call, not the vDSO): the least of a few

@@ -13,16 +13,11 @@
 #include "problems/flight_recording.h"
 #include "problems/problem_registry.h"
 #include "problems/quadrotor_batch.h"
+#include "util/thread_cpu.h"
 
 namespace quadtune {
 
 namespace {
-
-double thread_cpu_seconds() {
-  timespec t{};
-  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 // CPU seconds per call of `call`, after one call to warm up.
 template <class Call>

@@ -48,9 +48,7 @@ std::vector<std::string> canonical_records(const fs::path& results) {
   std::vector<std::string> records;
   for (const std::string& line : lines_of(results)) {
     nlohmann::json record = nlohmann::json::parse(line);
-    record.erase("wall_s");
-    if (record.contains("cost")) record["cost"].erase("optimizer_cpu_s");  // CPU time, as wall_s
-    if (record.contains("held_out")) record["held_out"].erase("seconds");
+    testing::erase_timings(record);
     records.push_back(record.dump());
   }
   std::sort(records.begin(), records.end());

@@ -60,9 +60,7 @@ std::vector<std::string> lines_of(const fs::path& path) {
 // Without the run's wall time, its optimizer's CPU time and its held-out test's wall time.
 std::string without_wall_time(const std::string& line) {
   nlohmann::json record = nlohmann::json::parse(line);
-  record.erase("wall_s");
-  if (record.contains("cost")) record["cost"].erase("optimizer_cpu_s");  // CPU time, as wall_s
-  if (record.contains("held_out")) record["held_out"].erase("seconds");
+  testing::erase_timings(record);
   return record.dump();
 }
 

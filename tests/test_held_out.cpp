@@ -25,6 +25,7 @@
 #include "problems/quadrotor_simulation.h"
 #include "problems/variant_batch.h"
 #include "problems/variants.h"
+#include "tests/campaign_helpers.h"
 #include "tests/cli_runner.h"
 #include "tests/flight_checks.h"
 
@@ -328,11 +329,9 @@ TEST(HeldOut, InCampaignRecordsAtAnyThreadCount) {
     std::ifstream in(dir / "results.jsonl");
     for (std::string line; std::getline(in, line);) {
       nlohmann::json record = nlohmann::json::parse(line);
-      record.erase("wall_s");
-      if (record.contains("cost")) record["cost"].erase("optimizer_cpu_s");  // CPU time, as wall_s
+      testing::erase_timings(record);
       if (record["problem"] == "loop:yaw") {
         EXPECT_EQ(record["held_out"]["flights"], 128);
-        record["held_out"].erase("seconds");
       } else {
         EXPECT_FALSE(record.contains("held_out"));
       }

@@ -442,9 +442,7 @@ std::vector<std::string> canonical_records(const fs::path& results) {
   std::vector<std::string> records;
   for (std::string line; std::getline(in, line);) {
     nlohmann::json record = nlohmann::json::parse(line);
-    record.erase("wall_s");
-    if (record.contains("cost")) record["cost"].erase("optimizer_cpu_s");  // CPU time, as wall_s
-    if (record.contains("held_out")) record["held_out"].erase("seconds");
+    testing::erase_timings(record);
     records.push_back(record.dump());
   }
   std::sort(records.begin(), records.end());
@@ -506,6 +504,42 @@ TEST(LaneSharing, QuadrotorRecordsAreTheSameOnAndOffAtOneAndTwoJobs) {
   EXPECT_NE(off.front().find("\"generalisation\""), std::string::npos);
   EXPECT_EQ(campaign_records(config, "step-on-1", 1, true), off);
   EXPECT_EQ(campaign_records(config, "step-on-2", 2, true), off);
+}
+
+// With lane sharing each record's cost says what its points cost in the lanes: every evaluation
+// of these optimizers is a point there, each point carries its share of its batch's CPU time, and
+// the cell waited at least that long for them. Without lane sharing there is no such part.
+TEST(LaneSharing, EachRecordSaysWhatItsPointsCostInTheLanes) {
+  for (const bool lane_sharing : {true, false}) {
+    const fs::path dir = fresh_dir(lane_sharing ? "usage-on" : "usage-off");
+    std::ostringstream log;
+    CampaignRunOptions options{dir.string(), 2, false, 0};
+    options.lane_sharing = lane_sharing;
+    // Test functions do not share lanes (campaign/tuning_run.h, shares_lanes): quadrotor ones.
+    const char* config = R"({"optimizers": [{"name": "random", "options": {"batch_size": 3}},
+        {"name": "pso", "options": {"population": 5}}, {"name": "cmaes"}],
+        "problems": ["step", {"name": "robust:step", "budget": 6}], "seeds": 1, "budget": 20,
+        "seed": 3})";
+    run_campaign(parse_campaign_config(config, registry()), registry(), options, log);
+    std::ifstream in(dir / "results.jsonl");
+    std::size_t records = 0;
+    for (std::string line; std::getline(in, line); ++records) {
+      const nlohmann::json record = nlohmann::json::parse(line);
+      ASSERT_TRUE(record.contains("cost")) << line;
+      const nlohmann::json& cost = record["cost"];
+      if (!lane_sharing) {
+        EXPECT_FALSE(cost.contains("lanes")) << line;
+        continue;
+      }
+      ASSERT_TRUE(cost.contains("lanes")) << line;
+      const nlohmann::json& lanes = cost["lanes"];
+      EXPECT_EQ(lanes["points"], record["evaluations"]) << line;
+      EXPECT_GT(lanes["batch_cpu_s"].get<double>(), 0.0) << line;
+      EXPECT_GE(lanes["wait_s"].get<double>() + 1e-6, lanes["batch_cpu_s"].get<double>()) << line;
+    }
+    EXPECT_GT(records, 0u);
+    fs::remove_all(dir);
+  }
 }
 
 TEST(LaneSharing, ACampaignOfOneCellCompletes) {

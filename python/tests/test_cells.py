@@ -29,6 +29,7 @@ def comparable(record):
     record = {k: v for k, v in record.items() if k not in VOLATILE}
     record.get("held_out", {}).pop("seconds", None)
     record.get("cost", {}).pop("optimizer_cpu_s", None)  # a CPU time, like wall_s
+    record.get("cost", {}).pop("lanes", None)  # with lane sharing only: its CPU and wait times
     return record
 
 

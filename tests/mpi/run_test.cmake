@@ -56,6 +56,11 @@ function(canonical_records results out)
     string(JSON record REMOVE "${line}" wall_s)
     # and the optimizer's CPU time (cost.optimizer_cpu_s), which is a time as well.
     string(JSON record REMOVE "${record}" cost optimizer_cpu_s)
+    # and, with lane sharing, the lanes' CPU and wait times (cost.lanes), there or not.
+    string(JSON without_lanes ERROR_VARIABLE no_lanes REMOVE "${record}" cost lanes)
+    if(NOT no_lanes)
+      set(record "${without_lanes}")
+    endif()
     # Quadrotor records: the held-out test of all 128 flights, less its wall time.
     string(JSON problem GET "${record}" problem)
     if(problem STREQUAL "loop:yaw")
