@@ -1,5 +1,7 @@
 #include "reports/mo_sections.h"
 
+#include "reports/significance.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -81,9 +83,11 @@ Table hypervolume_table(const MultiObjectiveAnalysis& a) {
                       format_number(a.reference_hypervolume - o.median_hypervolume, 3),
                       std::to_string(o.median_front_size),
                       baseline || !o.against_baseline ? "" : format_p(o.against_baseline->p_holm),
-                      baseline
-                          ? "baseline"
-                          : (o.against_baseline ? verdict_name(o.against_baseline->verdict) : "")});
+                      baseline                                       ? "baseline"
+                      : !o.against_baseline                          ? ""
+                      : o.against_baseline->verdict == Verdict::won  ? "larger"
+                      : o.against_baseline->verdict == Verdict::lost ? "smaller"
+                                                                     : "not significant"});
   }
   return t;
 }
@@ -99,6 +103,12 @@ std::string hypervolume_finding(const MultiObjectiveAnalysis& a) {
   std::string s = best.optimizer + " has the largest median hypervolume on " + a.problem + ", " +
                   format_number(best.median_hypervolume, 3);
   if (a.optimizers.size() == 1) return s + ".";
+  // The runner-up, where the tests cannot tell it from the best: no winner is claimed.
+  const MultiObjectiveOptimizerResults& next = a.optimizers[1];
+  const MultiObjectiveOptimizerResults& tested = best.optimizer == a.baseline ? next : best;
+  if (!tested.against_baseline || tested.against_baseline->verdict == Verdict::tie)
+    s += ", not significantly above " + next.optimizer + "'s " +
+         format_number(next.median_hypervolume, 3);
   s += "; against the baseline " + a.baseline + ", " + std::to_string(worse) + " of " +
        std::to_string(a.optimizers.size() - 1) + " are significantly worse";
   if (better > 0) s += " and " + std::to_string(better) + " significantly better";
@@ -141,10 +151,17 @@ std::string front_test_finding(const MultiObjectiveAnalysis& a) {
   const PooledTest* best_j = find("best_J");
   const PooledTest* best_effort = find("best_effort");
   if (best_j && best_effort) {
-    const double high = median(best_j->failure), low = median(best_effort->failure);
-    s += low < high   ? ": lower effort buys survival"
-         : low > high ? ": lower effort does not buy survival here"
-                      : ": the effort makes no difference to survival here";
+    // A claim only where the rank-sum test over the runs makes it.
+    const Comparison c =
+        rank_sum_comparisons({{"best_effort", "best_J", best_effort->failure, best_j->failure}})
+            .front();
+    s += c.verdict == Verdict::won
+             ? ": lower effort buys survival (rank-sum " + p_in_words(c.p_value) + ")"
+         : c.verdict == Verdict::lost
+             ? ": the lowest-effort points fail more (rank-sum " + p_in_words(c.p_value) + ")"
+             : ": the test cannot tell the lowest-effort points' "
+               "failures from the best-J points' (rank-sum " +
+                   p_in_words(c.p_value) + ")";
   }
   return s + ".";
 }

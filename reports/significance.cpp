@@ -75,7 +75,9 @@ bool significant(double p) {
 }
 
 std::string p_in_words(double p) {
-  return "p = " + format_p(p) + (significant(p) ? ", significant at " : ", not significant at ") +
+  const std::string value = format_p(p);  // "< 1e-4" carries its own relation
+  return "p " + (value.front() == '<' ? value : "= " + value) +
+         (significant(p) ? ", significant at " : ", not significant at ") +
          format_number(kSignificance);
 }
 
