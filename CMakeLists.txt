@@ -169,6 +169,7 @@ set(QUADTUNE_OPTIMIZER_SOURCES
   optimizers/observers.cpp
   optimizers/test_functions.cpp
   optimizers/builtin_optimizers.cpp
+  optimizers/linked_backends.cpp
   optimizers/random_search.cpp
   optimizers/pso.cpp
   optimizers/bat.cpp
@@ -385,14 +386,14 @@ target_link_libraries(quadtune_cli PRIVATE quadtune_cli_library quadtune_flags)
 
 # The tool's backend modules (QUADTUNE_TOOL_MODULES, cli/backend_modules.h): each compiles its
 # backend's sources (`sources`, a list: ceres's adapter, its difference Jacobian and normal
-# equations) again,
-# position-independent and with its symbols hidden but the entry point,
-# beside the tool in the build tree and in lib/quadtune when installed. cli/backend_loaders.cpp,
-# linked ahead of libquadtune.a, takes the place of those sources in the tool, and --as-needed
-# leaves their libraries out.
+# equations) again with its entry point (cli/module_entry.cpp), position-independent and with its
+# symbols hidden but the entry point, beside the tool in the build tree and in lib/quadtune when
+# installed. The tool installs tables that load them (cli/backend_loaders.cpp) and refers to no
+# direct backend, so the archive's direct sources stay out of it, and --as-needed leaves their
+# libraries out.
 set(QUADTUNE_MODULES "")
 function(quadtune_backend_module name sources)
-  add_library(quadtune_${name}_module MODULE ${sources})
+  add_library(quadtune_${name}_module MODULE ${sources} cli/module_entry.cpp)
   set_target_properties(quadtune_${name}_module PROPERTIES PREFIX "" OUTPUT_NAME quadtune-${name}
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
@@ -404,6 +405,7 @@ function(quadtune_backend_module name sources)
   target_link_libraries(quadtune_${name}_module PRIVATE quadtune_flags nlohmann_json::nlohmann_json
     ${ARGN})
   string(TOUPPER ${name} upper)
+  target_compile_definitions(quadtune_${name}_module PRIVATE QUADTUNE_${upper}_ENTRY)
   target_compile_definitions(quadtune_cli PRIVATE
     QUADTUNE_${upper}_MODULE="$<TARGET_FILE_NAME:quadtune_${name}_module>")
   add_dependencies(quadtune_cli quadtune_${name}_module)
@@ -411,6 +413,7 @@ function(quadtune_backend_module name sources)
 endfunction()
 if(QUADTUNE_TOOL_MODULES)
   target_sources(quadtune_cli PRIVATE cli/backend_modules.cpp cli/backend_loaders.cpp)
+  target_compile_definitions(quadtune_cli PRIVATE QUADTUNE_TOOL_MODULES)
   target_link_libraries(quadtune_cli PRIVATE ${CMAKE_DL_LIBS})
   target_link_options(quadtune_cli PRIVATE LINKER:--as-needed
     LINKER:--dynamic-list=${PROJECT_SOURCE_DIR}/cli/tool_exports.list)
@@ -445,6 +448,12 @@ if(QUADTUNE_BUILD_BENCHMARKS)
   add_executable(quadtune-plain-flight bench/plain_flight.cpp)
   target_include_directories(quadtune-plain-flight PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(quadtune-plain-flight PRIVATE quadtune_flags)
+  if(QUADTUNE_TOOL_MODULES)
+    # The tool with its backends linked at start-up, as -DQUADTUNE_TOOL_MODULES=OFF builds it: the
+    # yardstick of the modules' start-up saving (docs/benchmarks.md, start-up).
+    add_executable(quadtune-linked cli/main.cpp)
+    target_link_libraries(quadtune-linked PRIVATE quadtune_cli_library quadtune_flags)
+  endif()
 endif()
 
 if(QUADTUNE_BUILD_TESTS)

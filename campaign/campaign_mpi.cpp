@@ -317,10 +317,10 @@ CampaignOutcome run_campaign_mpi(const CampaignConfig& config, const OptimizerRe
   return outcome_from(end.at("outcome"));
 }
 
-const MpiBackend* quadtune_mpi_backend() {
+const MpiBackend& linked_mpi() {
   static const MpiBackend backend{&mpi::launched, &mpi::open_session, &mpi::close_session,
                                   &mpi::agree, &run_campaign_mpi};
-  return &backend;
+  return backend;
 }
 
 }  // namespace quadtune

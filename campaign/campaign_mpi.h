@@ -56,22 +56,6 @@ struct SessionState {
 SessionState open_session();
 void close_session(const SessionState& state);
 
-// Initialises MPI (MPI_THREAD_FUNNELED) unless the program did already, and finalises it on
-// destruction if it initialised it. MPI cannot be initialised twice in a process: a second
-// Session after the first one finalised throws std::runtime_error.
-class Session {
- public:
-  Session() : state_(open_session()) {}
-  ~Session() { close_session(state_); }
-  Session(const Session&) = delete;
-  Session& operator=(const Session&) = delete;
-  int rank() const { return state_.rank; }
-  int size() const { return state_.size; }
-
- private:
-  SessionState state_;
-};
-
 // A failure the ranks agree on: a status and a message.
 struct Failure {
   int status = 1;
@@ -92,9 +76,9 @@ std::optional<Failure> agree(const std::optional<Failure>& mine);
 CampaignOutcome run_campaign_mpi(const CampaignConfig& config, const OptimizerRegistry& registry,
                                  const CampaignRunOptions& options, std::ostream& log);
 
-// The entry point of the quadtune tool's MPI module (campaign_mpi.cpp, the only unit that calls
-// MPI): the tool loads these from it on first use (cli/backend_loaders.cpp), so that a process
-// that is not launched by mpirun never loads Open MPI's libraries.
+// The functions above as a table, through which `quadtune campaign` runs under MPI (run_cli,
+// cli/cli.h): linked_mpi() calls them directly; the quadtune tool installs its own table, which
+// loads them from a module when first used (cli/backend_modules.h).
 struct MpiBackend {
   bool (*launched)();
   mpi::SessionState (*open_session)();
@@ -103,6 +87,27 @@ struct MpiBackend {
   CampaignOutcome (*run_campaign)(const CampaignConfig&, const OptimizerRegistry&,
                                   const CampaignRunOptions&, std::ostream&);
 };
-extern "C" [[gnu::visibility("default")]] const MpiBackend* quadtune_mpi_backend();
+const MpiBackend& linked_mpi();  // in campaign_mpi.cpp: a program that refers to it links MPI
+
+namespace mpi {
+
+// Initialises MPI (MPI_THREAD_FUNNELED) through `backend` unless the program did already, and
+// finalises it on destruction if it initialised it. MPI cannot be initialised twice in a process:
+// a second Session after the first one finalised throws std::runtime_error.
+class Session {
+ public:
+  explicit Session(const MpiBackend& backend) : backend_(backend), state_(backend.open_session()) {}
+  ~Session() { backend_.close_session(state_); }
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+  int rank() const { return state_.rank; }
+  int size() const { return state_.size; }
+
+ private:
+  const MpiBackend& backend_;
+  SessionState state_;
+};
+
+}  // namespace mpi
 
 }  // namespace quadtune

@@ -99,8 +99,9 @@ int run_campaign_command(const CampaignOptions& options, const OptimizerRegistry
 // Under an MPI launcher (campaign/campaign_mpi.h). Every rank parses the arguments and the
 // config, and the ranks agree on the first failure before going on, so that bad input gives every
 // rank the same exit status, one line from rank 0, and no rank waits for another.
-int run_campaign_command_mpi(const CampaignOptions& options, const OptimizerRegistry& registry) {
-  const mpi::Session session;
+int run_campaign_command_mpi(const CampaignOptions& options, const OptimizerRegistry& registry,
+                             const MpiBackend& backend) {
+  const mpi::Session session(backend);
   const bool writer = session.rank() == 0;
   std::optional<mpi::Failure> failure;
   const auto attempt = [&failure](const std::function<void()>& step) {
@@ -121,11 +122,11 @@ int run_campaign_command_mpi(const CampaignOptions& options, const OptimizerRegi
     lane_sharing = parse_lane_sharing(options.lane_sharing);
     config = load_config(options.config_path, registry);
   });
-  failure = mpi::agree(failure);
+  failure = backend.agree(failure);
   CampaignOutcome outcome;
   if (!failure)
     attempt([&] {
-      outcome = run_campaign_mpi(
+      outcome = backend.run_campaign(
           config, registry,
           {options.out_dir, jobs, !options.quiet && writer, 0, &signals.caught(), lane_sharing},
           std::cerr);
@@ -144,7 +145,8 @@ int run_campaign_command_mpi(const CampaignOptions& options, const OptimizerRegi
 
 }  // namespace
 
-void add_campaign_command(CLI::App& app, CommandAction& action, const OptimizerRegistry& registry) {
+void add_campaign_command(CLI::App& app, CommandAction& action, const OptimizerRegistry& registry,
+                          const MpiBackend* mpi_backend) {
   auto options = std::make_shared<CampaignOptions>();
   CLI::App* campaign = app.add_subcommand(
       "campaign", "Run the optimizer x problem x seed grid into DIR/results.jsonl (resumable)");
@@ -165,10 +167,13 @@ void add_campaign_command(CLI::App& app, CommandAction& action, const OptimizerR
                    "way")
       ->capture_default_str();
   campaign->add_flag("--quiet", options->quiet, "No progress on stderr");
-  campaign->callback([&action, &registry, options] {
-    action = [options, &registry] {
+  campaign->callback([&action, &registry, options, mpi_backend] {
+    action = [options, &registry, mpi_backend] {
 #ifdef QUADTUNE_HAVE_MPI
-      if (mpi::launched()) return run_campaign_command_mpi(*options, registry);
+      if (mpi_backend && mpi_backend->launched())
+        return run_campaign_command_mpi(*options, registry, *mpi_backend);
+#else
+      (void)mpi_backend;
 #endif
       return run_campaign_command(*options, registry);
     };

@@ -112,7 +112,7 @@ std::optional<std::string> flag_error(const CLI::App& app, int argc, char** argv
 
 }  // namespace
 
-int run_cli(int argc, char** argv, const OptimizerRegistry& registry) {
+int run_cli(int argc, char** argv, const OptimizerRegistry& registry, const MpiBackend* mpi) {
   using namespace cli;
   keep_large_allocations_in_the_heap();
   CLI::App app{"quadtune: a benchmark suite for optimizers that tune a quadrotor's PID gains"};
@@ -122,7 +122,7 @@ int run_cli(int argc, char** argv, const OptimizerRegistry& registry) {
   add_list_command(app, action, registry);
   add_simulate_command(app, action);
   add_tune_command(app, action, registry);
-  add_campaign_command(app, action, registry);
+  add_campaign_command(app, action, registry, mpi);
   add_report_command(app, action);
   add_export_command(app, action);
   add_variants_command(app, action);

@@ -13,7 +13,23 @@
 
 namespace quadtune {
 
-// Parses and runs one subcommand; returns the exit status (2 for bad input).
-int run_cli(int argc, char** argv, const OptimizerRegistry& registry);
+struct MpiBackend;  // campaign/campaign_mpi.h
+
+// Parses and runs one subcommand; returns the exit status (2 for bad input). `mpi` is how
+// `quadtune campaign` runs under an MPI launcher (null: as a single process, as without MPI).
+int run_cli(int argc, char** argv, const OptimizerRegistry& registry, const MpiBackend* mpi);
+
+#ifdef QUADTUNE_HAVE_MPI
+const MpiBackend& linked_mpi();  // campaign/campaign_mpi.h
+#endif
+
+// The same with the MPI linked into the library, where it was built with MPI.
+inline int run_cli(int argc, char** argv, const OptimizerRegistry& registry) {
+#ifdef QUADTUNE_HAVE_MPI
+  return run_cli(argc, argv, registry, &linked_mpi());
+#else
+  return run_cli(argc, argv, registry, nullptr);
+#endif
+}
 
 }  // namespace quadtune

@@ -14,6 +14,10 @@
 
 #include "optimizers/registry.h"
 
+namespace quadtune {
+struct MpiBackend;  // campaign/campaign_mpi.h
+}  // namespace quadtune
+
 namespace quadtune::cli {
 
 inline constexpr int kExitUsage = 2;
@@ -36,7 +40,9 @@ ErrorReport describe_error(const std::exception_ptr& error);
 void add_list_command(CLI::App& app, CommandAction& action, const OptimizerRegistry& registry);
 void add_simulate_command(CLI::App& app, CommandAction& action);
 void add_tune_command(CLI::App& app, CommandAction& action, const OptimizerRegistry& registry);
-void add_campaign_command(CLI::App& app, CommandAction& action, const OptimizerRegistry& registry);
+// `mpi_backend`: how a campaign runs under an MPI launcher (null: as a single process; cli/cli.h).
+void add_campaign_command(CLI::App& app, CommandAction& action, const OptimizerRegistry& registry,
+                          const MpiBackend* mpi_backend);
 void add_report_command(CLI::App& app, CommandAction& action);
 void add_export_command(CLI::App& app, CommandAction& action);
 void add_variants_command(CLI::App& app, CommandAction& action);

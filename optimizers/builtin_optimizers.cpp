@@ -28,34 +28,11 @@
 
 namespace quadtune {
 
-OptimizerRegistry builtin_optimizers() {
-  OptimizerRegistry registry;
-  registry.add<Fpa>();
-  registry.add<FpaYang>();
-  registry.add<GeneticAlgorithm>();
-  registry.add<ParticleSwarm>();
-  registry.add<BatAlgorithm>();
-  registry.add<RandomSearch>();
-  registry.add<Cmaes>();
-  registry.add<Lshade>();
-#ifdef QUADTUNE_HAVE_CERES
-  registry.add<CeresNumeric>();
-  registry.add<CeresAutodiff>();
-#endif
-#ifdef QUADTUNE_HAVE_NLOPT
-  registry.add_family(
-      NloptOptimizer::kPrefix,
-      {NloptOptimizer::kName, NloptOptimizer::kDescription, option_docs(NloptOptions{})},
-      [](std::string_view algorithm, std::span<const OptionAssignment> assignments) {
-        const NloptOptions defaults;
-        const NloptOptimizer named(algorithm, defaults);  // an unknown name fails first
-        NloptOptimizer nlopt(
-            algorithm, OptimizerRegistry::resolve_options<NloptOptions>(named.name(), assignments));
-        const std::string name = nlopt.name();
-        return Optimizer(std::move(nlopt), name);
-      });
-#endif
 #ifdef QUADTUNE_HAVE_PAGMO
+namespace {
+
+// The pagmo:<algorithm> family, its single- and multi-objective members.
+void add_pagmo(OptimizerRegistry& registry, const OptimizerBackends& backends) {
   std::vector<OptimizerInfo> pagmo_members = PagmoOptimizer::member_infos();
   for (OptimizerInfo& info : PagmoMoOptimizer::member_infos())
     pagmo_members.push_back(std::move(info));
@@ -63,11 +40,13 @@ OptimizerRegistry builtin_optimizers() {
   pagmo_info.multi_objective = true;  // its nsga2, moead and nspso
   registry.add_family(
       PagmoOptimizer::kPrefix, std::move(pagmo_info),
-      [pagmo_members](std::string_view member, std::span<const OptionAssignment> assignments) {
+      [pagmo_members, backends](std::string_view member,
+                                std::span<const OptionAssignment> assignments) {
         const std::string name = std::string(PagmoOptimizer::kPrefix) + std::string(member);
         if (PagmoMoOptimizer::is_member(member)) {
           PagmoMoOptimizer pagmo(OptimizerRegistry::resolve_options<PagmoMoOptions>(
-              name, assignments, PagmoMoOptimizer::defaults(member)));
+                                     name, assignments, PagmoMoOptimizer::defaults(member)),
+                                 backends.pagmo_multi);
           return Optimizer(std::move(pagmo), name);
         }
         PagmoOptions defaults;
@@ -83,9 +62,46 @@ OptimizerRegistry builtin_optimizers() {
               ")");
         }
         PagmoOptimizer pagmo(
-            OptimizerRegistry::resolve_options<PagmoOptions>(name, assignments, defaults));
+            OptimizerRegistry::resolve_options<PagmoOptions>(name, assignments, defaults),
+            backends.pagmo);
         return Optimizer(std::move(pagmo), name);
       });
+}
+
+}  // namespace
+#endif
+
+OptimizerRegistry builtin_optimizers(const OptimizerBackends& backends) {
+  OptimizerRegistry registry;
+  registry.add<Fpa>();
+  registry.add<FpaYang>();
+  registry.add<GeneticAlgorithm>();
+  registry.add<ParticleSwarm>();
+  registry.add<BatAlgorithm>();
+  registry.add<RandomSearch>();
+  registry.add<Cmaes>();
+  registry.add<Lshade>();
+#ifdef QUADTUNE_HAVE_CERES
+  if (backends.ceres) {
+    registry.add<CeresNumeric>(backends.ceres);
+    registry.add<CeresAutodiff>(backends.ceres);
+  }
+#endif
+#ifdef QUADTUNE_HAVE_NLOPT
+  registry.add_family(
+      NloptOptimizer::kPrefix,
+      {NloptOptimizer::kName, NloptOptimizer::kDescription, option_docs(NloptOptions{})},
+      [](std::string_view algorithm, std::span<const OptionAssignment> assignments) {
+        const NloptOptions defaults;
+        const NloptOptimizer named(algorithm, defaults);  // an unknown name fails first
+        NloptOptimizer nlopt(
+            algorithm, OptimizerRegistry::resolve_options<NloptOptions>(named.name(), assignments));
+        const std::string name = nlopt.name();
+        return Optimizer(std::move(nlopt), name);
+      });
+#endif
+#ifdef QUADTUNE_HAVE_PAGMO
+  if (backends.pagmo && backends.pagmo_multi) add_pagmo(registry, backends);
 #endif
 #ifdef QUADTUNE_HAVE_PYTHON
   registry.add_family(PythonOptimizer::kPrefix,

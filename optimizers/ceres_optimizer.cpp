@@ -484,9 +484,4 @@ Outcome run_ceres(Context& context, const CeresOptions& options, CeresDerivative
   }
 }
 
-const CeresBackend* quadtune_ceres_backend() {
-  static const CeresBackend backend{&run_ceres};
-  return &backend;
-}
-
 }  // namespace quadtune

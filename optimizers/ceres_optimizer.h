@@ -78,6 +78,7 @@
 #include <cstddef>
 #include <string>
 
+#include "optimizers/backends.h"
 #include "optimizers/optimizer.h"
 
 namespace quadtune {
@@ -141,15 +142,9 @@ struct CeresOptionsFor : CeresOptions {
 
 // "" when `problem` has what `derivatives` needs (residuals; and for kExact their Jacobian).
 std::string check_ceres(const Problem& problem, CeresDerivatives derivatives);
+// The run itself, directly (ceres_optimizer.cpp, the only unit that calls Ceres): the library's
+// backend (optimizers/backends.h).
 Outcome run_ceres(Context& context, const CeresOptions& options, CeresDerivatives derivatives);
-
-// The entry point of the quadtune tool's Ceres module (the only call into Ceres): the tool loads
-// run_ceres from it on first use (cli/backend_loaders.cpp), so that a process that runs no ceres
-// optimizer never loads Ceres and its libraries.
-struct CeresBackend {
-  Outcome (*run)(Context&, const CeresOptions&, CeresDerivatives);
-};
-extern "C" [[gnu::visibility("default")]] const CeresBackend* quadtune_ceres_backend();
 
 template <CeresDerivatives D>
 class CeresLevenbergMarquardt {
@@ -161,13 +156,16 @@ class CeresLevenbergMarquardt {
                : "Levenberg-Marquardt on the residuals, exact residual Jacobian, restarts (Ceres)";
   using Options = CeresOptionsFor<D>;
 
-  explicit CeresLevenbergMarquardt(const Options& options) : options_(options) {}
+  // `run`: the backend that runs it (optimizers/backends.h).
+  explicit CeresLevenbergMarquardt(const Options& options, CeresFunction run = &run_ceres)
+      : options_(options), run_(run) {}
   const Options& options() const { return options_; }
-  Outcome run(Context& context) const { return run_ceres(context, options_, D); }
+  Outcome run(Context& context) const { return run_(context, options_, D); }
   std::string check(const Problem& problem) const { return check_ceres(problem, D); }
 
  private:
   Options options_;
+  CeresFunction run_;
 };
 
 using CeresNumeric = CeresLevenbergMarquardt<CeresDerivatives::kDifferences>;

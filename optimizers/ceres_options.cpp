@@ -1,6 +1,6 @@
 // The options and the problem check of `ceres` and `ceres-autodiff` (optimizers/ceres_optimizer.h):
 // no Ceres call, so that the quadtune tool validates and lists them without loading its Ceres
-// module (cli/backend_loaders.cpp).
+// module (cli/backend_modules.h).
 
 #include <climits>
 #include <string>

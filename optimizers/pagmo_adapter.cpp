@@ -1,4 +1,5 @@
-// PagmoOptimizer::run: the only translation unit that includes pagmo (tests/pagmo/ checks so).
+// run_pagmo and run_pagmo_multi: the only translation unit that includes pagmo (tests/pagmo/ checks
+// so).
 //
 // pagmo's cmaes and xnes hold Eigen members and declare no destructor, so theirs is inlined into
 // whichever unit destroys one. Debian's libpagmo is compiled for generic x86-64, where Eigen uses
@@ -268,30 +269,23 @@ Outcome evolve_with_restarts(AnyContext& context, const pagmo::problem& problem,
 
 }  // namespace
 
-Outcome PagmoOptimizer::run(Context& context) const {
+Outcome run_pagmo(const PagmoOptimizer& optimizer, Context& context) {
+  const PagmoOptions& options = optimizer.options();
   return evolve_with_restarts(context, pagmo::problem{ContextProblem<Context>{&context}},
-                              population_size(context.dimension()), options_.batch,
-                              options_.restarts, name(), [this](const Run& run) {
+                              optimizer.population_size(context.dimension()), options.batch,
+                              options.restarts, optimizer.name(), [&options](const Run& run) {
                                 return std::visit([&run](const auto& a) { return make(a, run); },
-                                                  options_.algorithm);
+                                                  options.algorithm);
                               });
 }
 
-Outcome PagmoMoOptimizer::run(MultiObjectiveContext& context) const {
+Outcome run_pagmo_multi(const PagmoMoOptimizer& optimizer, MultiObjectiveContext& context) {
+  const PagmoMoOptions& options = optimizer.options();
   return evolve_with_restarts(
-      context, pagmo::problem{ContextProblem<MultiObjectiveContext>{&context}}, options_.population,
-      options_.batch, options_.restarts, name(), [this](const Run& run) {
-        return std::visit([&run](const auto& a) { return make(a, run); }, options_.algorithm);
+      context, pagmo::problem{ContextProblem<MultiObjectiveContext>{&context}}, options.population,
+      options.batch, options.restarts, optimizer.name(), [&options](const Run& run) {
+        return std::visit([&run](const auto& a) { return make(a, run); }, options.algorithm);
       });
-}
-
-const PagmoBackend* quadtune_pagmo_backend() {
-  static const PagmoBackend backend{
-      [](const PagmoOptimizer& optimizer, Context& context) { return optimizer.run(context); },
-      [](const PagmoMoOptimizer& optimizer, MultiObjectiveContext& context) {
-        return optimizer.run(context);
-      }};
-  return &backend;
 }
 
 }  // namespace quadtune

@@ -32,6 +32,7 @@
 #include <variant>
 #include <vector>
 
+#include "optimizers/backends.h"
 #include "optimizers/optimizer.h"
 #include "optimizers/registry.h"
 
@@ -130,15 +131,20 @@ struct PagmoMoOptions {
   std::string member() const;  // e.g. "nsga2"
 };
 
+// The run itself, directly (pagmo_adapter.cpp): the library's backend (optimizers/backends.h).
+Outcome run_pagmo_multi(const PagmoMoOptimizer& optimizer, MultiObjectiveContext& context);
+
 class PagmoMoOptimizer {
  public:
   static constexpr const char* kName = "pagmo:<multi-objective algorithm>";
   using Options = PagmoMoOptions;
 
-  explicit PagmoMoOptimizer(const Options& options) : options_(options) {}
+  // `run`: the backend that runs it (optimizers/backends.h).
+  explicit PagmoMoOptimizer(const Options& options, PagmoMultiFunction run = &run_pagmo_multi)
+      : options_(options), run_(run) {}
   const Options& options() const { return options_; }
-  std::string name() const;                           // "pagmo:" + member
-  Outcome run(MultiObjectiveContext& context) const;  // in pagmo_adapter.cpp
+  std::string name() const;  // "pagmo:" + member
+  Outcome run(MultiObjectiveContext& context) const { return run_(*this, context); }
 
   // Whether `member` is one of these (nsga2, moead, nspso).
   static bool is_member(std::string_view member);
@@ -149,6 +155,7 @@ class PagmoMoOptimizer {
 
  private:
   Options options_;
+  PagmoMultiFunction run_;
 };
 
 }  // namespace quadtune

@@ -68,6 +68,7 @@
 #include <variant>
 #include <vector>
 
+#include "optimizers/backends.h"
 #include "optimizers/optimizer.h"
 #include "optimizers/registry.h"
 
@@ -421,6 +422,10 @@ struct PagmoOptions {
   std::string member() const;  // e.g. "de"
 };
 
+// The run itself, directly (pagmo_adapter.cpp, the only unit that calls pagmo): the library's
+// backend (optimizers/backends.h).
+Outcome run_pagmo(const PagmoOptimizer& optimizer, Context& context);
+
 class PagmoOptimizer {
  public:
   static constexpr const char* kPrefix = "pagmo:";
@@ -429,11 +434,13 @@ class PagmoOptimizer {
       "pagmo2's algorithms by name, under the exact budget, with restarts (Biscani & Izzo, pagmo2)";
   using Options = PagmoOptions;
 
-  explicit PagmoOptimizer(const Options& options) : options_(options) {}
+  // `run`: the backend that runs it (optimizers/backends.h).
+  explicit PagmoOptimizer(const Options& options, PagmoFunction run = &run_pagmo)
+      : options_(options), run_(run) {}
 
   const Options& options() const { return options_; }
   std::string name() const { return kPrefix + options_.member(); }
-  Outcome run(Context& context) const;  // in pagmo_adapter.cpp, the only pagmo unit
+  Outcome run(Context& context) const { return run_(*this, context); }
 
   // The member's default options; throws std::invalid_argument listing the members.
   static Options defaults(std::string_view member);
@@ -445,16 +452,7 @@ class PagmoOptimizer {
 
  private:
   Options options_;
+  PagmoFunction run_;
 };
-
-// The entry point of the quadtune tool's pagmo module (pagmo_adapter.cpp, the only unit that calls
-// pagmo): the tool loads PagmoOptimizer::run from it on first use (cli/backend_loaders.cpp), so
-// that a process that runs no pagmo optimizer never loads pagmo, Boost.Serialization and TBB.
-class PagmoMoOptimizer;  // optimizers/pagmo_mo_optimizer.h
-struct PagmoBackend {
-  Outcome (*run)(const PagmoOptimizer&, Context&);
-  Outcome (*run_multi)(const PagmoMoOptimizer&, MultiObjectiveContext&);
-};
-extern "C" [[gnu::visibility("default")]] const PagmoBackend* quadtune_pagmo_backend();
 
 }  // namespace quadtune

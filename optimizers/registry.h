@@ -21,6 +21,7 @@
 #include <utility>
 #include <vector>
 
+#include "optimizers/backends.h"
 #include "optimizers/optimizer.h"
 #include "optimizers/options.h"
 
@@ -55,8 +56,10 @@ class OptimizerRegistry {
   using WrapperFactory = std::function<Optimizer(const OptimizerRegistry&, std::string_view member,
                                                  std::span<const OptionAssignment>)>;
 
-  template <class Algorithm>
-  void add() {
+  // Algorithm(options, args...) makes each one: `args` are what it needs beyond its options
+  // (e.g. its backend, optimizers/backends.h).
+  template <class Algorithm, class... Args>
+  void add(Args... args) {
     OptimizerInfo info{Algorithm::kName, Algorithm::kDescription,
                        option_docs(typename Algorithm::Options{})};
     info.single_objective = requires(const Algorithm& a, Context& c) {
@@ -65,9 +68,9 @@ class OptimizerRegistry {
     info.multi_objective = requires(const Algorithm& a, MultiObjectiveContext& c) {
       a.run(c);
     };
-    add(std::move(info), [](std::span<const OptionAssignment> assignments) {
-      return Optimizer(
-          Algorithm(resolve_options<typename Algorithm::Options>(Algorithm::kName, assignments)));
+    add(std::move(info), [args...](std::span<const OptionAssignment> assignments) {
+      return Optimizer(Algorithm(
+          resolve_options<typename Algorithm::Options>(Algorithm::kName, assignments), args...));
     });
   }
   void add(OptimizerInfo info, Factory factory);
@@ -121,7 +124,10 @@ class OptimizerRegistry {
   std::vector<Family> families_;
 };
 
-// A registry holding every optimizer that ships with quadtune.
+// A registry holding every optimizer that ships with quadtune, its Ceres and pagmo optimizers
+// running through `backends` (those whose entry is null are left out).
+OptimizerRegistry builtin_optimizers(const OptimizerBackends& backends);
+// The same with the backends linked into the library (linked_backends()).
 OptimizerRegistry builtin_optimizers();
 
 // Splits "name.key=value" into the optimizer name, key and value; throws std::invalid_argument.
