@@ -53,13 +53,16 @@ std::string kind_of(const nlohmann::json& value) {
 }
 
 // Each given option's JSON type must be that of its value: a number for a number ("population":
-// "40" is refused), a boolean for a boolean, a string for a string (a name). `options` are the
+// "40" is refused), a boolean for a boolean, a string (or a boolean, below) for a string (a name). `options` are the
 // optimizer's options with their values (defaults or resolved).
 void check_option_types(const nlohmann::json& given, const nlohmann::ordered_json& options,
                         const std::string& key) {
   for (const auto& [option, value] : given.items()) {
     const auto found = options.find(option);
     if (found == options.end() || found->is_null()) continue;
+    // A boolean may stand for a name: `"restarts": false`, from when restarts was a bool, is
+    // the choice's "false", which set_option takes as none, or refuses naming the choices.
+    if (value.is_boolean() && found->is_string()) continue;
     if (kind_of(value) != kind_of(*found))
       fail(key + "." + option, "must be " + kind_of(*found) + ", got " + shown(value));
   }

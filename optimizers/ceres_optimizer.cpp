@@ -345,12 +345,12 @@ class CeresRun {
         irls_(options.irls && !context.problem().residual_groups.empty()),
         compressed_(options.compress && context.problem().residual_count > context.dimension() + 1),
         residuals_(context, derivatives, options.numeric_relative_step,
-                   options.differences == "forward", compressed_),
+                   options.differences == Differences::kForward, compressed_),
         scales_(context.problem().residual_groups, context.problem().residual_count),
         block_(residuals_, scales_, latch_, context.dimension(), context.problem().residual_count,
                compressed_),
         iteration_end_(context, latch_),
-        x_(options.start == "random" ? random_point() : context.start()),
+        x_(options.start == Start::kRandom ? random_point() : context.start()),
         problem_(problem_options()) {
     problem_.AddResidualBlock(&block_, nullptr, x_.data());
     for (std::size_t j = 0; j < x_.size(); ++j) {
@@ -444,7 +444,7 @@ class CeresRun {
   }
 
   std::optional<Outcome> stop(const std::string& message) const {
-    if (options_.restarts) return std::nullopt;
+    if (options_.restarts == Restarts::kRandom) return std::nullopt;
     return Outcome{Termination::kConverged, "ceres: " + message};
   }
 

@@ -57,10 +57,11 @@
 // Starts: `start` = random (the default: uniform in the box, from the run's generator, so each
 // seed starts elsewhere) or centre (Context::start(): the problem's start, or the box centre). A
 // start whose residuals are undefined is replaced by a random point (counted as a restart, whatever
-// `restarts` says): Ceres needs a Jacobian there. With `restarts`, each time Ceres stops by itself
-// (CONVERGENCE, or max_iterations LM iterations from that start) the run restarts from a uniform
-// random point, until the budget is spent; without, the run ends there as converged, with Ceres'
-// message. Ceres' FAILURE ends the run as failed with Ceres' message (the best point is kept).
+// `restarts` says): Ceres needs a Jacobian there. With restarts=random, each time Ceres stops by
+// itself (CONVERGENCE, or max_iterations LM iterations from that start) the run restarts from a
+// uniform random point, until the budget is spent; with none, the run ends there as converged, with
+// Ceres' message. Ceres' FAILURE ends the run as failed with Ceres' message (the best point is
+// kept).
 //
 // Budget: the context refuses every evaluation past the budget. The callbacks Ceres calls never
 // let that (or an observer's stop) unwind through Ceres: they latch it and tell Ceres to stop
@@ -76,12 +77,22 @@
 // shrinks its trust region; it never aborts the run.
 
 #include <cstddef>
+#include <span>
 #include <string>
 
 #include "optimizers/backends.h"
+#include "optimizers/choices.h"
 #include "optimizers/optimizer.h"
 
 namespace quadtune {
+
+// How `ceres` takes its Jacobians.
+enum class Differences { kForward, kCentral };
+inline constexpr OptionName<Differences> kDifferencesNames[] = {{Differences::kForward, "forward"},
+                                                                {Differences::kCentral, "central"}};
+constexpr std::span<const OptionName<Differences>> option_names(Differences) {
+  return kDifferencesNames;
+}
 
 enum class CeresDerivatives {
   kDifferences,  // `ceres`: differences of the residuals, forward or central
@@ -90,13 +101,13 @@ enum class CeresDerivatives {
 
 struct CeresOptions {
   bool irls = true;
-  bool restarts = true;
+  Restarts restarts = Restarts::kRandom;
   bool compress = true;
   // The defaults by measurement on `step` (README, Optimizers): a random start per seed, forward
   // differences.
-  std::string start = "random";
-  std::string differences = "forward";  // `ceres` only
-  std::size_t max_iterations = 100;     // LM iterations per start
+  Start start = Start::kRandom;
+  Differences differences = Differences::kForward;  // `ceres` only
+  std::size_t max_iterations = 100;                 // LM iterations per start
   // Ceres' own defaults (Solver::Options).
   double function_tolerance = 1e-6;
   double gradient_tolerance = 1e-10;
@@ -110,7 +121,8 @@ struct CeresOptions {
     v("irls", irls,
       "reweight each residual group by 1/sqrt(2 ||r_g||) so that LM descends f = sum ||r_g||, not "
       "sum ||r_g||^2 (no effect without groups)");
-    v("restarts", restarts, "restart from a random point whenever Ceres stops before the budget");
+    v("restarts", restarts,
+      "none, or random: restart from a random point whenever Ceres stops before the budget");
     v("compress", compress,
       "give Ceres each Jacobian's normal equations (n + 1 rows) instead of the m residuals: the "
       "same steps up to rounding, at a cost that does not grow with m");

@@ -11,10 +11,6 @@
 namespace quadtune {
 
 std::string CeresOptions::validate() const {
-  if (start != "centre" && start != "random")
-    return "start must be centre or random, got '" + start + "'";
-  if (differences != "forward" && differences != "central")
-    return "differences must be forward or central, got '" + differences + "'";
   if (max_iterations < 1 || max_iterations > static_cast<std::size_t>(INT_MAX))
     return "max_iterations must be at least 1";
   if (!(function_tolerance >= 0.0) || !(gradient_tolerance >= 0.0) || !(parameter_tolerance >= 0.0))

@@ -15,12 +15,8 @@ std::string CmaesOptions::validate() const {
   if (population == 1 || population > 1000000)
     return "population must be 0 (the default) or in [2, 1000000]";
   if (!(sigma0 > 0.0 && sigma0 <= 1.0)) return "sigma0 must lie in (0, 1]";
-  if (restarts != "none" && restarts != "ipop" && restarts != "bipop")
-    return "restarts must be none, ipop or bipop, got '" + restarts + "'";
   if (!(population_increase >= 1.0 && population_increase <= 10.0))
     return "population_increase must lie in [1, 10]";
-  if (covariance != "full" && covariance != "diagonal")
-    return "covariance must be full or diagonal, got '" + covariance + "'";
   if (!(tolfun >= 0.0) || !(tolx >= 0.0)) return "tolfun and tolx must be non-negative";
   if (!(max_condition > 1.0)) return "max_condition must exceed 1";
   return "";
@@ -43,7 +39,7 @@ class RestartSchedule {
   Start next(Random& random) {
     if (runs_++ == 0) return {default_lambda_, options_.sigma0, false};
     const double ratio = static_cast<double>(large_lambda_) / (2.0 * default_lambda_);
-    if (options_.restarts == "bipop" && ratio >= 1.0 && small_spent_ < large_spent_) {
+    if (options_.restarts == CmaesRestarts::kBipop && ratio >= 1.0 && small_spent_ < large_spent_) {
       const double u = random.uniform(), v = random.uniform();
       const auto lambda = static_cast<std::size_t>(
           std::floor(static_cast<double>(default_lambda_) * std::pow(ratio, u * u)));
@@ -77,7 +73,7 @@ Outcome Cmaes::run(Context& context) const {
     const RestartSchedule::Start start = schedule.next(context.random());
     const std::size_t before = context.evaluations();
     const std::string reason = run_once(context, start.lambda, start.sigma);
-    if (options_.restarts == "none") return {Termination::kConverged, "cmaes: " + reason};
+    if (options_.restarts == CmaesRestarts::kNone) return {Termination::kConverged, "cmaes: " + reason};
     schedule.spent(start, context.evaluations() - before);
     context.add_restart();
   }
@@ -85,10 +81,10 @@ Outcome Cmaes::run(Context& context) const {
 
 std::string Cmaes::run_once(Context& context, std::size_t lambda, double sigma) const {
   const std::size_t n = context.dimension();
-  const CmaesParameters parameters = cmaes_parameters(n, lambda, options_.covariance == "diagonal");
+  const CmaesParameters parameters = cmaes_parameters(n, lambda, options_.covariance == Covariance::kDiagonal);
   std::vector<double> mean(n);
   for (double& m : mean) m = context.random().uniform();
-  CmaesState state(parameters, std::move(mean), sigma, options_.covariance == "diagonal");
+  CmaesState state(parameters, std::move(mean), sigma, options_.covariance == Covariance::kDiagonal);
   CmaesBoundaryPenalty boundary(parameters);
   CmaesTermination termination(options_, parameters, sigma);
 

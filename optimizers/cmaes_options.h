@@ -3,9 +3,30 @@
 // The options of `cmaes` (optimizers/cmaes.h), with their defaults and validation.
 
 #include <cstddef>
+#include <span>
 #include <string>
 
+#include "optimizers/options.h"
+
 namespace quadtune {
+
+// What cmaes does when a run ends before the budget: none ends there; ipop restarts with lambda
+// grown by population_increase (Auger & Hansen 2005); bipop alternates such large populations with
+// small ones (Hansen 2009). Not optimizers/choices.h's Restarts: these grow the population.
+enum class CmaesRestarts { kNone, kIpop, kBipop };
+inline constexpr OptionName<CmaesRestarts> kCmaesRestartsNames[] = {
+    {CmaesRestarts::kNone, "none"}, {CmaesRestarts::kIpop, "ipop"}, {CmaesRestarts::kBipop, "bipop"}};
+constexpr std::span<const OptionName<CmaesRestarts>> option_names(CmaesRestarts) {
+  return kCmaesRestartsNames;
+}
+
+// full, or diagonal (sep-CMA-ES, Ros & Hansen 2008).
+enum class Covariance { kFull, kDiagonal };
+inline constexpr OptionName<Covariance> kCovarianceNames[] = {{Covariance::kFull, "full"},
+                                                              {Covariance::kDiagonal, "diagonal"}};
+constexpr std::span<const OptionName<Covariance>> option_names(Covariance) {
+  return kCovarianceNames;
+}
 
 struct CmaesOptions {
   // lambda of the first run; 0 for Hansen's default 4 + floor(3 ln n).
@@ -14,9 +35,9 @@ struct CmaesOptions {
   // [0, 1]^n, so sigma0 is the same fraction of every coordinate's range. 0.3 puts the box within
   // about m +- 2 sigma0 of any start (Hansen's advice for the initial step).
   double sigma0 = 0.3;
-  std::string restarts = "ipop";     // none, ipop or bipop
+  CmaesRestarts restarts = CmaesRestarts::kIpop;
   double population_increase = 2.0;  // IPOP (and BIPOP's large regime) factor on lambda
-  std::string covariance = "full";   // full, or diagonal (sep-CMA-ES, Ros & Hansen 2008)
+  Covariance covariance = Covariance::kFull;
   // Stopping criteria of one run (Hansen 2016, appendix B.3): the function-value spread and the
   // step length (as a fraction of the box width) below which a run ends, and the largest
   // condition number of C.

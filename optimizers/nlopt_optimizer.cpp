@@ -17,8 +17,6 @@
 namespace quadtune {
 
 std::string NloptOptions::validate() const {
-  if (start != "centre" && start != "random")
-    return "start must be centre or random, got '" + start + "'";
   if (!(initial_step >= 0.0 && initial_step <= 0.5))
     return "initial_step must lie in [0, 0.5] (0: NLopt's default; BOBYQA needs at most half "
            "the box)";
@@ -346,7 +344,7 @@ std::vector<double> random_point(Context& context) {
 
 Outcome NloptOptimizer::run(Context& context) const {
   const std::string what = name() + ": ";
-  std::vector<double> x = options_.start == "random" ? random_point(context) : context.start();
+  std::vector<double> x = options_.start == Start::kRandom ? random_point(context) : context.start();
   while (true) {
     if (context.remaining() == 0) throw BudgetExhausted{};  // maxeval 0 would mean no limit
     const std::size_t before = context.evaluations();
@@ -365,11 +363,11 @@ Outcome NloptOptimizer::run(Context& context) const {
         // The local search can make no more progress, typically at an optimum with f or x near
         // 0, where the relative tolerances cannot hold: a failure of this run, but with
         // restarts the same as converging.
-        if (!options_.restarts)
+        if (options_.restarts == Restarts::kNone)
           return {Termination::kFailed, what + result + ": roundoff errors limited progress"};
         break;
       default:  // SUCCESS, STOPVAL_REACHED, FTOL_REACHED, XTOL_REACHED
-        if (!options_.restarts) return {Termination::kConverged, what + result};
+        if (options_.restarts == Restarts::kNone) return {Termination::kConverged, what + result};
     }
     context.add_restart();
     x = random_point(context);

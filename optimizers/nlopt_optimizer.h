@@ -118,15 +118,16 @@
 #include <string_view>
 #include <vector>
 
+#include "optimizers/choices.h"
 #include "optimizers/optimizer.h"
 #include "optimizers/problem.h"
 
 namespace quadtune {
 
 struct NloptOptions {
-  std::string start = "random";  // "centre" (Context::start()) or "random"
-  double initial_step = 0.0;     // fraction of each box width; 0: NLopt's default
-  bool restarts = true;
+  Start start = Start::kRandom;
+  double initial_step = 0.0;  // fraction of each box width; 0: NLopt's default
+  Restarts restarts = Restarts::kRandom;
   double xtol_rel = 1e-10;     // local methods only; 0 disables
   double ftol_rel = 1e-12;     // local methods only; 0 disables
   std::size_t population = 0;  // 0: NLopt's default
@@ -138,7 +139,8 @@ struct NloptOptions {
     v("initial_step", initial_step,
       "initial step as a fraction of each box width, in (0, 0.5]; 0: NLopt's default (a "
       "quarter of the width, less near a bound)");
-    v("restarts", restarts, "restart from a new random point after converging, until the budget");
+    v("restarts", restarts,
+      "none, or random: restart from a new random point after converging, until the budget");
     v("xtol_rel", xtol_rel, "relative x tolerance of local methods and MLSL's local optimizer");
     v("ftol_rel", ftol_rel, "relative f tolerance of local methods and MLSL's local optimizer");
     v("population", population,

@@ -12,11 +12,18 @@
 //     std::string validate() const;   // "" when valid, else a one-line reason
 //   };
 //
-// Field types: bool, std::string, any integer type (values at most 10^6 in magnitude) and any
-// floating-point type (finite values); the value must also convert to JSON (options_to_json).
+// Field types, exactly these:
+// - bool: true/1/on or false/0/off;
+// - std::string: any text, which the struct's validate() checks (names of members, lists);
+// - any integer type: values at most 10^6 in magnitude;
+// - any floating-point type: finite values;
+// - a choice, an enum with a name table (ChoiceOption below): one of its names, shown and written
+//   to JSON by name.
 
 #include <charconv>
 #include <cmath>
+#include <concepts>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -36,7 +43,58 @@ struct OptionDoc {
 // The largest magnitude an integer option may have (a population, a batch, an iteration count).
 inline constexpr long long kMaxIntegerOption = 1'000'000;
 
+// One name of a choice option's value. A name that is not `listed` is accepted but never shown
+// (an older spelling, e.g. `restarts=true`, kept so that old command lines and configs work).
+template <class E>
+struct OptionName {
+  E value;
+  const char* name;
+  bool listed = true;
+};
+
+// A choice option: an enum whose names a function option_names(E), beside the enum (found by
+// argument-dependent lookup), returns, each listed value once, the first listed name of a value
+// being the one shown:
+//
+//   enum class Start { kCentre, kRandom };
+//   inline constexpr OptionName<Start> kStartNames[] = {{Start::kCentre, "centre"},
+//                                                      {Start::kRandom, "random"}};
+//   constexpr std::span<const OptionName<Start>> option_names(Start) { return kStartNames; }
+template <class E>
+concept ChoiceOption = std::is_enum_v<E> && requires(E e) {
+  { option_names(e) } -> std::convertible_to<std::span<const OptionName<E>>>;
+};
+
+// The name a choice's value is shown and written by.
+template <ChoiceOption E>
+const char* option_name(E value) {
+  for (const OptionName<E>& n : option_names(E{}))
+    if (n.listed && n.value == value) return n.name;
+  return "?";  // not reached for a value of the table
+}
+
+// "a or b", "a, b or c": the listed names.
+template <ChoiceOption E>
+std::string option_name_list() {
+  std::vector<std::string> names;
+  for (const OptionName<E>& n : option_names(E{}))
+    if (n.listed) names.push_back(n.name);
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + names[i];
+  return out;
+}
+
 namespace detail {
+
+// A field as JSON: a choice by its name.
+template <class Field>
+nlohmann::json option_json(const Field& field) {
+  if constexpr (ChoiceOption<Field>)
+    return option_name(field);
+  else
+    return field;
+}
 
 template <class Field>
 void parse_option_value(std::string_view key, std::string_view text, Field& field) {
@@ -44,7 +102,15 @@ void parse_option_value(std::string_view key, std::string_view text, Field& fiel
     throw std::invalid_argument("option " + std::string(key) + " expects " + expected + ", got '" +
                                 std::string(text) + "'");
   };
-  if constexpr (std::is_same_v<Field, bool>) {
+  if constexpr (ChoiceOption<Field>) {
+    for (const OptionName<Field>& n : option_names(Field{}))
+      if (text == n.name) {
+        field = n.value;
+        return;
+      }
+    throw std::invalid_argument(std::string(key) + " must be " + option_name_list<Field>() +
+                                ", got '" + std::string(text) + "'");
+  } else if constexpr (std::is_same_v<Field, bool>) {
     if (text == "true" || text == "1" || text == "on")
       field = true;
     else if (text == "false" || text == "0" || text == "off")
@@ -90,7 +156,7 @@ struct OptionJsonWriter {
   nlohmann::ordered_json& out;
   template <class Field>
   void operator()(const char* name, Field& field, const char*) {
-    out[name] = field;
+    out[name] = option_json(field);
   }
 };
 
@@ -98,7 +164,7 @@ struct OptionDocWriter {
   std::vector<OptionDoc>& docs;
   template <class Field>
   void operator()(const char* name, Field& field, const char* description) {
-    docs.push_back({name, nlohmann::json(field).dump(), description});
+    docs.push_back({name, option_json(field).dump(), description});
   }
 };
 

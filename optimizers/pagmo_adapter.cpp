@@ -235,7 +235,7 @@ unsigned draw_seed(AnyContext& context) {
 // the context, each population with fresh seeds and a fresh algorithm (make_algorithm(run)).
 template <class AnyContext, class MakeAlgorithm>
 Outcome evolve_with_restarts(AnyContext& context, const pagmo::problem& problem,
-                             std::size_t population_size, bool batched, bool restarts,
+                             std::size_t population_size, bool batched, Restarts restarts,
                              const std::string& name, MakeAlgorithm&& make_algorithm) {
   std::optional<pagmo::bfe> batch;
   if (batched) batch.emplace(pagmo::member_bfe{});
@@ -259,7 +259,7 @@ Outcome evolve_with_restarts(AnyContext& context, const pagmo::problem& problem,
     // Cannot happen, since every population costs evaluations; kept so that no loop can spin.
     if (context.evaluations() == before)
       return {Termination::kFailed, name + ": a restart evaluated nothing"};
-    if (!restarts)
+    if (restarts == Restarts::kNone)
       return {Termination::kConverged, name + ": stopped by itself with " +
                                            std::to_string(context.remaining()) +
                                            " evaluations left"};

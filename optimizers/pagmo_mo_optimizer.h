@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "optimizers/backends.h"
+#include "optimizers/choices.h"
 #include "optimizers/optimizer.h"
 #include "optimizers/registry.h"
 
@@ -117,13 +118,14 @@ using PagmoMoAlgorithm = std::variant<PagmoNsga2, PagmoMoead, PagmoNspso>;
 struct PagmoMoOptions {
   PagmoMoAlgorithm algorithm;
   std::size_t population = 40;
-  bool restarts = true;
+  Restarts restarts = Restarts::kRandom;
   bool batch = true;
 
   template <class Visitor>
   void visit(Visitor& v) {
     v("population", population, "population size (nsga2: a multiple of 4, at least 8)");
-    v("restarts", restarts, "restart from a fresh population if it stops, until the budget");
+    v("restarts", restarts,
+      "none, or random: restart from a fresh population if it stops, until the budget");
     v("batch", batch, "evaluate populations (and nsga2's and nspso's generations) in batches");
     std::visit([&v](auto& a) { a.visit(v); }, algorithm);
   }

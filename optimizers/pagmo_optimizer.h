@@ -69,6 +69,7 @@
 #include <vector>
 
 #include "optimizers/backends.h"
+#include "optimizers/choices.h"
 #include "optimizers/optimizer.h"
 #include "optimizers/registry.h"
 
@@ -406,7 +407,7 @@ using PagmoAlgorithm =
 struct PagmoOptions {
   PagmoAlgorithm algorithm;    // the member, with its own parameters
   std::size_t population = 0;  // set to the member's default by PagmoOptimizer::defaults()
-  bool restarts = true;
+  Restarts restarts = Restarts::kRandom;
   bool batch = true;
 
   template <class Visitor>
@@ -414,7 +415,8 @@ struct PagmoOptions {
     v("population", population,
       "population size (cmaes, xnes: 0 for 4 + floor(3 ln n)); one point for the "
       "single-point searches");
-    v("restarts", restarts, "restart from a fresh population when it stops, until the budget");
+    v("restarts", restarts,
+      "none, or random: restart from a fresh population when it stops, until the budget");
     v("batch", batch, "evaluate populations (and pso_gen's and gaco's generations) in batches");
     std::visit([&v](auto& a) { a.visit(v); }, algorithm);
   }
