@@ -216,6 +216,7 @@ add_library(quadtune
   campaign/multi_objective_record.cpp
   campaign/tuning_run.cpp
   campaign/campaign_config.cpp
+  campaign/campaign_config_problems.cpp
   campaign/campaign.cpp
   campaign/shared_evaluator.cpp
   campaign/campaign_lock.cpp

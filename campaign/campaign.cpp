@@ -220,15 +220,6 @@ class CampaignProgress {
 }  // namespace
 
 // Here rather than in campaign_config.cpp, so that the parser links without the plant.
-CampaignConfig parse_campaign_config(const std::string& text, const OptimizerRegistry& registry) {
-  return parse_campaign_config(text, registry, [](const std::string& name) {
-    if (is_multi_objective_problem_name(name))
-      make_multi_objective_problem(name);
-    else
-      make_problem(name);
-  });
-}
-
 std::string compiler_description() {
 #if defined(__clang__)
   return std::string("clang ") + __clang_version__;

@@ -74,8 +74,8 @@ struct CampaignCell {
 // value (malformed JSON, unknown keys, wrong types, a budget below 1 or above 10^12, an empty list,
 // unknown optimizers, options or problems, duplicate cells, more than 10^6 cells, an optimizer
 // that does not solve a problem's kind: single- or multi-objective), a problem's own budget and
-// seeds included. Each problem
-// is checked by making it once (problems/problem_registry.h).
+// seeds included. Each problem is checked by making it once (problems/problem_registry.h;
+// defined in campaign_config_problems.cpp, apart from the parser, which needs no plant).
 CampaignConfig parse_campaign_config(const std::string& text, const OptimizerRegistry& registry);
 
 // The same with the problem check given: it throws std::invalid_argument for a name that is not
