@@ -310,7 +310,7 @@ target_sources(quadtune PRIVATE ${QUADTUNE_MO_REFERENCE_SOURCE})
 # The report (DESIGN.md section 7): its statistics and runtime profiles, reading the result files,
 # the tables, findings, figures (gnuplot) and the HTML and Markdown writers. The standard library
 # and nlohmann/json only, and no header of plant/, controllers/, optimizers/, problems/ or campaign/: the
-# flights it plots come through reports/flight_simulator.h, implemented in
+# flights it plots come through reports/flight_traces.h, implemented in
 # cli/report_flights.cpp.
 add_library(quadtune_reports STATIC
   reports/statistics.cpp
@@ -320,7 +320,7 @@ add_library(quadtune_reports STATIC
   reports/first_screen.cpp
   reports/runtime_profiles.cpp
   reports/campaign_data.cpp
-  reports/held_out.cpp
+  reports/held_out_data.cpp
   reports/mo_data.cpp
   reports/mo_analysis.cpp
   reports/mo_sections.cpp

@@ -1,13 +1,13 @@
 #pragma once
 
-// The report's FlightSimulator (reports/flight_simulator.h) on the quadtune model: a record's best
+// The report's FlightSimulator (reports/flight_traces.h) on the quadtune model: a record's best
 // gains, in its problem's gain layout, flown on a scenario with the simulation the tuning problems
 // use, J the joint fitness of MODEL.md section 7. And its EvaluationTimer
 // (reports/evaluation_timer.h): a problem's own cost per evaluation on each path, timed here.
 
 #include "problems/model_settings.h"
 #include "reports/evaluation_timer.h"
-#include "reports/flight_simulator.h"
+#include "reports/flight_traces.h"
 
 namespace quadtune {
 

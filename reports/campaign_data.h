@@ -13,7 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "reports/held_out.h"
+#include "reports/held_out_data.h"
 #include "reports/mo_data.h"
 
 namespace quadtune::reports {
@@ -45,8 +45,9 @@ struct RunRecord {
   double wall_s = 0.0;
   std::string termination;
   std::map<std::string, double> generalisation;
-  std::optional<HeldOut> held_out;  // the test set (reports/held_out.h); absent in older records
-  std::optional<RecordCost> cost;   // absent in older records
+  std::optional<HeldOut>
+      held_out;  // the test set (reports/held_out_data.h); absent in older records
+  std::optional<RecordCost> cost;  // absent in older records
   // A multi-objective run's front, hypervolume and points (reports/mo_data.h); absent otherwise.
   std::optional<MultiObjectiveRecord> multi_objective;
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "reports/flight_simulator.h"
+#include "reports/flight_traces.h"
 #include "reports/gnuplot.h"
 #include "reports/runtime_profiles.h"
 

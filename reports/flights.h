@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "reports/analysis.h"
-#include "reports/flight_simulator.h"
+#include "reports/flight_traces.h"
 
 namespace quadtune::reports {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "reports/evaluation_timer.h"
-#include "reports/flight_simulator.h"
+#include "reports/flight_traces.h"
 
 namespace quadtune::reports {
 

@@ -24,7 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "reports/campaign_data.h"
-#include "reports/held_out.h"
+#include "reports/held_out_data.h"
 #include "reports/robustness.h"
 #include "reports/robustness_sections.h"
 #include "tests/cli_runner.h"

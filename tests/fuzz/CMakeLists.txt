@@ -18,7 +18,7 @@ add_library(quadtune_fuzz_parsers STATIC
   ${PROJECT_SOURCE_DIR}/campaign/campaign_config.cpp
   ${PROJECT_SOURCE_DIR}/campaign/results_file.cpp
   ${PROJECT_SOURCE_DIR}/reports/campaign_data.cpp
-  ${PROJECT_SOURCE_DIR}/reports/held_out.cpp
+  ${PROJECT_SOURCE_DIR}/reports/held_out_data.cpp
   ${PROJECT_SOURCE_DIR}/reports/mo_data.cpp
   ${PROJECT_SOURCE_DIR}/reports/benchmark_data.cpp)
 target_include_directories(quadtune_fuzz_parsers PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,4 +1,4 @@
-#include "reports/held_out.h"
+#include "reports/held_out_data.h"
 
 #include <algorithm>
 #include <cmath>
