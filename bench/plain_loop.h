@@ -1,12 +1,12 @@
 #pragma once
 
 // The steering reference loop: the quadrotor of MODEL.md sections 1-7 written as a plain scalar
-// C++ loop, the cost that DESIGN.md section 8 and the issues measure quadtune against. One flight
-// is the literal 38-state ODE of section 5 (12 plant states, 6 integrators, 20 prefilter states),
-// classical RK4 with five right-hand sides per step (k1..k4, then one more at the state reached,
-// for the fitness sample), std::sin and std::cos of every angle in every right-hand side, the
-// equations' divisions as written. It shares no code with quadtune (only <cmath>), so it is also
-// an independent check of the model: PlainLoop.ReproducesSectionEight, in
+// C++ loop, the cost that DESIGN.md section 8 and docs/benchmarks.md measure quadtune against. One
+// flight is the literal 38-state ODE of section 5 (12 plant states, 6 integrators, 20 prefilter
+// states), classical RK4 with five right-hand sides per step (k1..k4, then one more at the state
+// reached, for the fitness sample), std::sin and std::cos of every angle in every right-hand side,
+// the equations' divisions as written. It shares no code with quadtune (only <cmath>), so it is
+// also an independent check of the model: PlainLoop.ReproducesSectionEight, in
 // tests/test_single_flight.cpp, holds it to section 8.
 
 #include <array>
