@@ -169,6 +169,7 @@ set(QUADTUNE_OPTIMIZER_SOURCES
   optimizers/observers.cpp
   optimizers/test_functions.cpp
   optimizers/builtin_optimizers.cpp
+  optimizers/linked_backends.cpp
   optimizers/random_search.cpp
   optimizers/pso.cpp
   optimizers/bat.cpp
@@ -215,6 +216,7 @@ add_library(quadtune
   campaign/multi_objective_record.cpp
   campaign/tuning_run.cpp
   campaign/campaign_config.cpp
+  campaign/campaign_config_problems.cpp
   campaign/campaign.cpp
   campaign/shared_evaluator.cpp
   campaign/campaign_lock.cpp
@@ -308,7 +310,7 @@ target_sources(quadtune PRIVATE ${QUADTUNE_MO_REFERENCE_SOURCE})
 # The report (DESIGN.md section 7): its statistics and runtime profiles, reading the result files,
 # the tables, findings, figures (gnuplot) and the HTML and Markdown writers. The standard library
 # and nlohmann/json only, and no header of plant/, controllers/, optimizers/, problems/ or campaign/: the
-# flights it plots come through reports/flight_simulator.h, implemented in
+# flights it plots come through reports/flight_traces.h, implemented in
 # cli/report_flights.cpp.
 add_library(quadtune_reports STATIC
   reports/statistics.cpp
@@ -318,7 +320,7 @@ add_library(quadtune_reports STATIC
   reports/first_screen.cpp
   reports/runtime_profiles.cpp
   reports/campaign_data.cpp
-  reports/held_out.cpp
+  reports/held_out_data.cpp
   reports/mo_data.cpp
   reports/mo_analysis.cpp
   reports/mo_sections.cpp
@@ -385,14 +387,14 @@ target_link_libraries(quadtune_cli PRIVATE quadtune_cli_library quadtune_flags)
 
 # The tool's backend modules (QUADTUNE_TOOL_MODULES, cli/backend_modules.h): each compiles its
 # backend's sources (`sources`, a list: ceres's adapter, its difference Jacobian and normal
-# equations) again,
-# position-independent and with its symbols hidden but the entry point,
-# beside the tool in the build tree and in lib/quadtune when installed. cli/backend_loaders.cpp,
-# linked ahead of libquadtune.a, takes the place of those sources in the tool, and --as-needed
-# leaves their libraries out.
+# equations) again with its entry point (cli/module_entry.cpp), position-independent and with its
+# symbols hidden but the entry point, beside the tool in the build tree and in lib/quadtune when
+# installed. The tool installs tables that load them (cli/backend_loaders.cpp) and refers to no
+# direct backend, so the archive's direct sources stay out of it, and --as-needed leaves their
+# libraries out.
 set(QUADTUNE_MODULES "")
 function(quadtune_backend_module name sources)
-  add_library(quadtune_${name}_module MODULE ${sources})
+  add_library(quadtune_${name}_module MODULE ${sources} cli/module_entry.cpp)
   set_target_properties(quadtune_${name}_module PROPERTIES PREFIX "" OUTPUT_NAME quadtune-${name}
     CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
@@ -404,6 +406,7 @@ function(quadtune_backend_module name sources)
   target_link_libraries(quadtune_${name}_module PRIVATE quadtune_flags nlohmann_json::nlohmann_json
     ${ARGN})
   string(TOUPPER ${name} upper)
+  target_compile_definitions(quadtune_${name}_module PRIVATE QUADTUNE_${upper}_ENTRY)
   target_compile_definitions(quadtune_cli PRIVATE
     QUADTUNE_${upper}_MODULE="$<TARGET_FILE_NAME:quadtune_${name}_module>")
   add_dependencies(quadtune_cli quadtune_${name}_module)
@@ -411,6 +414,7 @@ function(quadtune_backend_module name sources)
 endfunction()
 if(QUADTUNE_TOOL_MODULES)
   target_sources(quadtune_cli PRIVATE cli/backend_modules.cpp cli/backend_loaders.cpp)
+  target_compile_definitions(quadtune_cli PRIVATE QUADTUNE_TOOL_MODULES)
   target_link_libraries(quadtune_cli PRIVATE ${CMAKE_DL_LIBS})
   target_link_options(quadtune_cli PRIVATE LINKER:--as-needed
     LINKER:--dynamic-list=${PROJECT_SOURCE_DIR}/cli/tool_exports.list)
@@ -445,6 +449,12 @@ if(QUADTUNE_BUILD_BENCHMARKS)
   add_executable(quadtune-plain-flight bench/plain_flight.cpp)
   target_include_directories(quadtune-plain-flight PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(quadtune-plain-flight PRIVATE quadtune_flags)
+  if(QUADTUNE_TOOL_MODULES)
+    # The tool with its backends linked at start-up, as -DQUADTUNE_TOOL_MODULES=OFF builds it: the
+    # yardstick of the modules' start-up saving (docs/benchmarks.md, start-up).
+    add_executable(quadtune-linked cli/main.cpp)
+    target_link_libraries(quadtune-linked PRIVATE quadtune_cli_library quadtune_flags)
+  endif()
 endif()
 
 if(QUADTUNE_BUILD_TESTS)

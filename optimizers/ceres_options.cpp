@@ -1,6 +1,6 @@
 // The options and the problem check of `ceres` and `ceres-autodiff` (optimizers/ceres_optimizer.h):
 // no Ceres call, so that the quadtune tool validates and lists them without loading its Ceres
-// module (cli/backend_loaders.cpp).
+// module (cli/backend_modules.h).
 
 #include <climits>
 #include <string>
@@ -11,10 +11,6 @@
 namespace quadtune {
 
 std::string CeresOptions::validate() const {
-  if (start != "centre" && start != "random")
-    return "start must be centre or random, got '" + start + "'";
-  if (differences != "forward" && differences != "central")
-    return "differences must be forward or central, got '" + differences + "'";
   if (max_iterations < 1 || max_iterations > static_cast<std::size_t>(INT_MAX))
     return "max_iterations must be at least 1";
   if (!(function_tolerance >= 0.0) || !(gradient_tolerance >= 0.0) || !(parameter_tolerance >= 0.0))

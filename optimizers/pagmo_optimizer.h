@@ -68,6 +68,8 @@
 #include <variant>
 #include <vector>
 
+#include "optimizers/backends.h"
+#include "optimizers/choices.h"
 #include "optimizers/optimizer.h"
 #include "optimizers/registry.h"
 
@@ -405,7 +407,7 @@ using PagmoAlgorithm =
 struct PagmoOptions {
   PagmoAlgorithm algorithm;    // the member, with its own parameters
   std::size_t population = 0;  // set to the member's default by PagmoOptimizer::defaults()
-  bool restarts = true;
+  Restarts restarts = Restarts::kRandom;
   bool batch = true;
 
   template <class Visitor>
@@ -413,13 +415,18 @@ struct PagmoOptions {
     v("population", population,
       "population size (cmaes, xnes: 0 for 4 + floor(3 ln n)); one point for the "
       "single-point searches");
-    v("restarts", restarts, "restart from a fresh population when it stops, until the budget");
+    v("restarts", restarts,
+      "none, or random: restart from a fresh population when it stops, until the budget");
     v("batch", batch, "evaluate populations (and pso_gen's and gaco's generations) in batches");
     std::visit([&v](auto& a) { a.visit(v); }, algorithm);
   }
   std::string validate() const;
   std::string member() const;  // e.g. "de"
 };
+
+// The run itself, directly (pagmo_adapter.cpp, the only unit that calls pagmo): the library's
+// backend (optimizers/backends.h).
+Outcome run_pagmo(const PagmoOptimizer& optimizer, Context& context);
 
 class PagmoOptimizer {
  public:
@@ -429,11 +436,13 @@ class PagmoOptimizer {
       "pagmo2's algorithms by name, under the exact budget, with restarts (Biscani & Izzo, pagmo2)";
   using Options = PagmoOptions;
 
-  explicit PagmoOptimizer(const Options& options) : options_(options) {}
+  // `run`: the backend that runs it (optimizers/backends.h).
+  explicit PagmoOptimizer(const Options& options, PagmoFunction run = &run_pagmo)
+      : options_(options), run_(run) {}
 
   const Options& options() const { return options_; }
   std::string name() const { return kPrefix + options_.member(); }
-  Outcome run(Context& context) const;  // in pagmo_adapter.cpp, the only pagmo unit
+  Outcome run(Context& context) const { return run_(*this, context); }
 
   // The member's default options; throws std::invalid_argument listing the members.
   static Options defaults(std::string_view member);
@@ -445,16 +454,7 @@ class PagmoOptimizer {
 
  private:
   Options options_;
+  PagmoFunction run_;
 };
-
-// The entry point of the quadtune tool's pagmo module (pagmo_adapter.cpp, the only unit that calls
-// pagmo): the tool loads PagmoOptimizer::run from it on first use (cli/backend_loaders.cpp), so
-// that a process that runs no pagmo optimizer never loads pagmo, Boost.Serialization and TBB.
-class PagmoMoOptimizer;  // optimizers/pagmo_mo_optimizer.h
-struct PagmoBackend {
-  Outcome (*run)(const PagmoOptimizer&, Context&);
-  Outcome (*run_multi)(const PagmoMoOptimizer&, MultiObjectiveContext&);
-};
-extern "C" [[gnu::visibility("default")]] const PagmoBackend* quadtune_pagmo_backend();
 
 }  // namespace quadtune
