@@ -2,8 +2,8 @@ cmake_minimum_required(VERSION 3.22)
 project(quadtune VERSION 0.1.0 LANGUAGES CXX)
 
 # quadtune: a benchmark suite for optimizers that tune a quadrotor's decentralized PID.
-# Layers (see DESIGN.md section 2): plant/ <- controllers/ <- problems/ <- campaign/ <- cli/;
-# optimizers/ knows none of them, reports/ reads only result files; bench/ is quadtune-bench.
+# Layers (see docs/design.md section 2): plant/ <- controllers/ <- problems/ <- campaign/ <- cli/;
+# optimizers/ knows none of them, reports/ reads only result files; benchmarks/ is quadtune-bench.
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -228,9 +228,20 @@ add_library(quadtune
   ${QUADTUNE_GIT_REVISION_SOURCE})
 add_library(quadtune::quadtune ALIAS quadtune)
 add_dependencies(quadtune quadtune_git_revision)
+# Every header is included as <quadtune/FOLDER/...>, in the tree as installed (as pagmo's and
+# Ceres' are): the build tree's include/quadtune/FOLDER links to the source folder, so that the
+# library compiles against the same names its users write. Only the tests, benchmarks and Python
+# bindings add the source root, for their own folders.
+set(QUADTUNE_LIBRARY_FOLDERS plant controllers optimizers problems campaign cli reports util)
+set(QUADTUNE_BUILD_INCLUDE_DIR ${CMAKE_CURRENT_BINARY_DIR}/include)
+file(MAKE_DIRECTORY ${QUADTUNE_BUILD_INCLUDE_DIR}/quadtune)
+foreach(folder IN LISTS QUADTUNE_LIBRARY_FOLDERS)
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/${folder}
+       ${QUADTUNE_BUILD_INCLUDE_DIR}/quadtune/${folder} SYMBOLIC)
+endforeach()
 target_include_directories(quadtune PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:include/quadtune>)
+  $<BUILD_INTERFACE:${QUADTUNE_BUILD_INCLUDE_DIR}>
+  $<INSTALL_INTERFACE:include>)
 find_package(Threads REQUIRED)
 target_link_libraries(quadtune PUBLIC nlohmann_json::nlohmann_json Threads::Threads PRIVATE $<BUILD_INTERFACE:quadtune_flags>)
 target_include_directories(quadtune SYSTEM PRIVATE ${QUADTUNE_XSIMD_INCLUDE_DIRS})
@@ -307,7 +318,7 @@ set(QUADTUNE_MO_REFERENCE_SOURCE ${CMAKE_CURRENT_BINARY_DIR}/generated/mo_refere
 configure_file(problems/mo_reference_data.cpp.in ${QUADTUNE_MO_REFERENCE_SOURCE} @ONLY)
 target_sources(quadtune PRIVATE ${QUADTUNE_MO_REFERENCE_SOURCE})
 
-# The report (DESIGN.md section 7): its statistics and runtime profiles, reading the result files,
+# The report (docs/reports.md): its statistics and runtime profiles, reading the result files,
 # the tables, findings, figures (gnuplot) and the HTML and Markdown writers. The standard library
 # and nlohmann/json only, and no header of plant/, controllers/, optimizers/, problems/ or campaign/: the
 # flights it plots come through reports/flight_traces.h, implemented in
@@ -351,8 +362,8 @@ add_library(quadtune_reports STATIC
 add_library(quadtune::reports ALIAS quadtune_reports)
 set_target_properties(quadtune_reports PROPERTIES EXPORT_NAME reports)
 target_include_directories(quadtune_reports PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-  $<INSTALL_INTERFACE:include/quadtune>)
+  $<BUILD_INTERFACE:${QUADTUNE_BUILD_INCLUDE_DIR}>
+  $<INSTALL_INTERFACE:include>)
 target_link_libraries(quadtune_reports PUBLIC nlohmann_json::nlohmann_json
   PRIVATE $<BUILD_INTERFACE:quadtune_flags>)
 target_compile_features(quadtune_reports PUBLIC cxx_std_20)
@@ -443,10 +454,11 @@ endif()
 
 if(QUADTUNE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  add_executable(quadtune-bench bench/quadtune_bench.cpp)
+  add_executable(quadtune-bench benchmarks/quadtune_bench.cpp)
   target_link_libraries(quadtune-bench PRIVATE quadtune quadtune_flags benchmark::benchmark)
-  # The steering reference loop as a whole process, against `quadtune simulate` (bench/plain_loop.h).
-  add_executable(quadtune-plain-flight bench/plain_flight.cpp)
+  target_include_directories(quadtune-bench PRIVATE ${PROJECT_SOURCE_DIR})
+  # The plain reference loop as a whole process, against `quadtune simulate` (benchmarks/plain_loop.h).
+  add_executable(quadtune-plain-flight benchmarks/plain_flight.cpp)
   target_include_directories(quadtune-plain-flight PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(quadtune-plain-flight PRIVATE quadtune_flags)
   if(QUADTUNE_TOOL_MODULES)
@@ -479,11 +491,15 @@ install(TARGETS quadtune quadtune_reports quadtune_cli_library quadtune_cli
 if(QUADTUNE_MODULES)
   install(TARGETS ${QUADTUNE_MODULES} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/quadtune)
 endif()
-install(DIRECTORY plant controllers optimizers problems campaign cli reports util
+install(DIRECTORY ${QUADTUNE_LIBRARY_FOLDERS}
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/quadtune
   FILES_MATCHING PATTERN "*.h")
 set(QUADTUNE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/quadtune)
 install(EXPORT quadtuneTargets NAMESPACE quadtune:: DESTINATION ${QUADTUNE_CMAKE_DIR})
+# The build tree is a package too (-Dquadtune_DIR=build): its targets file beside its config,
+# with the build's own flags, which the libraries link privately (in an install they are not).
+export(TARGETS quadtune quadtune_reports quadtune_cli_library quadtune_cli quadtune_flags
+  NAMESPACE quadtune:: FILE ${CMAKE_CURRENT_BINARY_DIR}/quadtuneTargets.cmake)
 configure_package_config_file(cmake/quadtuneConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/quadtuneConfig.cmake INSTALL_DESTINATION ${QUADTUNE_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/quadtuneConfigVersion.cmake

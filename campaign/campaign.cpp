@@ -1,4 +1,4 @@
-#include "campaign/campaign.h"
+#include "quadtune/campaign/campaign.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -23,21 +23,21 @@
 #include <thread>
 #include <vector>
 
-#include "campaign/campaign_lock.h"
-#include "campaign/campaign_progress.h"
-#include "campaign/result_record.h"
-#include "campaign/results_file.h"
-#include "campaign/shared_evaluator.h"
-#include "campaign/tuning_run.h"
-#include "campaign/version.h"
-#include "optimizers/context.h"
-#include "optimizers/external_work.h"
-#include "optimizers/observer.h"
-#include "problems/multi_objective_problems.h"
-#include "problems/problem_registry.h"
-#include "problems/quadrotor_batch.h"
-#include "util/file_text.h"
-#include "util/json_text.h"
+#include "quadtune/campaign/campaign_lock.h"
+#include "quadtune/campaign/campaign_progress.h"
+#include "quadtune/campaign/result_record.h"
+#include "quadtune/campaign/results_file.h"
+#include "quadtune/campaign/shared_evaluator.h"
+#include "quadtune/campaign/tuning_run.h"
+#include "quadtune/campaign/version.h"
+#include "quadtune/optimizers/context.h"
+#include "quadtune/optimizers/external_work.h"
+#include "quadtune/optimizers/observer.h"
+#include "quadtune/problems/multi_objective_problems.h"
+#include "quadtune/problems/problem_registry.h"
+#include "quadtune/problems/quadrotor_batch.h"
+#include "quadtune/util/file_text.h"
+#include "quadtune/util/json_text.h"
 
 namespace quadtune {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
 
-// Runs a campaign into a directory, safely interruptible (DESIGN.md section 9):
+// Runs a campaign into a directory, safely interruptible (docs/guarantees.md):
 //   DIR/campaign.json    the resolved config and provenance (git revision, compiler, host)
 //   DIR/results.jsonl    one result record per finished cell, appended, flushed and fsynced
 //                        only once the cell is complete
@@ -22,8 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "campaign/campaign_config.h"
-#include "optimizers/registry.h"
+#include "quadtune/campaign/campaign_config.h"
+#include "quadtune/optimizers/registry.h"
 
 namespace quadtune {
 

@@ -1,11 +1,11 @@
-#include "campaign/campaign_config.h"
+#include "quadtune/campaign/campaign_config.h"
 
 #include <set>
 #include <stdexcept>
 
-#include "problems/multi_objective_names.h"
-#include "util/join.h"
-#include "util/json_text.h"
+#include "quadtune/problems/multi_objective_names.h"
+#include "quadtune/util/join.h"
+#include "quadtune/util/json_text.h"
 
 namespace quadtune {
 namespace {
@@ -53,8 +53,8 @@ std::string kind_of(const nlohmann::json& value) {
 }
 
 // Each given option's JSON type must be that of its value: a number for a number ("population":
-// "40" is refused), a boolean for a boolean, a string (or a boolean, below) for a string (a name). `options` are the
-// optimizer's options with their values (defaults or resolved).
+// "40" is refused), a boolean for a boolean, a string (or a boolean, below) for a string (a name).
+// `options` are the optimizer's options with their values (defaults or resolved).
 void check_option_types(const nlohmann::json& given, const nlohmann::ordered_json& options,
                         const std::string& key) {
   for (const auto& [option, value] : given.items()) {

@@ -1,6 +1,6 @@
 #pragma once
 
-// A campaign: the optimizer x problem x seed grid of DESIGN.md section 5, from a JSON config.
+// A campaign: the optimizer x problem x seed grid of docs/cli.md, from a JSON config.
 //
 //   {"optimizers": [{"name": "pso", "options": {"population": 40}}, {"name": "ga"}],
 //    "problems": ["step"], "seeds": 10, "budget": 1000, "seed": 1}
@@ -26,7 +26,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optimizers/registry.h"
+#include "quadtune/optimizers/registry.h"
 
 namespace quadtune {
 

@@ -4,10 +4,10 @@
 
 #include <string>
 
-#include "campaign/campaign_config.h"
-#include "problems/multi_objective_names.h"
-#include "problems/multi_objective_problems.h"
-#include "problems/problem_registry.h"
+#include "quadtune/campaign/campaign_config.h"
+#include "quadtune/problems/multi_objective_names.h"
+#include "quadtune/problems/multi_objective_problems.h"
+#include "quadtune/problems/problem_registry.h"
 
 namespace quadtune {
 

@@ -1,4 +1,4 @@
-#include "campaign/campaign_lock.h"
+#include "quadtune/campaign/campaign_lock.h"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -11,7 +11,7 @@
 #include <string>
 #include <thread>
 
-#include "campaign/result_record.h"
+#include "quadtune/campaign/result_record.h"
 
 namespace quadtune {
 namespace {

@@ -1,4 +1,4 @@
-#include "campaign/campaign_mpi.h"
+#include "quadtune/campaign/campaign_mpi.h"
 
 // MPI's C API only: without these, Open MPI's and MPICH's mpi.h pull in their C++ bindings,
 // which are deprecated and live in another library.

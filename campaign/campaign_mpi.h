@@ -28,7 +28,7 @@
 #include <ostream>
 #include <string>
 
-#include "campaign/campaign.h"
+#include "quadtune/campaign/campaign.h"
 
 namespace quadtune {
 namespace mpi {

@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <initializer_list>
 
-#include "campaign/campaign_mpi.h"
+#include "quadtune/campaign/campaign_mpi.h"
 
 namespace quadtune::mpi {
 namespace {

@@ -1,4 +1,4 @@
-#include "campaign/multi_objective_record.h"
+#include "quadtune/campaign/multi_objective_record.h"
 
 #include <cmath>
 #include <map>

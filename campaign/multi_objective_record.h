@@ -4,7 +4,7 @@
 // names, the hypervolume frame (with its source and the reference front's hypervolume), the final
 // hypervolume and its history against evaluations, the final non-dominated set (each point's
 // objective vector, coordinates and the evaluation that found it), and three points of the front
-// with the held-out test of each for a quadrotor problem (MODEL.md section 10):
+// with the held-out test of each for a quadrotor problem (docs/model.md section 10):
 //
 //   best_<objective 0>  the front's lowest first objective (best_J)
 //   best_<objective 1>  its lowest second objective (best_effort)
@@ -23,7 +23,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optimizers/multi_objective_summary.h"
+#include "quadtune/optimizers/multi_objective_summary.h"
 
 namespace quadtune {
 

@@ -1,10 +1,10 @@
-#include "campaign/result_record.h"
+#include "quadtune/campaign/result_record.h"
 
 #include <unistd.h>
 
 #include <cmath>
 
-#include "campaign/version.h"
+#include "quadtune/campaign/version.h"
 
 namespace quadtune {
 namespace {

@@ -1,4 +1,4 @@
-#include "campaign/results_file.h"
+#include "quadtune/campaign/results_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>

@@ -1,6 +1,6 @@
 #pragma once
 
-// DIR/results.jsonl from the campaign's side (DESIGN.md section 9): which cells a file holds, and
+// DIR/results.jsonl from the campaign's side (docs/guarantees.md): which cells a file holds, and
 // appending whole records. A record is either complete in the file or absent from it:
 // - a kill can only leave a partial last line, which the next run drops (scan_results finds it);
 // - a failed append (a full disk, EFBIG under a file size limit, EIO) is cut back before the

@@ -1,10 +1,10 @@
-#include "campaign/shared_evaluator.h"
+#include "quadtune/campaign/shared_evaluator.h"
 
 #include <algorithm>
 #include <utility>
 
-#include "optimizers/context.h"
-#include "util/thread_cpu.h"
+#include "quadtune/optimizers/context.h"
+#include "quadtune/util/thread_cpu.h"
 
 namespace quadtune {
 namespace {

@@ -1,11 +1,11 @@
 #pragma once
 
-// Lane sharing across cells (`quadtune campaign --lane-sharing on`, issue 13). Optimizers that
-// ask for one point at a time (nlopt:*, small populations) leave the SIMD lanes of the batch
-// objective empty. Here the cells of a campaign submit their points to one evaluator, which runs
-// the points of one problem together through the problem's batch objective, `lanes` at a time.
-// A point's value does not depend on its lane or its companions (problems/quadrotor_batch.h), so
-// every cell's evaluations, history and best point are what they are without sharing.
+// Lane sharing across cells (`quadtune campaign --lane-sharing on`, docs/design.md section 6).
+// Optimizers that ask for one point at a time (nlopt:*, small populations) leave the SIMD lanes of
+// the batch objective empty. Here the cells of a campaign submit their points to one evaluator,
+// which runs the points of one problem together through the problem's batch objective, `lanes` at a
+// time. A point's value does not depend on its lane or its companions (problems/quadrotor_batch.h),
+// so every cell's evaluations, history and best point are what they are without sharing.
 //
 // Cores. The evaluator owns `cores` tokens, and simulation runs only under one, so that `--jobs`
 // stays the number of cores simulating however many cells are in flight: the `cores` worker
@@ -49,8 +49,8 @@
 #include <thread>
 #include <vector>
 
-#include "optimizers/external_work.h"
-#include "optimizers/problem.h"
+#include "quadtune/optimizers/external_work.h"
+#include "quadtune/optimizers/problem.h"
 
 namespace quadtune {
 

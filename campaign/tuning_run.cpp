@@ -1,4 +1,4 @@
-#include "campaign/tuning_run.h"
+#include "quadtune/campaign/tuning_run.h"
 
 #include <time.h>
 
@@ -10,16 +10,16 @@
 #include <type_traits>
 #include <utility>
 
-#include "campaign/multi_objective_record.h"
-#include "campaign/shared_evaluator.h"
-#include "optimizers/mo_test_functions.h"
-#include "optimizers/test_functions.h"
-#include "problems/fitness.h"
-#include "problems/held_out.h"
-#include "problems/mo_reference.h"
-#include "problems/multi_objective_problems.h"
-#include "problems/problem_registry.h"
-#include "util/thread_cpu.h"
+#include "quadtune/campaign/multi_objective_record.h"
+#include "quadtune/campaign/shared_evaluator.h"
+#include "quadtune/optimizers/mo_test_functions.h"
+#include "quadtune/optimizers/test_functions.h"
+#include "quadtune/problems/fitness.h"
+#include "quadtune/problems/held_out.h"
+#include "quadtune/problems/mo_reference.h"
+#include "quadtune/problems/multi_objective_problems.h"
+#include "quadtune/problems/problem_registry.h"
+#include "quadtune/util/thread_cpu.h"
 
 namespace quadtune {
 namespace {
@@ -63,11 +63,11 @@ double clock_reading_seconds() {
   return std::max(0.0, least);
 }
 
-// The optimizer's own CPU time (DESIGN.md section 6 "cost"): the run's thread CPU time outside
-// the problem's callbacks. Every callback of the Problem (objective, batch, residuals, Jacobian,
-// gradient) is wrapped to stop the optimizer's clock on entry and restart it on exit; with lane
-// sharing the cell's thread waits inside the objective for its points, and that wait is the
-// evaluation's, not the optimizer's. A callback that calls another (a batch made of objective
+// The optimizer's own CPU time (docs/cli.md, result record "cost"): the run's thread CPU time
+// outside the problem's callbacks. Every callback of the Problem (objective, batch, residuals,
+// Jacobian, gradient) is wrapped to stop the optimizer's clock on entry and restart it on exit;
+// with lane sharing the cell's thread waits inside the objective for its points, and that wait is
+// the evaluation's, not the optimizer's. A callback that calls another (a batch made of objective
 // calls) is counted once, on the outer path; a call from another thread than the run's (none of
 // the built-in optimizers makes one) is counted but not timed. The meter is the run's first
 // observer, its clock running from on_begin to on_end, and every other observer's on_begin and

@@ -11,9 +11,9 @@
 #include <string_view>
 #include <vector>
 
-#include "campaign/result_record.h"
-#include "optimizers/minimize.h"
-#include "problems/model_settings.h"
+#include "quadtune/campaign/result_record.h"
+#include "quadtune/optimizers/minimize.h"
+#include "quadtune/problems/model_settings.h"
 
 namespace quadtune {
 

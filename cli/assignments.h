@@ -8,8 +8,8 @@
 #include <string_view>
 #include <vector>
 
-#include "cli/command.h"
-#include "problems/model_settings.h"
+#include "quadtune/cli/command.h"
+#include "quadtune/problems/model_settings.h"
 
 namespace quadtune::cli {
 

@@ -2,18 +2,18 @@
 // first call and forwards to the module's own table. The modules call back into the tool through
 // the quadtune symbols it exports (cli/tool_exports.list).
 
-#include "cli/backend_modules.h"
-#include "optimizers/backends.h"
+#include "quadtune/cli/backend_modules.h"
+#include "quadtune/optimizers/backends.h"
 
 #ifdef QUADTUNE_HAVE_CERES
-#include "optimizers/ceres_optimizer.h"
+#include "quadtune/optimizers/ceres_optimizer.h"
 #endif
 #ifdef QUADTUNE_HAVE_PAGMO
-#include "optimizers/pagmo_mo_optimizer.h"
-#include "optimizers/pagmo_optimizer.h"
+#include "quadtune/optimizers/pagmo_mo_optimizer.h"
+#include "quadtune/optimizers/pagmo_optimizer.h"
 #endif
 #ifdef QUADTUNE_HAVE_MPI
-#include "campaign/campaign_mpi.h"
+#include "quadtune/campaign/campaign_mpi.h"
 #endif
 
 namespace quadtune::cli {

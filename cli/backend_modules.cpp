@@ -1,4 +1,4 @@
-#include "cli/backend_modules.h"
+#include "quadtune/cli/backend_modules.h"
 
 #include <dlfcn.h>
 
@@ -10,7 +10,7 @@
 #include <system_error>
 #include <vector>
 
-#include "optimizers/context.h"
+#include "quadtune/optimizers/context.h"
 
 #ifndef QUADTUNE_MODULE_DIR
 #define QUADTUNE_MODULE_DIR "../lib/quadtune"

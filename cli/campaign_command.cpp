@@ -1,5 +1,5 @@
-// `quadtune campaign [CONFIG.json] --out DIR [--jobs N] [--lane-sharing on|off]` (DESIGN.md
-// section 5): the optimizer x problem x seed grid, resumable; under mpirun, spread over the ranks
+// `quadtune campaign [CONFIG.json] --out DIR [--jobs N] [--lane-sharing on|off]` (docs/cli.md): the
+// optimizer x problem x seed grid, resumable; under mpirun, spread over the ranks
 // (campaign/campaign_mpi.h). SIGINT or SIGTERM stops it: no new cell starts, the cells in flight
 // are abandoned at their next evaluation, and it exits with 128 + the signal's number after saying
 // how to resume.
@@ -15,12 +15,12 @@
 #include <optional>
 #include <string>
 
-#include "campaign/campaign.h"
-#include "cli/command.h"
-#include "cli/stop_signals.h"
-#include "util/file_text.h"
+#include "quadtune/campaign/campaign.h"
+#include "quadtune/cli/command.h"
+#include "quadtune/cli/stop_signals.h"
+#include "quadtune/util/file_text.h"
 #ifdef QUADTUNE_HAVE_MPI
-#include "campaign/campaign_mpi.h"
+#include "quadtune/campaign/campaign_mpi.h"
 #endif
 
 namespace quadtune::cli {

@@ -1,4 +1,4 @@
-#include "cli/cli.h"
+#include "quadtune/cli/cli.h"
 
 #include <algorithm>
 #include <chrono>
@@ -11,13 +11,13 @@
 #include <thread>
 #include <vector>
 
-#include "campaign/version.h"
-#include "cli/command.h"
-#include "util/closest_name.h"
-#include "util/join.h"
-#include "util/large_allocations.h"
+#include "quadtune/campaign/version.h"
+#include "quadtune/cli/command.h"
+#include "quadtune/util/closest_name.h"
+#include "quadtune/util/join.h"
+#include "quadtune/util/large_allocations.h"
 #ifdef QUADTUNE_HAVE_MPI
-#include "campaign/campaign_mpi.h"
+#include "quadtune/campaign/campaign_mpi.h"
 #endif
 
 namespace quadtune {
@@ -31,7 +31,7 @@ ErrorReport describe_error(const std::exception_ptr& error) {
   } catch (const std::invalid_argument& e) {
     return {kExitUsage, std::string("quadtune: ") + e.what()};
   } catch (const std::bad_alloc&) {
-    // The checks before allocation should leave none (README, "What quadtune guarantees").
+    // The checks before allocation should leave none (docs/guarantees.md).
     return {kExitUsage, "quadtune: the numbers given need more memory than there is"};
   } catch (const std::length_error&) {
     return {kExitUsage, "quadtune: the numbers given need more memory than there is"};

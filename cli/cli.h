@@ -1,5 +1,8 @@
 #pragma once
 
+// Extension API: an out-of-tree optimizer includes this as <quadtune/cli/cli.h>
+// (docs/optimizers.md).
+//
 // The whole `quadtune` command line as a library call, so that a program of a user's own can
 // register its optimizers and get every subcommand for them:
 //
@@ -9,7 +12,7 @@
 //     return quadtune::run_cli(argc, argv, registry);
 //   }
 
-#include "optimizers/registry.h"
+#include "quadtune/optimizers/registry.h"
 
 namespace quadtune {
 

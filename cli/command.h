@@ -2,7 +2,7 @@
 
 // The `quadtune` subcommands. Each add_*_command registers its CLI11 subcommand and, when that
 // subcommand is chosen, stores what to run in `action`. Bad input is reported as one line on
-// stderr with exit status 2 (DESIGN.md section 5): a command signals it by throwing UsageError or
+// stderr with exit status 2 (docs/cli.md): a command signals it by throwing UsageError or
 // std::invalid_argument.
 
 #include <exception>
@@ -12,7 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "optimizers/registry.h"
+#include "quadtune/optimizers/registry.h"
 
 namespace quadtune {
 struct MpiBackend;  // campaign/campaign_mpi.h

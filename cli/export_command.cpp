@@ -1,4 +1,4 @@
-// `quadtune export DIR --format ioh|coco|csv|bbob-biobj --out OUTDIR` (DESIGN.md section 5): a
+// `quadtune export DIR --format ioh|coco|csv|bbob-biobj --out OUTDIR` (docs/cli.md): a
 // campaign's runs in IOHprofiler's, COCO's (single- or bi-objective) or a long CSV format
 // (reports/export.h).
 
@@ -8,8 +8,8 @@
 #include <memory>
 #include <string>
 
-#include "cli/command.h"
-#include "reports/export.h"
+#include "quadtune/cli/command.h"
+#include "quadtune/reports/export.h"
 
 namespace quadtune::cli {
 namespace {

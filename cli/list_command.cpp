@@ -8,15 +8,15 @@
 
 #include <fmt/core.h>
 
-#include "cli/command.h"
-#include "optimizers/mo_test_functions.h"
-#include "optimizers/test_functions.h"
-#include "plant/trajectory.h"
-#include "problems/mo_reference.h"
-#include "problems/model_settings.h"
-#include "problems/problem_registry.h"
-#include "reports/format.h"
-#include "reports/reference_optima.h"
+#include "quadtune/cli/command.h"
+#include "quadtune/optimizers/mo_test_functions.h"
+#include "quadtune/optimizers/test_functions.h"
+#include "quadtune/plant/trajectory.h"
+#include "quadtune/problems/mo_reference.h"
+#include "quadtune/problems/model_settings.h"
+#include "quadtune/problems/problem_registry.h"
+#include "quadtune/reports/format.h"
+#include "quadtune/reports/reference_optima.h"
 
 namespace quadtune::cli {
 namespace {
@@ -44,7 +44,7 @@ std::vector<ProblemRow> problem_rows() {
   }
   rows.push_back({"robust:S1+S2+...", "12",
                   "the robust problem over any scenarios: the mean J over the 16 training variants "
-                  "on each listed scenario (MODEL.md section 11)",
+                  "on each listed scenario (docs/model.md section 11)",
                   ""});
   for (const std::string& family : test_function_families())
     rows.push_back(
@@ -52,12 +52,13 @@ std::vector<ProblemRow> problem_rows() {
   std::string listed;
   for (const MultiObjectiveReferenceEntry& e : MultiObjectiveReferences::builtin().entries())
     listed += (listed.empty() ? "" : ", ") + e.problem;
-  rows.push_back({"mo:P", "P's",
-                  "multi-objective: (J, effort) over the gains of any quadrotor problem P above, "
-                  "the effort the mean over the same flights as J (MODEL.md 9.6); hypervolume "
-                  "frames and reference fronts in configs/mo_reference.json" +
-                      (listed.empty() ? std::string() : " (" + listed + ")"),
-                  "", true});
+  rows.push_back(
+      {"mo:P", "P's",
+       "multi-objective: (J, effort) over the gains of any quadrotor problem P above, "
+       "the effort the mean over the same flights as J (docs/model.md section 9.6); hypervolume "
+       "frames and reference fronts in configs/mo_reference.json" +
+           (listed.empty() ? std::string() : " (" + listed + ")"),
+       "", true});
   for (const std::string& family : mo_test_function_families())
     rows.push_back(
         {family + ":N", "N", "multi-objective: " + mo_test_function_description(family), "", true});

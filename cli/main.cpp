@@ -1,9 +1,9 @@
-// quadtune: the command-line tool (DESIGN.md section 5). Built with QUADTUNE_TOOL_MODULES, it
+// quadtune: the command-line tool (docs/cli.md). Built with QUADTUNE_TOOL_MODULES, it
 // runs Ceres, pagmo and MPI from modules loaded when first used (cli/backend_modules.h).
 
-#include "cli/cli.h"
+#include "quadtune/cli/cli.h"
 #ifdef QUADTUNE_TOOL_MODULES
-#include "cli/backend_modules.h"
+#include "quadtune/cli/backend_modules.h"
 #endif
 
 int main(int argc, char** argv) {

@@ -3,14 +3,14 @@
 // sources and QUADTUNE_CERES_ENTRY, QUADTUNE_PAGMO_ENTRY or QUADTUNE_MPI_ENTRY; everything else
 // in a module is hidden.
 
-#include "optimizers/backends.h"
+#include "quadtune/optimizers/backends.h"
 #if defined(QUADTUNE_CERES_ENTRY)
-#include "optimizers/ceres_optimizer.h"
+#include "quadtune/optimizers/ceres_optimizer.h"
 #elif defined(QUADTUNE_PAGMO_ENTRY)
-#include "optimizers/pagmo_mo_optimizer.h"
-#include "optimizers/pagmo_optimizer.h"
+#include "quadtune/optimizers/pagmo_mo_optimizer.h"
+#include "quadtune/optimizers/pagmo_optimizer.h"
 #elif defined(QUADTUNE_MPI_ENTRY)
-#include "campaign/campaign_mpi.h"
+#include "quadtune/campaign/campaign_mpi.h"
 #endif
 
 #if defined(QUADTUNE_CERES_ENTRY)

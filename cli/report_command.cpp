@@ -1,5 +1,5 @@
 // `quadtune report DIR [--out REPORTDIR] [--bench BENCH.json] [--baseline NAME] [--all-pairs]`
-// (DESIGN.md sections 5 and 7): the comparison report of a campaign directory, REPORTDIR
+// (docs/cli.md and docs/reports.md): the comparison report of a campaign directory, REPORTDIR
 // defaulting to DIR/report.
 
 #include <fmt/core.h>
@@ -8,9 +8,9 @@
 #include <memory>
 #include <string>
 
-#include "cli/command.h"
-#include "cli/report_flights.h"
-#include "reports/report.h"
+#include "quadtune/cli/command.h"
+#include "quadtune/cli/report_flights.h"
+#include "quadtune/reports/report.h"
 
 namespace quadtune::cli {
 namespace {

@@ -1,4 +1,4 @@
-#include "cli/report_flights.h"
+#include "quadtune/cli/report_flights.h"
 
 #include <time.h>
 
@@ -8,12 +8,12 @@
 #include <memory>
 #include <stdexcept>
 
-#include "optimizers/test_functions.h"
-#include "problems/fitness.h"
-#include "problems/flight_recording.h"
-#include "problems/problem_registry.h"
-#include "problems/quadrotor_batch.h"
-#include "util/thread_cpu.h"
+#include "quadtune/optimizers/test_functions.h"
+#include "quadtune/problems/fitness.h"
+#include "quadtune/problems/flight_recording.h"
+#include "quadtune/problems/problem_registry.h"
+#include "quadtune/problems/quadrotor_batch.h"
+#include "quadtune/util/thread_cpu.h"
 
 namespace quadtune {
 

@@ -2,12 +2,12 @@
 
 // The report's FlightSimulator (reports/flight_traces.h) on the quadtune model: a record's best
 // gains, in its problem's gain layout, flown on a scenario with the simulation the tuning problems
-// use, J the joint fitness of MODEL.md section 7. And its EvaluationTimer
+// use, J the joint fitness of docs/model.md section 7. And its EvaluationTimer
 // (reports/evaluation_timer.h): a problem's own cost per evaluation on each path, timed here.
 
-#include "problems/model_settings.h"
-#include "reports/evaluation_timer.h"
-#include "reports/flight_traces.h"
+#include "quadtune/problems/model_settings.h"
+#include "quadtune/reports/evaluation_timer.h"
+#include "quadtune/reports/flight_traces.h"
 
 namespace quadtune {
 

@@ -1,4 +1,4 @@
-// `quadtune simulate --scenario S --gains G [--json] [--csv FILE]` (DESIGN.md section 5).
+// `quadtune simulate --scenario S --gains G [--json] [--csv FILE]` (docs/cli.md).
 
 #include <fmt/core.h>
 #include <fmt/os.h>
@@ -12,12 +12,12 @@
 #include <system_error>
 #include <vector>
 
-#include "campaign/version.h"
-#include "cli/assignments.h"
-#include "cli/command.h"
-#include "plant/trajectory.h"
-#include "problems/model_settings.h"
-#include "problems/scenario_flight.h"
+#include "quadtune/campaign/version.h"
+#include "quadtune/cli/assignments.h"
+#include "quadtune/cli/command.h"
+#include "quadtune/plant/trajectory.h"
+#include "quadtune/problems/model_settings.h"
+#include "quadtune/problems/scenario_flight.h"
 
 namespace quadtune::cli {
 namespace {

@@ -1,9 +1,9 @@
 #pragma once
 
-// SIGINT and SIGTERM as a request to stop (`quadtune campaign`, README "What quadtune
-// guarantees"). While a StopSignals lives, the first of them is caught and its number stored; the
-// handler also restores the default action, so that a second signal ends the process at once
-// (which a campaign survives too: a record is complete or absent).
+// SIGINT and SIGTERM as a request to stop (`quadtune campaign`, docs/guarantees.md). While a
+// StopSignals lives, the first of them is caught and its number stored; the handler also restores
+// the default action, so that a second signal ends the process at once (which a campaign survives
+// too: a record is complete or absent).
 
 #include <atomic>
 #include <string>

@@ -1,4 +1,4 @@
-// `quadtune tune --optimizer O --problem P --budget N --seed S [--json]` (DESIGN.md section 5):
+// `quadtune tune --optimizer O --problem P --budget N --seed S [--json]` (docs/cli.md):
 // one run, printed as the result record of section 6.
 
 #include <fmt/core.h>
@@ -11,13 +11,13 @@
 #include <string>
 #include <vector>
 
-#include "campaign/campaign_config.h"
-#include "campaign/tuning_run.h"
-#include "cli/assignments.h"
-#include "cli/command.h"
-#include "optimizers/observers.h"
-#include "optimizers/test_functions.h"
-#include "problems/problem_registry.h"
+#include "quadtune/campaign/campaign_config.h"
+#include "quadtune/campaign/tuning_run.h"
+#include "quadtune/cli/assignments.h"
+#include "quadtune/cli/command.h"
+#include "quadtune/optimizers/observers.h"
+#include "quadtune/optimizers/test_functions.h"
+#include "quadtune/problems/problem_registry.h"
 
 namespace quadtune::cli {
 namespace {
@@ -154,7 +154,7 @@ void add_tune_command(CLI::App& app, CommandAction& action, const OptimizerRegis
   tune->add_option("--set", options->settings,
                    "Model setting name=value, repeatable, each name once; one the problem uses "
                    "(none on a test function, none that a robust problem's variants set)");
-  tune->add_flag("--json", options->json, "Print the result record (DESIGN.md section 6) as JSON");
+  tune->add_flag("--json", options->json, "Print the result record (docs/cli.md) as JSON");
   tune->callback([&action, &registry, options] {
     action = [options, &registry] { return run_tune(*options, registry); };
   });

@@ -1,16 +1,16 @@
 // `quadtune variants PROBLEM [--test] [--json]`: the variants of a robust problem's training set
 // (or, with --test, of the held-out test set), each with every setting it changes, as `--set`
-// arguments that fly it alone with `quadtune simulate` (MODEL.md section 10).
+// arguments that fly it alone with `quadtune simulate` (docs/model.md section 10).
 
 #include <fmt/core.h>
 
 #include <memory>
 #include <string>
 
-#include "cli/command.h"
-#include "problems/problem_registry.h"
-#include "problems/robust_problem.h"
-#include "problems/variants.h"
+#include "quadtune/cli/command.h"
+#include "quadtune/problems/problem_registry.h"
+#include "quadtune/problems/robust_problem.h"
+#include "quadtune/problems/variants.h"
 
 namespace quadtune::cli {
 namespace {
@@ -62,8 +62,9 @@ int run_variants(const VariantsOptions& options) {
     fmt::print("{}\n", out.dump());
     return 0;
   }
-  fmt::print("{}: {} set, {} variants of the distribution {} (MODEL.md section 10), set seed {}\n",
-             options.problem, role, set.variants.size(), set.distribution, set.set_seed);
+  fmt::print(
+      "{}: {} set, {} variants of the distribution {} (docs/model.md section 10), set seed {}\n",
+      options.problem, role, set.variants.size(), set.distribution, set.set_seed);
   fmt::print("fly one alone: quadtune simulate --scenario S --gains G followed by its line\n");
   for (const Variant& v : set.variants) {
     std::string line;

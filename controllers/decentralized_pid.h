@@ -1,6 +1,6 @@
 #pragma once
 
-// The six-loop decentralized PID of MODEL.md section 4 (paper eq. 11-17).
+// The six-loop decentralized PID of docs/model.md section 4 (paper eq. 11-17).
 //
 // Each loop: e1 = r_f - x1, e2 = r_f' - x2, I' = e1, output Kp e1 + Ki I + Kd e2.
 //   Ux, Uy, Uz = PID_x, PID_y, PID_z                       virtual accelerations
@@ -15,12 +15,12 @@
 
 #include <numbers>
 
-#include "controllers/gains.h"
-#include "controllers/loops.h"
-#include "plant/attitude_trig.h"
-#include "plant/plant_state.h"
-#include "plant/reference_table.h"
-#include "plant/scalar.h"
+#include "quadtune/controllers/gains.h"
+#include "quadtune/controllers/loops.h"
+#include "quadtune/plant/attitude_trig.h"
+#include "quadtune/plant/plant_state.h"
+#include "quadtune/plant/reference_table.h"
+#include "quadtune/plant/scalar.h"
 
 namespace quadtune {
 
@@ -98,8 +98,8 @@ class DecentralizedPid {
     return out;
   }
 
-  // The fitness samples' errors (MODEL.md sections 7 and 9.2-9.3) at the true state `x`, against
-  // the filtered references and the attitude commands in effect: the same expressions as
+  // The fitness samples' errors (docs/model.md sections 7 and 9.2-9.3) at the true state `x`,
+  // against the filtered references and the attitude commands in effect: the same expressions as
   // evaluate()'s, which they equal when the controller reads the true state.
   template <class Reference>
   void tracking_errors(const Reference& ref, const T* x, const T& phi_command,

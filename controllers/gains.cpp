@@ -1,4 +1,4 @@
-#include "controllers/gains.h"
+#include "quadtune/controllers/gains.h"
 
 #include <charconv>
 #include <cmath>

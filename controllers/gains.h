@@ -1,6 +1,6 @@
 #pragma once
 
-// Gain vectors and their layouts (MODEL.md section 4).
+// Gain vectors and their layouts (docs/model.md section 4).
 //
 //   shared (12):      [Kp_xy Ki_xy Kd_xy  Kp_z Ki_z Kd_z  Kp_phitheta Ki_phitheta Kd_phitheta
 //                      Kp_psi Ki_psi Kd_psi]        x shares with y, phi with theta (the paper)
@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-#include "controllers/loops.h"
+#include "quadtune/controllers/loops.h"
 
 namespace quadtune {
 
@@ -50,7 +50,7 @@ LoopGains<T> expand_gains(GainLayout layout, std::span<const T> k) {
   return gains;
 }
 
-// The paper's gains, section IV (MODEL.md section 8), in the shared layout.
+// The paper's gains, section IV (docs/model.md section 8), in the shared layout.
 inline constexpr std::array<double, 12> kPaperGains = {22.14, 1.27, 10.82, 24.53, 1.01, 12.49,
                                                        7.0,   0.2,  2.16,  5.06,  6.07, 0.8};
 
@@ -60,7 +60,7 @@ std::vector<double> paper_gains(GainLayout layout);
 // The names of the gains of a layout, such as "Kp_xy" or "Kd_theta".
 std::vector<std::string> gain_names(GainLayout layout);
 
-// Search box for one gain (MODEL.md section 7) [resolved]: Kp in [0, 40], Ki in [0, 10],
+// Search box for one gain (docs/model.md section 7) [resolved]: Kp in [0, 40], Ki in [0, 10],
 // Kd in [0, 20].
 struct GainBox {
   double kp_max = 40.0;

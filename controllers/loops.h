@@ -1,6 +1,6 @@
 #pragma once
 
-// The six control loops of MODEL.md section 4, in the order of the 18-gain layout.
+// The six control loops of docs/model.md section 4, in the order of the 18-gain layout.
 
 namespace quadtune {
 

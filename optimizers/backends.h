@@ -7,7 +7,7 @@
 // its own when it is first used (cli/backend_modules.h). An entry is null where quadtune was
 // built without that backend, and builtin_optimizers() then registers none of its optimizers.
 
-#include "optimizers/optimizer.h"
+#include "quadtune/optimizers/optimizer.h"
 
 namespace quadtune {
 

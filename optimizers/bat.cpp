@@ -1,11 +1,11 @@
-#include "optimizers/bat.h"
+#include "quadtune/optimizers/bat.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <vector>
 
-#include "optimizers/population.h"
+#include "quadtune/optimizers/population.h"
 
 namespace quadtune {
 

@@ -36,7 +36,7 @@
 #include <span>
 #include <string>
 
-#include "optimizers/optimizer.h"
+#include "quadtune/optimizers/optimizer.h"
 
 namespace quadtune {
 

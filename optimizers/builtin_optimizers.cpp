@@ -1,30 +1,30 @@
 // Every optimizer that ships with quadtune: one line each, in the order `quadtune list` shows.
 
-#include "optimizers/bat.h"
-#include "optimizers/cmaes.h"
+#include "quadtune/optimizers/bat.h"
+#include "quadtune/optimizers/cmaes.h"
 #ifdef QUADTUNE_HAVE_CERES
-#include "optimizers/ceres_optimizer.h"
+#include "quadtune/optimizers/ceres_optimizer.h"
 #endif
-#include "optimizers/fpa.h"
-#include "optimizers/fpa_yang.h"
-#include "optimizers/genetic_algorithm.h"
-#include "optimizers/lshade.h"
-#include "optimizers/nsga2.h"
+#include "quadtune/optimizers/fpa.h"
+#include "quadtune/optimizers/fpa_yang.h"
+#include "quadtune/optimizers/genetic_algorithm.h"
+#include "quadtune/optimizers/lshade.h"
+#include "quadtune/optimizers/nsga2.h"
 #ifdef QUADTUNE_HAVE_NLOPT
-#include "optimizers/nlopt_optimizer.h"
+#include "quadtune/optimizers/nlopt_optimizer.h"
 #endif
 #ifdef QUADTUNE_HAVE_PAGMO
-#include "optimizers/pagmo_mo_optimizer.h"
-#include "optimizers/pagmo_optimizer.h"
+#include "quadtune/optimizers/pagmo_mo_optimizer.h"
+#include "quadtune/optimizers/pagmo_optimizer.h"
 #endif
-#include "optimizers/pso.h"
+#include "quadtune/optimizers/pso.h"
 #ifdef QUADTUNE_HAVE_PYTHON
-#include "optimizers/python_optimizer.h"
+#include "quadtune/optimizers/python_optimizer.h"
 #endif
-#include "optimizers/random_search.h"
-#include "optimizers/registry.h"
-#include "optimizers/scalarised.h"
-#include "util/join.h"
+#include "quadtune/optimizers/random_search.h"
+#include "quadtune/optimizers/registry.h"
+#include "quadtune/optimizers/scalarised.h"
+#include "quadtune/util/join.h"
 
 namespace quadtune {
 

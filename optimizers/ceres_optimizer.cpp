@@ -1,4 +1,4 @@
-#include "optimizers/ceres_optimizer.h"
+#include "quadtune/optimizers/ceres_optimizer.h"
 
 #include <ceres/ceres.h>
 
@@ -10,9 +10,9 @@
 #include <span>
 #include <vector>
 
-#include "optimizers/difference_jacobian.h"
-#include "optimizers/population.h"
-#include "optimizers/residual_normal_equations.h"
+#include "quadtune/optimizers/difference_jacobian.h"
+#include "quadtune/optimizers/population.h"
+#include "quadtune/optimizers/residual_normal_equations.h"
 
 namespace quadtune {
 

@@ -48,7 +48,7 @@
 // region radius carries over from one solve to the next. irls has no effect without groups.
 // It is the default: on `step` (budget 2000, seed 1, start=centre and for `ceres` central
 // differences) it ends lower for both, `ceres` J = 0.729 against 0.769 and `ceres-autodiff` 0.0477
-// against 0.0525 (README, Optimizers).
+// against 0.0525 (docs/optimizers.md).
 //
 // Bounds: SetParameterLowerBound/UpperBound; Ceres projects each trust-region step onto the box.
 // Its projected line search for bounded problems is turned off (a search iteration limit of 0),
@@ -80,9 +80,9 @@
 #include <span>
 #include <string>
 
-#include "optimizers/backends.h"
-#include "optimizers/choices.h"
-#include "optimizers/optimizer.h"
+#include "quadtune/optimizers/backends.h"
+#include "quadtune/optimizers/choices.h"
+#include "quadtune/optimizers/optimizer.h"
 
 namespace quadtune {
 
@@ -103,7 +103,7 @@ struct CeresOptions {
   bool irls = true;
   Restarts restarts = Restarts::kRandom;
   bool compress = true;
-  // The defaults by measurement on `step` (README, Optimizers): a random start per seed, forward
+  // The defaults by measurement on `step` (docs/optimizers.md): a random start per seed, forward
   // differences.
   Start start = Start::kRandom;
   Differences differences = Differences::kForward;  // `ceres` only

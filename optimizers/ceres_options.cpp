@@ -5,8 +5,8 @@
 #include <climits>
 #include <string>
 
-#include "optimizers/ceres_optimizer.h"
-#include "optimizers/problem.h"
+#include "quadtune/optimizers/ceres_optimizer.h"
+#include "quadtune/optimizers/problem.h"
 
 namespace quadtune {
 

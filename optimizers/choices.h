@@ -5,7 +5,7 @@
 
 #include <span>
 
-#include "optimizers/options.h"
+#include "quadtune/optimizers/options.h"
 
 namespace quadtune {
 

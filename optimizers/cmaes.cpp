@@ -1,13 +1,13 @@
-#include "optimizers/cmaes.h"
+#include "quadtune/optimizers/cmaes.h"
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
-#include "optimizers/cmaes_boundary.h"
-#include "optimizers/cmaes_state.h"
-#include "optimizers/cmaes_termination.h"
-#include "optimizers/population.h"
+#include "quadtune/optimizers/cmaes_boundary.h"
+#include "quadtune/optimizers/cmaes_state.h"
+#include "quadtune/optimizers/cmaes_termination.h"
+#include "quadtune/optimizers/population.h"
 
 namespace quadtune {
 
@@ -73,7 +73,8 @@ Outcome Cmaes::run(Context& context) const {
     const RestartSchedule::Start start = schedule.next(context.random());
     const std::size_t before = context.evaluations();
     const std::string reason = run_once(context, start.lambda, start.sigma);
-    if (options_.restarts == CmaesRestarts::kNone) return {Termination::kConverged, "cmaes: " + reason};
+    if (options_.restarts == CmaesRestarts::kNone)
+      return {Termination::kConverged, "cmaes: " + reason};
     schedule.spent(start, context.evaluations() - before);
     context.add_restart();
   }
@@ -81,10 +82,12 @@ Outcome Cmaes::run(Context& context) const {
 
 std::string Cmaes::run_once(Context& context, std::size_t lambda, double sigma) const {
   const std::size_t n = context.dimension();
-  const CmaesParameters parameters = cmaes_parameters(n, lambda, options_.covariance == Covariance::kDiagonal);
+  const CmaesParameters parameters =
+      cmaes_parameters(n, lambda, options_.covariance == Covariance::kDiagonal);
   std::vector<double> mean(n);
   for (double& m : mean) m = context.random().uniform();
-  CmaesState state(parameters, std::move(mean), sigma, options_.covariance == Covariance::kDiagonal);
+  CmaesState state(parameters, std::move(mean), sigma,
+                   options_.covariance == Covariance::kDiagonal);
   CmaesBoundaryPenalty boundary(parameters);
   CmaesTermination termination(options_, parameters, sigma);
 

@@ -26,8 +26,8 @@
 
 #include <string>
 
-#include "optimizers/cmaes_options.h"
-#include "optimizers/optimizer.h"
+#include "quadtune/optimizers/cmaes_options.h"
+#include "quadtune/optimizers/optimizer.h"
 
 namespace quadtune {
 

@@ -1,10 +1,10 @@
-#include "optimizers/cmaes_boundary.h"
+#include "quadtune/optimizers/cmaes_boundary.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 
-#include "optimizers/order_statistics.h"
+#include "quadtune/optimizers/order_statistics.h"
 
 namespace quadtune {
 

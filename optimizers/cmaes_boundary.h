@@ -22,7 +22,7 @@
 #include <span>
 #include <vector>
 
-#include "optimizers/cmaes_state.h"
+#include "quadtune/optimizers/cmaes_state.h"
 
 namespace quadtune {
 

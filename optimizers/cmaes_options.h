@@ -6,7 +6,7 @@
 #include <span>
 #include <string>
 
-#include "optimizers/options.h"
+#include "quadtune/optimizers/options.h"
 
 namespace quadtune {
 
@@ -15,7 +15,9 @@ namespace quadtune {
 // small ones (Hansen 2009). Not optimizers/choices.h's Restarts: these grow the population.
 enum class CmaesRestarts { kNone, kIpop, kBipop };
 inline constexpr OptionName<CmaesRestarts> kCmaesRestartsNames[] = {
-    {CmaesRestarts::kNone, "none"}, {CmaesRestarts::kIpop, "ipop"}, {CmaesRestarts::kBipop, "bipop"}};
+    {CmaesRestarts::kNone, "none"},
+    {CmaesRestarts::kIpop, "ipop"},
+    {CmaesRestarts::kBipop, "bipop"}};
 constexpr std::span<const OptionName<CmaesRestarts>> option_names(CmaesRestarts) {
   return kCmaesRestartsNames;
 }

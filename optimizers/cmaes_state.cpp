@@ -1,4 +1,4 @@
-#include "optimizers/cmaes_state.h"
+#include "quadtune/optimizers/cmaes_state.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <numeric>
 #include <utility>
 
-#include "optimizers/symmetric_eigen.h"
+#include "quadtune/optimizers/symmetric_eigen.h"
 
 namespace quadtune {
 

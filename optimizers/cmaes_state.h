@@ -19,7 +19,7 @@
 #include <span>
 #include <vector>
 
-#include "optimizers/random.h"
+#include "quadtune/optimizers/random.h"
 
 namespace quadtune {
 

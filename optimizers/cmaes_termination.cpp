@@ -1,9 +1,9 @@
-#include "optimizers/cmaes_termination.h"
+#include "quadtune/optimizers/cmaes_termination.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "optimizers/order_statistics.h"
+#include "quadtune/optimizers/order_statistics.h"
 
 namespace quadtune {
 namespace {

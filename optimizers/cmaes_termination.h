@@ -26,8 +26,8 @@
 #include <string>
 #include <vector>
 
-#include "optimizers/cmaes_options.h"
-#include "optimizers/cmaes_state.h"
+#include "quadtune/optimizers/cmaes_options.h"
+#include "quadtune/optimizers/cmaes_state.h"
 
 namespace quadtune {
 

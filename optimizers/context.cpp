@@ -1,4 +1,4 @@
-#include "optimizers/context.h"
+#include "quadtune/optimizers/context.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,8 @@
 #pragma once
 
+// Extension API: an out-of-tree optimizer includes this as <quadtune/optimizers/context.h>
+// (docs/optimizers.md).
+//
 // What an algorithm sees of a run: the problem's box, a budgeted evaluator, its own generator and
 // the observers. The budget is counted here, not trusted to each algorithm (pagmo2's
 // problem::get_fevals): an algorithm can never evaluate more points than it was given. The best
@@ -17,10 +20,10 @@
 #include <string>
 #include <vector>
 
-#include "optimizers/observer.h"
-#include "optimizers/problem.h"
-#include "optimizers/random.h"
-#include "optimizers/summary.h"
+#include "quadtune/optimizers/observer.h"
+#include "quadtune/optimizers/problem.h"
+#include "quadtune/optimizers/random.h"
+#include "quadtune/optimizers/summary.h"
 
 namespace quadtune {
 

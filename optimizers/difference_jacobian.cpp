@@ -1,4 +1,4 @@
-#include "optimizers/difference_jacobian.h"
+#include "quadtune/optimizers/difference_jacobian.h"
 
 #include <algorithm>
 #include <array>

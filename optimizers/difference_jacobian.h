@@ -18,7 +18,7 @@
 #include <span>
 #include <vector>
 
-#include "optimizers/problem.h"
+#include "quadtune/optimizers/problem.h"
 
 namespace quadtune {
 

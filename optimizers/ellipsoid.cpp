@@ -1,10 +1,10 @@
-#include "optimizers/ellipsoid.h"
+#include "quadtune/optimizers/ellipsoid.h"
 
 #include <cmath>
 #include <memory>
 #include <span>
 
-#include "optimizers/random.h"
+#include "quadtune/optimizers/random.h"
 
 namespace quadtune {
 

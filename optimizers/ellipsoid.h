@@ -17,7 +17,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "optimizers/problem.h"
+#include "quadtune/optimizers/problem.h"
 
 namespace quadtune {
 

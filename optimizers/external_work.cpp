@@ -1,4 +1,4 @@
-#include "optimizers/external_work.h"
+#include "quadtune/optimizers/external_work.h"
 
 namespace quadtune {
 namespace {

@@ -1,4 +1,4 @@
-#include "optimizers/fpa.h"
+#include "quadtune/optimizers/fpa.h"
 
 namespace quadtune {
 

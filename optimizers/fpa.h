@@ -29,8 +29,8 @@
 #include <span>
 #include <string>
 
-#include "optimizers/optimizer.h"
-#include "optimizers/pollination.h"
+#include "quadtune/optimizers/optimizer.h"
+#include "quadtune/optimizers/pollination.h"
 
 namespace quadtune {
 

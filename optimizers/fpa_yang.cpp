@@ -1,4 +1,4 @@
-#include "optimizers/fpa_yang.h"
+#include "quadtune/optimizers/fpa_yang.h"
 
 namespace quadtune {
 

@@ -23,8 +23,8 @@
 #include <string>
 #include <vector>
 
-#include "optimizers/population.h"
-#include "optimizers/random.h"
+#include "quadtune/optimizers/population.h"
+#include "quadtune/optimizers/random.h"
 
 namespace quadtune {
 

@@ -1,12 +1,12 @@
-#include "optimizers/genetic_algorithm.h"
+#include "quadtune/optimizers/genetic_algorithm.h"
 
 #include <algorithm>
 #include <span>
 #include <utility>
 #include <vector>
 
-#include "optimizers/ga_operators.h"
-#include "optimizers/population.h"
+#include "quadtune/optimizers/ga_operators.h"
+#include "quadtune/optimizers/population.h"
 
 namespace quadtune {
 

@@ -1,4 +1,4 @@
-#include "optimizers/levy.h"
+#include "quadtune/optimizers/levy.h"
 
 #include <cmath>
 #include <numbers>

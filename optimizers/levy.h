@@ -20,7 +20,7 @@
 //
 // Valid for 0 < lambda < 2: at lambda = 2 the sine vanishes, sigma_u = 0 and every step is 0.
 
-#include "optimizers/random.h"
+#include "quadtune/optimizers/random.h"
 
 namespace quadtune {
 

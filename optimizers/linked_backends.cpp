@@ -2,15 +2,15 @@
 // file of its own, so that a program that installs other backends (the quadtune tool) does not
 // refer to the direct ones, and a static link leaves them and their libraries out.
 
-#include "optimizers/backends.h"
+#include "quadtune/optimizers/backends.h"
 #ifdef QUADTUNE_HAVE_CERES
-#include "optimizers/ceres_optimizer.h"
+#include "quadtune/optimizers/ceres_optimizer.h"
 #endif
 #ifdef QUADTUNE_HAVE_PAGMO
-#include "optimizers/pagmo_mo_optimizer.h"
-#include "optimizers/pagmo_optimizer.h"
+#include "quadtune/optimizers/pagmo_mo_optimizer.h"
+#include "quadtune/optimizers/pagmo_optimizer.h"
 #endif
-#include "optimizers/registry.h"
+#include "quadtune/optimizers/registry.h"
 
 namespace quadtune {
 

@@ -1,12 +1,12 @@
-#include "optimizers/lshade.h"
+#include "quadtune/optimizers/lshade.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <vector>
 
-#include "optimizers/lshade_memory.h"
-#include "optimizers/population.h"
+#include "quadtune/optimizers/lshade_memory.h"
+#include "quadtune/optimizers/population.h"
 
 namespace quadtune {
 

@@ -1,4 +1,4 @@
-#include "optimizers/lshade_memory.h"
+#include "quadtune/optimizers/lshade_memory.h"
 
 #include <algorithm>
 #include <cmath>

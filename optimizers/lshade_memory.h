@@ -16,7 +16,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "optimizers/random.h"
+#include "quadtune/optimizers/random.h"
 
 namespace quadtune {
 

@@ -1,4 +1,4 @@
-#include "optimizers/minimize.h"
+#include "quadtune/optimizers/minimize.h"
 
 #include <exception>
 #include <stdexcept>

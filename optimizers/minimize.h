@@ -7,12 +7,12 @@
 #include <cstdint>
 #include <vector>
 
-#include "optimizers/multi_objective_problem.h"
-#include "optimizers/multi_objective_summary.h"
-#include "optimizers/observer.h"
-#include "optimizers/optimizer.h"
-#include "optimizers/problem.h"
-#include "optimizers/summary.h"
+#include "quadtune/optimizers/multi_objective_problem.h"
+#include "quadtune/optimizers/multi_objective_summary.h"
+#include "quadtune/optimizers/observer.h"
+#include "quadtune/optimizers/optimizer.h"
+#include "quadtune/optimizers/problem.h"
+#include "quadtune/optimizers/summary.h"
 
 namespace quadtune {
 

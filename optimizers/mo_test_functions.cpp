@@ -1,10 +1,10 @@
-#include "optimizers/mo_test_functions.h"
+#include "quadtune/optimizers/mo_test_functions.h"
 
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
 
-#include "util/join.h"
+#include "quadtune/util/join.h"
 
 namespace quadtune {
 namespace {

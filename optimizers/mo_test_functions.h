@@ -16,7 +16,7 @@
 #include <string_view>
 #include <vector>
 
-#include "optimizers/multi_objective_problem.h"
+#include "quadtune/optimizers/multi_objective_problem.h"
 
 namespace quadtune {
 

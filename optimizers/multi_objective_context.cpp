@@ -1,4 +1,4 @@
-#include "optimizers/multi_objective_context.h"
+#include "quadtune/optimizers/multi_objective_context.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,8 @@
 #pragma once
 
+// Extension API: an out-of-tree optimizer includes this as
+// <quadtune/optimizers/multi_objective_context.h> (docs/optimizers.md).
+//
 // What a multi-objective algorithm sees of a run, as Context (optimizers/context.h) is for a
 // single-objective one: the problem's box, a budgeted vector evaluator, its own generator and the
 // observers. The budget is counted here, exactly as there: evaluate() throws BudgetExhausted
@@ -17,12 +20,12 @@
 #include <span>
 #include <vector>
 
-#include "optimizers/context.h"
-#include "optimizers/multi_objective_problem.h"
-#include "optimizers/multi_objective_summary.h"
-#include "optimizers/observer.h"
-#include "optimizers/pareto_archive.h"
-#include "optimizers/random.h"
+#include "quadtune/optimizers/context.h"
+#include "quadtune/optimizers/multi_objective_problem.h"
+#include "quadtune/optimizers/multi_objective_summary.h"
+#include "quadtune/optimizers/observer.h"
+#include "quadtune/optimizers/pareto_archive.h"
+#include "quadtune/optimizers/random.h"
 
 namespace quadtune {
 

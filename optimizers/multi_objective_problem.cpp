@@ -1,4 +1,4 @@
-#include "optimizers/multi_objective_problem.h"
+#include "quadtune/optimizers/multi_objective_problem.h"
 
 namespace quadtune {
 

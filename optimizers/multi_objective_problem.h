@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "optimizers/pareto.h"
-#include "optimizers/problem.h"
+#include "quadtune/optimizers/pareto.h"
+#include "quadtune/optimizers/problem.h"
 
 namespace quadtune {
 

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "optimizers/pareto.h"
-#include "optimizers/pareto_archive.h"
-#include "optimizers/summary.h"
+#include "quadtune/optimizers/pareto.h"
+#include "quadtune/optimizers/pareto_archive.h"
+#include "quadtune/optimizers/summary.h"
 
 namespace quadtune {
 

@@ -1,4 +1,4 @@
-#include "optimizers/nlopt_optimizer.h"
+#include "quadtune/optimizers/nlopt_optimizer.h"
 
 #include <algorithm>
 #include <climits>
@@ -12,7 +12,7 @@
 
 #include <nlopt.hpp>
 
-#include "util/join.h"
+#include "quadtune/util/join.h"
 
 namespace quadtune {
 
@@ -344,7 +344,8 @@ std::vector<double> random_point(Context& context) {
 
 Outcome NloptOptimizer::run(Context& context) const {
   const std::string what = name() + ": ";
-  std::vector<double> x = options_.start == Start::kRandom ? random_point(context) : context.start();
+  std::vector<double> x =
+      options_.start == Start::kRandom ? random_point(context) : context.start();
   while (true) {
     if (context.remaining() == 0) throw BudgetExhausted{};  // maxeval 0 would mean no limit
     const std::size_t before = context.evaluations();

@@ -118,9 +118,9 @@
 #include <string_view>
 #include <vector>
 
-#include "optimizers/choices.h"
-#include "optimizers/optimizer.h"
-#include "optimizers/problem.h"
+#include "quadtune/optimizers/choices.h"
+#include "quadtune/optimizers/optimizer.h"
+#include "quadtune/optimizers/problem.h"
 
 namespace quadtune {
 

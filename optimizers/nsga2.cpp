@@ -1,4 +1,4 @@
-#include "optimizers/nsga2.h"
+#include "quadtune/optimizers/nsga2.h"
 
 #include <algorithm>
 #include <limits>
@@ -6,9 +6,9 @@
 #include <span>
 #include <vector>
 
-#include "optimizers/ga_operators.h"
-#include "optimizers/pareto.h"
-#include "optimizers/population.h"
+#include "quadtune/optimizers/ga_operators.h"
+#include "quadtune/optimizers/pareto.h"
+#include "quadtune/optimizers/population.h"
 
 namespace quadtune {
 namespace {

@@ -25,7 +25,7 @@
 #include <cstddef>
 #include <string>
 
-#include "optimizers/optimizer.h"
+#include "quadtune/optimizers/optimizer.h"
 
 namespace quadtune {
 

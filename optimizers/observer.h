@@ -1,6 +1,6 @@
 #pragma once
 
-// Observers watch a run through four hooks (DESIGN.md section 3, after ensmallen's callbacks).
+// Observers watch a run through four hooks (docs/design.md section 3, after ensmallen's callbacks).
 // A hook that returns true stops the run, which then ends with Termination::kStoppedByObserver.
 
 #include <cstddef>
@@ -8,7 +8,7 @@
 #include <span>
 #include <string>
 
-#include "optimizers/summary.h"
+#include "quadtune/optimizers/summary.h"
 
 namespace quadtune {
 

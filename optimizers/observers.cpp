@@ -1,4 +1,4 @@
-#include "optimizers/observers.h"
+#include "quadtune/optimizers/observers.h"
 
 #include <unistd.h>
 

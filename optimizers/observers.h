@@ -1,13 +1,13 @@
 #pragma once
 
-// The built-in observers (DESIGN.md section 3): a progress bar, a stop at a target value, a time
-// limit and a trace recorder.
+// The built-in observers (docs/design.md section 3): a progress bar, a stop at a target value, a
+// time limit and a trace recorder.
 
 #include <cstddef>
 #include <cstdio>
 #include <vector>
 
-#include "optimizers/observer.h"
+#include "quadtune/optimizers/observer.h"
 
 namespace quadtune {
 

@@ -1,6 +1,9 @@
 #pragma once
 
-// An optimizer is a plain value (DESIGN.md section 3, after pagmo2's algorithm): any type with
+// Extension API: an out-of-tree optimizer includes this as <quadtune/optimizers/optimizer.h>
+// (docs/optimizers.md).
+//
+// An optimizer is a plain value (docs/design.md section 3, after pagmo2's algorithm): any type with
 //
 //   static constexpr const char* kName;          // e.g. "pso"
 //   static constexpr const char* kDescription;   // one line, with its source
@@ -37,10 +40,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optimizers/context.h"
-#include "optimizers/multi_objective_context.h"
-#include "optimizers/options.h"
-#include "optimizers/summary.h"
+#include "quadtune/optimizers/context.h"
+#include "quadtune/optimizers/multi_objective_context.h"
+#include "quadtune/optimizers/options.h"
+#include "quadtune/optimizers/summary.h"
 
 namespace quadtune {
 

@@ -1,5 +1,8 @@
 #pragma once
 
+// Extension API: an out-of-tree optimizer includes this as <quadtune/optimizers/options.h>
+// (docs/optimizers.md).
+//
 // Reflection for an algorithm's Options struct, so that every option is settable by name from the
 // command line and JSON (`name.key=value`) and listed with its default, with no per-algorithm
 // parsing code. An Options struct lists its fields once:
@@ -205,4 +208,4 @@ std::vector<OptionDoc> option_docs(const Options& options) {
 }
 
 }  // namespace quadtune
-#include "util/join.h"
+#include "quadtune/util/join.h"

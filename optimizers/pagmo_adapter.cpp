@@ -5,7 +5,7 @@
 // whichever unit destroys one. Debian's libpagmo is compiled for generic x86-64, where Eigen uses
 // plain malloc/free with 16-byte alignment; under -march=native (AVX-512) Eigen uses its own
 // aligned allocator with an offset byte, and freeing libpagmo's block with it crashes
-// (/work/shared/notes/pagmo.md section 4). CMakeLists.txt therefore compiles this unit with
+// (docs/optimizers.md, pagmo's alignment trap). CMakeLists.txt therefore compiles this unit with
 // -march=x86-64-v2 -mno-avx appended, and the guard below refuses any build where Eigen here
 // would not match libpagmo. No other unit may include pagmo: each would emit its own inline
 // pagmo::cmaes::~cmaes, and the linker keeps one of them.
@@ -47,8 +47,8 @@
 #include <pagmo/threading.hpp>
 #include <pagmo/types.hpp>
 
-#include "optimizers/pagmo_mo_optimizer.h"
-#include "optimizers/pagmo_optimizer.h"
+#include "quadtune/optimizers/pagmo_mo_optimizer.h"
+#include "quadtune/optimizers/pagmo_optimizer.h"
 
 // Eigen (included by cmaes.hpp) must allocate here as it does inside libpagmo: plain malloc, at
 // most 16-byte alignment. AVX or AVX-512 raise the alignment; AddressSanitizer turns off

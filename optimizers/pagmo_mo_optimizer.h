@@ -32,10 +32,10 @@
 #include <variant>
 #include <vector>
 
-#include "optimizers/backends.h"
-#include "optimizers/choices.h"
-#include "optimizers/optimizer.h"
-#include "optimizers/registry.h"
+#include "quadtune/optimizers/backends.h"
+#include "quadtune/optimizers/choices.h"
+#include "quadtune/optimizers/optimizer.h"
+#include "quadtune/optimizers/registry.h"
 
 namespace quadtune {
 

@@ -5,10 +5,10 @@
 
 #include <stdexcept>
 
-#include "optimizers/pagmo_checks.h"
-#include "optimizers/pagmo_mo_optimizer.h"
-#include "optimizers/pagmo_optimizer.h"
-#include "util/join.h"
+#include "quadtune/optimizers/pagmo_checks.h"
+#include "quadtune/optimizers/pagmo_mo_optimizer.h"
+#include "quadtune/optimizers/pagmo_optimizer.h"
+#include "quadtune/util/join.h"
 
 namespace quadtune {
 namespace {

@@ -38,7 +38,7 @@
 // Not offered: maco (multi-objective, for integer problems), cstrs_self_adaptive (constrained
 // problems only), and pagmo's nlopt and ipopt wrappers (not compiled into Debian's libpagmo).
 //
-// How pagmo's traps are handled (see /work/shared/notes/pagmo.md and pagmo_adapter.cpp):
+// How pagmo's traps are handled (see docs/optimizers.md (pagmo) and pagmo_adapter.cpp):
 // - Budget: the adapter's problem evaluates every point through the Context, which throws at the
 //   budget; the exception crosses pagmo (which has no catch on that path) to minimize(). The best
 //   point is the Context's, since the population inside evolve() is lost.
@@ -68,10 +68,10 @@
 #include <variant>
 #include <vector>
 
-#include "optimizers/backends.h"
-#include "optimizers/choices.h"
-#include "optimizers/optimizer.h"
-#include "optimizers/registry.h"
+#include "quadtune/optimizers/backends.h"
+#include "quadtune/optimizers/choices.h"
+#include "quadtune/optimizers/optimizer.h"
+#include "quadtune/optimizers/registry.h"
 
 namespace quadtune {
 

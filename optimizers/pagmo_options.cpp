@@ -7,9 +7,9 @@
 #include <stdexcept>
 #include <utility>
 
-#include "optimizers/pagmo_checks.h"
-#include "optimizers/pagmo_optimizer.h"
-#include "util/join.h"
+#include "quadtune/optimizers/pagmo_checks.h"
+#include "quadtune/optimizers/pagmo_optimizer.h"
+#include "quadtune/util/join.h"
 
 namespace quadtune {
 namespace {

@@ -1,4 +1,4 @@
-#include "optimizers/pareto.h"
+#include "quadtune/optimizers/pareto.h"
 
 #include <algorithm>
 #include <cmath>

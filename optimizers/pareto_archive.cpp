@@ -1,4 +1,4 @@
-#include "optimizers/pareto_archive.h"
+#include "quadtune/optimizers/pareto_archive.h"
 
 #include <algorithm>
 

@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "optimizers/pareto.h"
+#include "quadtune/optimizers/pareto.h"
 
 namespace quadtune {
 

@@ -1,4 +1,4 @@
-#include "optimizers/point_checks.h"
+#include "quadtune/optimizers/point_checks.h"
 
 #include <charconv>
 #include <cmath>

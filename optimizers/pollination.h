@@ -19,8 +19,8 @@
 #include <span>
 #include <string>
 
-#include "optimizers/levy.h"
-#include "optimizers/population.h"
+#include "quadtune/optimizers/levy.h"
+#include "quadtune/optimizers/population.h"
 
 namespace quadtune {
 

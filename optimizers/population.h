@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-#include "optimizers/context.h"
+#include "quadtune/optimizers/context.h"
 
 namespace quadtune {
 

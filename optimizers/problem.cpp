@@ -1,4 +1,4 @@
-#include "optimizers/problem.h"
+#include "quadtune/optimizers/problem.h"
 
 #include <cmath>
 #include <limits>

@@ -1,8 +1,12 @@
 #pragma once
 
-// The generic problem every optimizer sees (DESIGN.md section 2): a box, an objective, optionally
-// a batch objective, a residual vector and a suggested start. It knows nothing of quadrotors, so
-// the same algorithms run on sphere, Rastrigin, the quadrotor or a user's own problem.
+// Extension API: an out-of-tree optimizer includes this as <quadtune/optimizers/problem.h>
+// (docs/optimizers.md).
+//
+// The generic problem every optimizer sees (docs/design.md section 2): a box, an objective,
+// optionally a batch objective, a residual vector and a suggested start. It knows nothing of
+// quadrotors, so the same algorithms run on sphere, Rastrigin, the quadrotor or a user's own
+// problem.
 
 #include <cstddef>
 #include <functional>

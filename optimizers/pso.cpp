@@ -1,9 +1,9 @@
-#include "optimizers/pso.h"
+#include "quadtune/optimizers/pso.h"
 
 #include <algorithm>
 #include <vector>
 
-#include "optimizers/population.h"
+#include "quadtune/optimizers/population.h"
 
 namespace quadtune {
 

@@ -31,8 +31,8 @@
 #include <span>
 #include <string>
 
-#include "optimizers/optimizer.h"
-#include "optimizers/random.h"
+#include "quadtune/optimizers/optimizer.h"
+#include "quadtune/optimizers/random.h"
 
 namespace quadtune {
 

@@ -1,4 +1,4 @@
-#include "optimizers/python_optimizer.h"
+#include "quadtune/optimizers/python_optimizer.h"
 
 #include <unistd.h>
 
@@ -9,9 +9,9 @@
 #include <stdexcept>
 #include <vector>
 
-#include "optimizers/external_work.h"
-#include "optimizers/point_checks.h"
-#include "optimizers/python_process.h"
+#include "quadtune/optimizers/external_work.h"
+#include "quadtune/optimizers/point_checks.h"
+#include "quadtune/optimizers/python_process.h"
 
 namespace quadtune {
 namespace {

@@ -39,8 +39,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optimizers/optimizer.h"
-#include "optimizers/registry.h"
+#include "quadtune/optimizers/optimizer.h"
+#include "quadtune/optimizers/registry.h"
 
 namespace quadtune {
 

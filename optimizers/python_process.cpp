@@ -1,4 +1,4 @@
-#include "optimizers/python_process.h"
+#include "quadtune/optimizers/python_process.h"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -16,7 +16,7 @@
 #include <string_view>
 #include <vector>
 
-#include "optimizers/context.h"
+#include "quadtune/optimizers/context.h"
 
 extern char** environ;
 

@@ -1,8 +1,11 @@
 #pragma once
 
-// The generator each run owns (DESIGN.md section 4: no global RNG). The distributions are written
-// here rather than taken from <random>, whose distributions differ between standard libraries,
-// so that a seed gives the same run everywhere.
+// Extension API: an out-of-tree optimizer includes this as <quadtune/optimizers/random.h>
+// (docs/optimizers.md).
+//
+// The generator each run owns (docs/design.md section 4: no global RNG). The distributions are
+// written here rather than taken from <random>, whose distributions differ between standard
+// libraries, so that a seed gives the same run everywhere.
 
 #include <cmath>
 #include <cstdint>

@@ -1,8 +1,8 @@
-#include "optimizers/random_search.h"
+#include "quadtune/optimizers/random_search.h"
 
 #include <vector>
 
-#include "optimizers/population.h"
+#include "quadtune/optimizers/population.h"
 
 namespace quadtune {
 

@@ -1,5 +1,5 @@
-#include "optimizers/registry.h"
-#include "util/join.h"
+#include "quadtune/optimizers/registry.h"
+#include "quadtune/util/join.h"
 
 namespace quadtune {
 

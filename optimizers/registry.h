@@ -1,5 +1,8 @@
 #pragma once
 
+// Extension API: an out-of-tree optimizer includes this as <quadtune/optimizers/registry.h>
+// (docs/optimizers.md).
+//
 // Optimizers by name. Options are set as `key=value` text, from `--option name.key=value` on the
 // command line or from JSON, and validated before a run starts.
 //
@@ -22,9 +25,9 @@
 #include <utility>
 #include <vector>
 
-#include "optimizers/backends.h"
-#include "optimizers/optimizer.h"
-#include "optimizers/options.h"
+#include "quadtune/optimizers/backends.h"
+#include "quadtune/optimizers/optimizer.h"
+#include "quadtune/optimizers/options.h"
 
 namespace quadtune {
 

@@ -1,10 +1,10 @@
-#include "optimizers/residual_normal_equations.h"
+#include "quadtune/optimizers/residual_normal_equations.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "optimizers/symmetric_eigen.h"
+#include "quadtune/optimizers/symmetric_eigen.h"
 
 namespace quadtune {
 

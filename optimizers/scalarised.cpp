@@ -1,4 +1,4 @@
-#include "optimizers/scalarised.h"
+#include "quadtune/optimizers/scalarised.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "optimizers/minimize.h"
+#include "quadtune/optimizers/minimize.h"
 
 namespace quadtune {
 namespace {

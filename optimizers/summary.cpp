@@ -1,4 +1,4 @@
-#include "optimizers/summary.h"
+#include "quadtune/optimizers/summary.h"
 
 namespace quadtune {
 

@@ -1,7 +1,8 @@
 #pragma once
 
-// One Summary out of every run (DESIGN.md section 3, after Ceres): why it stopped, the best point,
-// what it cost and how it got there. A run never throws for a numerical failure; it says so here.
+// One Summary out of every run (docs/design.md section 3, after Ceres): why it stopped, the best
+// point, what it cost and how it got there. A run never throws for a numerical failure; it says so
+// here.
 
 #include <cstddef>
 #include <cstdint>

@@ -1,4 +1,4 @@
-#include "optimizers/symmetric_eigen.h"
+#include "quadtune/optimizers/symmetric_eigen.h"
 
 #include <cmath>
 #include <vector>

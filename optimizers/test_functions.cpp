@@ -1,4 +1,4 @@
-#include "optimizers/test_functions.h"
+#include "quadtune/optimizers/test_functions.h"
 
 #include <algorithm>
 #include <charconv>
@@ -6,7 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "optimizers/ellipsoid.h"
+#include "quadtune/optimizers/ellipsoid.h"
 
 namespace quadtune {
 namespace {

@@ -19,7 +19,7 @@
 #include <string_view>
 #include <vector>
 
-#include "optimizers/problem.h"
+#include "quadtune/optimizers/problem.h"
 
 namespace quadtune {
 

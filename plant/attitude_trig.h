@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "plant/sincos.h"
+#include "quadtune/plant/sincos.h"
 
 namespace quadtune {
 

@@ -1,10 +1,10 @@
 #pragma once
 
-// Runs one closed loop for several candidates at once, one per SIMD lane (DESIGN.md section 8):
-// the same templated step as run_simulation (ClosedLoop::derivative, rk4_advance) with the scalar
-// an xsimd::batch<double>, whose lanes never mix.
+// Runs one closed loop for several candidates at once, one per SIMD lane (docs/design.md
+// section 5.4): the same templated step as run_simulation (ClosedLoop::derivative, rk4_advance)
+// with the scalar an xsimd::batch<double>, whose lanes never mix.
 //
-// A lane whose state diverges (MODEL.md section 5) has its failing step recorded and its later
+// A lane whose state diverges (docs/model.md section 5) has its failing step recorded and its later
 // samples not counted; it takes the next pending candidate, from rest, or, with none left, is
 // put back at rest after every step, so that it carries no infinity or NaN from step to step. A
 // lane whose candidate finishes takes the next one too (run_refilling_batch), so no lane idles
@@ -19,8 +19,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "plant/simd.h"
-#include "plant/simulator.h"
+#include "quadtune/plant/simd.h"
+#include "quadtune/plant/simulator.h"
 
 namespace quadtune {
 
@@ -127,7 +127,7 @@ std::vector<SimulationResult<double>> run_refilling_batch(const Loop& loop,
       if (!active.get(lane)) step[lane] = common < 0 ? 0 : common;
   };
   State y;
-  y.fill(Batch(0.0));  // every state starts at zero (MODEL.md section 5)
+  y.fill(Batch(0.0));  // every state starts at zero (docs/model.md section 5)
   State k1;
   auto evaluate_nodes = [&] {
     return in_step ? loop.flat_derivative(table.node(step[0]), y, k1)

@@ -1,6 +1,6 @@
 #pragma once
 
-// The closed loop of MODEL.md section 5: plant (12 states) + controller integrators, driven by
+// The closed loop of docs/model.md section 5: plant (12 states) + controller integrators, driven by
 // the filtered references. Generic over the controller, so the plant layer knows none.
 //
 // A Controller provides:
@@ -13,16 +13,16 @@
 
 #include <array>
 
-#include "plant/attitude_trig.h"
-#include "plant/dynamics.h"
-#include "plant/parameters.h"
-#include "plant/prefilter.h"
-#include "plant/realism.h"
-#include "plant/reference_table.h"
-#include "plant/rk4.h"
-#include "plant/rotor.h"
-#include "plant/scalar.h"
-#include "plant/trajectory.h"
+#include "quadtune/plant/attitude_trig.h"
+#include "quadtune/plant/dynamics.h"
+#include "quadtune/plant/parameters.h"
+#include "quadtune/plant/prefilter.h"
+#include "quadtune/plant/realism.h"
+#include "quadtune/plant/reference_table.h"
+#include "quadtune/plant/rk4.h"
+#include "quadtune/plant/rotor.h"
+#include "quadtune/plant/scalar.h"
+#include "quadtune/plant/trajectory.h"
 
 namespace quadtune {
 
@@ -31,9 +31,11 @@ struct PlantSettings {
   RotorModel rotor_model = RotorModel::kIdeal;  // [resolved] the paper shows no saturation
   PrefilterSettings prefilter;
   double dt = 1e-3;  // RK4 step, s
-  // MODEL.md section 5: a run diverges when a state is not finite or |phi| or |theta| exceeds this.
+  // docs/model.md section 5: a run diverges when a state is not finite or |phi| or |theta| exceeds
+  // this.
   double divergence_angle = 1.5;  // rad
-  // MODEL.md section 9; at its defaults the loop is this file's (plant/flight_loop.h otherwise).
+  // docs/model.md section 9; at its defaults the loop is this file's (plant/flight_loop.h
+  // otherwise).
   RealismSettings realism;
 
   bool operator==(const PlantSettings&) const = default;
@@ -135,8 +137,8 @@ class TableIntegrator {
   const References& table_;
 };
 
-// The literal 38-state ODE of MODEL.md section 5: closed loop + the 20 prefilter states, with the
-// raw references evaluated at each stage's own time. It is the specification's definition;
+// The literal 38-state ODE of docs/model.md section 5: closed loop + the 20 prefilter states, with
+// the raw references evaluated at each stage's own time. It is the specification's definition;
 // TableIntegrator computes the same thing faster, and a test holds the two together.
 template <class Controller>
 class FullOdeIntegrator {

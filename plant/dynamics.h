@@ -1,11 +1,11 @@
 #pragma once
 
-// The Newton-Euler quadrotor of eq. (1) (MODEL.md section 2). Eq. (5)-(10) of the paper drop the
-// 1/I and 1/m factors; eq. (1) is authoritative.
+// The Newton-Euler quadrotor of eq. (1) (docs/model.md section 2). Eq. (5)-(10) of the paper drop
+// the 1/I and 1/m factors; eq. (1) is authoritative.
 
-#include "plant/attitude_trig.h"
-#include "plant/parameters.h"
-#include "plant/plant_state.h"
+#include "quadtune/plant/attitude_trig.h"
+#include "quadtune/plant/parameters.h"
+#include "quadtune/plant/plant_state.h"
 
 namespace quadtune {
 

@@ -12,8 +12,8 @@
 #include <limits>
 #include <vector>
 
-#include "plant/batch_simulator.h"
-#include "plant/flight_simulator.h"
+#include "quadtune/plant/batch_simulator.h"
+#include "quadtune/plant/flight_simulator.h"
 
 namespace quadtune {
 

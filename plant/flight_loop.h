@@ -1,6 +1,6 @@
 #pragma once
 
-// The closed loop under the flight-realism settings of MODEL.md section 9, generic over the
+// The closed loop under the flight-realism settings of docs/model.md section 9, generic over the
 // controller and templated on the scalar (double, ceres::Jet, xsimd::batch), like ClosedLoop:
 //   9.1  rotor lag: four rotor speed states behind the saturated commands (kLagged);
 //   9.2  a sampled-data controller with a zero-order hold and a delay (kSampled), stepped here,
@@ -14,8 +14,8 @@
 //
 // The lane type P (plant/lanes.h) says what the lanes of a batched flight share. With P = double
 // (the default) they share everything but the controller: one flight, or candidates side by side.
-// With P the batch itself, lane i flies settings of its own (a variant, MODEL.md section 10): its
-// model error, motor_tau, drag, control delay, and noise and wind tables; the reference table,
+// With P the batch itself, lane i flies settings of its own (a variant, docs/model.md section 10):
+// its model error, motor_tau, drag, control delay, and noise and wind tables; the reference table,
 // the controller and every other setting are shared. Each lane's parameters are computed with
 // the double arithmetic of a single flight, and the step does the same operations on them, so a
 // lane computes what the single flight of its settings computes. With every setting at its default,
@@ -41,8 +41,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "plant/closed_loop.h"
-#include "plant/lanes.h"
+#include "quadtune/plant/closed_loop.h"
+#include "quadtune/plant/lanes.h"
 
 namespace quadtune {
 
@@ -55,7 +55,7 @@ struct FlightDisturbances {
   const double* wind = nullptr;
 };
 
-// When the controller runs, in whole dt steps (MODEL.md 9.2).
+// When the controller runs, in whole dt steps (docs/model.md section 9.2).
 struct ControlSchedule {
   long period = 0;  // steps between control instants; 0 = continuous
   long delay = 0;   // steps from a control instant to its command taking effect
@@ -74,7 +74,7 @@ inline QuadrotorParameters scaled_parameters(const QuadrotorParameters& p,
   return a;
 }
 
-// W_h = sqrt(m g / (4 b)), nominal: 213.4 rad/s (MODEL.md section 9).
+// W_h = sqrt(m g / (4 b)), nominal: 213.4 rad/s (docs/model.md section 9).
 inline double hover_rotor_speed(const QuadrotorParameters& p) {
   return std::sqrt(p.mass * p.gravity / (4.0 * p.thrust_factor));
 }
@@ -286,7 +286,7 @@ class FlightStepper {
         lane_schedules_[lane] = schedules[std::min(lane, schedules.size() - 1)];
       }
     hover_speed_ = hover_rotor_speed(settings.parameters);
-    y_.fill(T(0.0));  // MODEL.md section 5; the rotors start at the hover speed (9.1)
+    y_.fill(T(0.0));  // docs/model.md section 5; the rotors start at the hover speed (9.1)
     if constexpr (kLagged)
       for (int i = 0; i < 4; ++i) y_[kPlantStateSize + i] = T(hover_speed_);
     if constexpr (kSampled) {
@@ -305,7 +305,7 @@ class FlightStepper {
   double max_squared_speed() const { return plant_.max_squared_speed(); }
 
   // Node n (t_n): runs the controller where it runs, applies a command taking effect, and returns
-  // the fitness sample at t_n (MODEL.md 5, 9.2).
+  // the fitness sample at t_n (docs/model.md section 5, 9.2).
   Sample node(long n) {
     Sample s;
     s.wind = wind_at(n - start_[0]);  // lane 0's, for recorders (a single flight's)
@@ -345,9 +345,9 @@ class FlightStepper {
   }
 
   // Refilled batches: the lanes of `lanes` start a flight of their own at tick n, from the state a
-  // flight starts from (MODEL.md section 5, the rotors at the hover speed, 9.1) under the hover
-  // command, with no command in flight: tick n is their node 0. With a sampled controller n must
-  // be a control instant (a multiple of the period), so that every lane's instants fall on the
+  // flight starts from (docs/model.md section 5, the rotors at the hover speed, 9.1) under the
+  // hover command, with no command in flight: tick n is their node 0. With a sampled controller n
+  // must be a control instant (a multiple of the period), so that every lane's instants fall on the
   // same ticks.
   template <class Mask>
   void restart(const Mask& lanes, long n) requires kLaneBatch {

@@ -1,15 +1,15 @@
 #pragma once
 
-// Runs a FlightStepper (plant/flight_loop.h) over its scenario: the fitness samples of MODEL.md
-// section 7 and the flight metrics of 9.6 (effort, saturation). run_flight is the scalar path
-// (double, ceres::Jet), which stops at the failing step; run_refilling_flight_batch
+// Runs a FlightStepper (plant/flight_loop.h) over its scenario: the fitness samples of
+// docs/model.md section 7 and the flight metrics of 9.6 (effort, saturation). run_flight is the
+// scalar path (double, ceres::Jet), which stops at the failing step; run_refilling_flight_batch
 // (plant/flight_batch_simulator.h) runs one candidate per SIMD lane.
 
 #include <array>
 #include <cstddef>
 
-#include "plant/flight_loop.h"
-#include "plant/simulator.h"
+#include "quadtune/plant/flight_loop.h"
+#include "quadtune/plant/simulator.h"
 
 namespace quadtune {
 

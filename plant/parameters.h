@@ -1,10 +1,10 @@
 #pragma once
 
-// Physical parameters of the quadrotor (MODEL.md section 1, paper Table I).
+// Physical parameters of the quadrotor (docs/model.md section 1, paper Table I).
 
 #include <span>
 
-#include "plant/lanes.h"
+#include "quadtune/plant/lanes.h"
 
 namespace quadtune {
 
@@ -16,7 +16,7 @@ struct QuadrotorParameters {
   double arm_length = 0.23;       // l, m
   double thrust_factor = 3.5e-5;  // b, N s^2
   double drag_factor = 7.5e-7;    // d, N m s^2
-  // [resolved] The paper gives no mass; 0.65 kg is the OS4 quadrotor's (MODEL.md section 1).
+  // [resolved] The paper gives no mass; 0.65 kg is the OS4 quadrotor's (docs/model.md section 1).
   double mass = 0.65;     // kg
   double gravity = 9.81;  // m/s^2
   // [resolved] Rotor speed limit, used only by the `saturated` rotor model.

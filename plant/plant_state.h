@@ -2,7 +2,7 @@
 
 #include <array>
 
-// The 12 plant states of eq. (1), in the order of MODEL.md section 2.
+// The 12 plant states of eq. (1), in the order of docs/model.md section 2.
 
 namespace quadtune {
 

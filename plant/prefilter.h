@@ -1,7 +1,7 @@
 #pragma once
 
-// The reference prefilter F(s) = K pole^5 / (s + pole)^5 of MODEL.md section 3, realised as five
-// cascaded first-order lags q_k' = pole (q_{k-1} - q_k), with q_0 = K r (the raw reference).
+// The reference prefilter F(s) = K pole^5 / (s + pole)^5 of docs/model.md section 3, realised as
+// five cascaded first-order lags q_k' = pole (q_{k-1} - q_k), with q_0 = K r (the raw reference).
 // The paper prints 10^-5 / (s+10)^5, whose DC gain is 1e-10; unity gain (K = 1) is meant
 // [resolved], and K is kept as the setting `prefilter_dc_gain`.
 

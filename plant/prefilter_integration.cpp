@@ -1,6 +1,6 @@
-#include "plant/prefilter_integration.h"
+#include "quadtune/plant/prefilter_integration.h"
 
-#include "plant/rk4.h"
+#include "quadtune/plant/rk4.h"
 
 namespace quadtune {
 namespace {

@@ -1,15 +1,15 @@
 #pragma once
 
-// The prefilter of MODEL.md section 3 integrated on its own with RK4 (section 5), one step at a
-// time: the filtered references at every RK4 stage, in order. It is the one computation behind
+// The prefilter of docs/model.md section 3 integrated on its own with RK4 (section 5), one step at
+// a time: the filtered references at every RK4 stage, in order. It is the one computation behind
 // both the shared ReferenceTable (every stage of a scenario, stored) and the ReferenceStream of a
 // single flight (a short window of stages, recomputed as the flight advances), so the two hand the
 // controller the same values, bit for bit.
 
 #include <array>
 
-#include "plant/prefilter.h"
-#include "plant/trajectory.h"
+#include "quadtune/plant/prefilter.h"
+#include "quadtune/plant/trajectory.h"
 
 namespace quadtune {
 

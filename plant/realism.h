@@ -1,16 +1,17 @@
 #pragma once
 
-// The flight-realism settings of MODEL.md section 9. With every one at its default the loop is the
-// idealised one of sections 1-8, and section 8 holds exactly.
+// The flight-realism settings of docs/model.md section 9. With every one at its default the loop is
+// the idealised one of sections 1-8, and section 8 holds exactly.
 
 #include <cstdint>
 
 namespace quadtune {
 
-// MIL-F-8785C low-altitude turbulence levels (MODEL.md 9.4).
+// MIL-F-8785C low-altitude turbulence levels (docs/model.md section 9.4).
 enum class Turbulence { kNone, kLight, kModerate };
 
-// The Dryden parameters of one level, h clipped to 10 ft = 3.05 m (MODEL.md 9.4 table).
+// The Dryden parameters of one level, h clipped to 10 ft = 3.05 m (docs/model.md section 9.4
+// table).
 struct DrydenLevel {
   double sigma_horizontal;   // sigma_u = sigma_v, m/s
   double sigma_vertical;     // sigma_w, m/s

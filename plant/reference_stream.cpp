@@ -1,8 +1,8 @@
-#include "plant/reference_stream.h"
+#include "quadtune/plant/reference_stream.h"
 
 #include <algorithm>
 
-#include "plant/reference_table.h"
+#include "quadtune/plant/reference_table.h"
 
 namespace quadtune {
 

@@ -6,7 +6,7 @@
 // moves past it. A single flight flown once (`quadtune simulate`, the report's figures, the
 // generalisation scores) so neither builds nor faults in a table of 4 K stages (20 MB for
 // `square`): the window stays in the L1 cache, and the 20 filter states are integrated once per
-// step, beside the 18 closed-loop states, as in the 38-state ODE of MODEL.md section 5.
+// step, beside the 18 closed-loop states, as in the 38-state ODE of docs/model.md section 5.
 //
 // It reads like a ReferenceTable (steps, dt, at, node, raw_at_node), for TableIntegrator and
 // FlightStepper. Reading it changes its window, so one stream serves one flight on one thread;
@@ -15,8 +15,8 @@
 #include <array>
 #include <cstddef>
 
-#include "plant/prefilter_integration.h"
-#include "plant/trajectory.h"
+#include "quadtune/plant/prefilter_integration.h"
+#include "quadtune/plant/trajectory.h"
 
 namespace quadtune {
 

@@ -1,4 +1,4 @@
-#include "plant/reference_table.h"
+#include "quadtune/plant/reference_table.h"
 
 #include <cmath>
 #include <cstdio>

@@ -2,10 +2,10 @@
 
 // The filtered references at every RK4 stage of a scenario, computed once and shared.
 //
-// The closed loop of MODEL.md section 5 is block-triangular: the 20 prefilter states see only the
-// raw references, never the plant. So RK4 on the filter alone yields exactly the filtered
+// The closed loop of docs/model.md section 5 is block-triangular: the 20 prefilter states see only
+// the raw references, never the plant. So RK4 on the filter alone yields exactly the filtered
 // references that the 38-state integration would feed the controller, and every candidate and
-// every evaluation can share them (DESIGN.md section 8). Each evaluation then integrates 18
+// every evaluation can share them (docs/design.md section 5.2). Each evaluation then integrates 18
 // states, not 38. A single flight flown once needs no table: plant/reference_stream.h computes
 // the same values a window at a time.
 
@@ -14,15 +14,16 @@
 #include <stdexcept>
 #include <vector>
 
-#include "plant/prefilter.h"
-#include "plant/prefilter_integration.h"
-#include "plant/trajectory.h"
+#include "quadtune/plant/prefilter.h"
+#include "quadtune/plant/prefilter_integration.h"
+#include "quadtune/plant/trajectory.h"
 
 namespace quadtune {
 
 class ReferenceTable {
  public:
-  // Integrates the prefilter over `trajectory` with RK4 at step dt (MODEL.md sections 3 and 5).
+  // Integrates the prefilter over `trajectory` with RK4 at step dt (docs/model.md sections 3 and
+  // 5).
   ReferenceTable(const Trajectory& trajectory, const PrefilterSettings& filter, double dt);
 
   long steps() const { return steps_; }  // K = T / dt
@@ -87,7 +88,7 @@ LaneReference<Batch> lane_reference(const ReferenceTable& table,
 }
 
 // require_memory for the table of a scenario of `steps` steps. ReferenceStream refuses the same
-// steps, although it holds one window: a flight that long would take days (DESIGN.md section 9).
+// steps, although it holds one window: a flight that long would take days (docs/guarantees.md).
 void require_table_memory(long steps);
 
 }  // namespace quadtune

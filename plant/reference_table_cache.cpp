@@ -1,11 +1,11 @@
-#include "plant/reference_table_cache.h"
+#include "quadtune/plant/reference_table_cache.h"
 
 #include <map>
 #include <mutex>
 #include <string>
 #include <tuple>
 
-#include "plant/trajectory.h"
+#include "quadtune/plant/trajectory.h"
 
 namespace quadtune {
 

@@ -9,8 +9,8 @@
 #include <memory>
 #include <string_view>
 
-#include "plant/prefilter.h"
-#include "plant/reference_table.h"
+#include "quadtune/plant/prefilter.h"
+#include "quadtune/plant/reference_table.h"
 
 namespace quadtune {
 

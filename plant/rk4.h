@@ -1,6 +1,6 @@
 #pragma once
 
-// Classical fixed-step RK4 (MODEL.md section 5).
+// Classical fixed-step RK4 (docs/model.md section 5).
 
 #include <array>
 #include <cstddef>

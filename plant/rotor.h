@@ -1,14 +1,14 @@
 #pragma once
 
-// The rotor mixer of eq. (3), its inverse, and the rotor models of MODEL.md section 2.
+// The rotor mixer of eq. (3), its inverse, and the rotor models of docs/model.md section 2.
 
 #include <array>
 #include <cmath>
 #include <limits>
 
-#include "plant/parameters.h"
-#include "plant/plant_state.h"
-#include "plant/scalar.h"
+#include "quadtune/plant/parameters.h"
+#include "quadtune/plant/plant_state.h"
+#include "quadtune/plant/scalar.h"
 
 namespace quadtune {
 
@@ -16,7 +16,8 @@ namespace quadtune {
 enum class RotorModel {
   kIdeal,      // u acts exactly as commanded; rotor speeds only feed Wr (the default)
   kSaturated,  // squared speeds clamped to [0, W_max^2], u recomputed from the clamped speeds
-  kLagged,     // MODEL.md 9.1: saturated commands reach four first-order rotor speed states
+  kLagged,     // docs/model.md section 9.1: saturated commands reach four first-order rotor speed
+               // states
 };
 
 template <class T>

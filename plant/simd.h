@@ -17,7 +17,7 @@
 #pragma GCC diagnostic pop
 #endif
 
-#include "plant/attitude_trig.h"
+#include "quadtune/plant/attitude_trig.h"
 
 namespace quadtune {
 

@@ -1,6 +1,6 @@
 #pragma once
 
-// Runs a closed loop over a scenario and samples the fitness (MODEL.md sections 5 and 7).
+// Runs a closed loop over a scenario and samples the fitness (docs/model.md sections 5 and 7).
 //
 // The templated step (ClosedLoop::derivative, rk4_advance) has no branch on a state value; the
 // divergence check and the early stop live here, outside it, and read values through
@@ -11,22 +11,22 @@
 #include <cstddef>
 #include <vector>
 
-#include "plant/closed_loop.h"
+#include "quadtune/plant/closed_loop.h"
 
 namespace quadtune {
 
 template <class T>
 struct SimulationResult {
-  // RMS of each tracked error over the samples j = 1..K (MODEL.md section 7). For a diverged run,
-  // over the samples before the failing step (empty when it failed at the first step).
+  // RMS of each tracked error over the samples j = 1..K (docs/model.md section 7). For a diverged
+  // run, over the samples before the failing step (empty when it failed at the first step).
   std::vector<T> rmse;
   bool diverged = false;
   double failure_time = 0.0;  // t_f: the time of the step that diverged, s
   long steps = 0;             // RK4 steps completed (the failing one included)
   long planned_steps = 0;     // K = T / dt
   double duration = 0.0;      // T, s
-  // MODEL.md 9.6, over the same samples as rmse; only the flight loop (plant/flight_simulator.h)
-  // measures them, and says so in has_flight_metrics.
+  // docs/model.md section 9.6, over the same samples as rmse; only the flight loop
+  // (plant/flight_simulator.h) measures them, and says so in has_flight_metrics.
   bool has_flight_metrics = false;
   T effort = T(0.0);        // RMS over samples and rotors of (W_i - W_h) / W_h
   double saturation = 0.0;  // share of samples with a commanded W_i^2 outside [0, W_max^2]
@@ -38,7 +38,7 @@ struct NoRecorder {
   void operator()(const Args&...) const {}
 };
 
-// Whether a closed-loop state has diverged (MODEL.md section 5).
+// Whether a closed-loop state has diverged (docs/model.md section 5).
 template <class State>
 bool has_diverged(const State& y, double divergence_angle) {
   using Traits = ScalarTraits<typename State::value_type>;
@@ -85,7 +85,7 @@ auto run_simulation(const Integrator& integrator, double divergence_angle,
 
   SimulationResult<T> result = planned_result<T>(integrator);
 
-  State y{};  // every state starts at zero (MODEL.md section 5)
+  State y{};  // every state starts at zero (docs/model.md section 5)
   State k1;
   auto evaluation = integrator.evaluate_node(0, y, k1);
   record(0L, 0.0, Integrator::closed_loop_part(y), evaluation, integrator.reference_at_node(0, y));

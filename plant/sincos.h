@@ -3,8 +3,9 @@
 // One sin and cos for every path of the simulation: the scalar one (double, and the value part
 // of a ceres::Jet) and the SIMD lanes (xsimd::batch, plant/simd.h) run exactly these
 // floating-point operations, so that a candidate's J is the same to the last bit whichever way it
-// is evaluated (issue 13, "one arithmetic"). No fast-math, no FMA contraction (CMakeLists.txt):
-// an addition, a multiplication and nearbyint round the same way in a register and in a lane.
+// is evaluated (docs/design.md section 5.3, "one arithmetic"). No fast-math, no FMA contraction
+// (CMakeLists.txt): an addition, a multiplication and nearbyint round the same way in a register
+// and in a lane.
 //
 // x = r + n pi/2, n = nearbyint(x 2/pi), r = (x - n pio2_head) - n pio2_tail (fdlibm's two-part
 // pi/2: n pio2_head is exact for |n| < 2^20), then fdlibm's minimax polynomials at r and the

@@ -1,5 +1,5 @@
-#include "plant/trajectory.h"
-#include "util/join.h"
+#include "quadtune/plant/trajectory.h"
+#include "quadtune/util/join.h"
 
 #include <cmath>
 #include <numbers>
@@ -42,7 +42,7 @@ Trajectory helix() {
   return Trajectory("helix", 60.0, helix_reference);
 }
 
-// MODEL.md section 11: the training flight that carries the helix's hazard, climb(t) =
+// docs/model.md section 11: the training flight that carries the helix's hazard, climb(t) =
 // helix(t + 35 s) on 10 s. It hovers at the origin for 5 s, so that the integrators hold the
 // vehicle against the wind, then the reference jumps to (1, 0, 4) m and climbs in a circle of
 // radius 1 m.
@@ -70,7 +70,8 @@ const ScenarioEntry kScenarios[] = {
     {"square", "T = 80 s; a 2 m square at 4 m, one corner every 10-20 s (paper Table II, T3)",
      square},
     {"climb",
-     "T = 10 s; helix(t + 35 s): hover, then from t = 5 s the climbing circle (MODEL.md section "
+     "T = 10 s; helix(t + 35 s): hover, then from t = 5 s the climbing circle (docs/model.md "
+     "section "
      "11, a training flight)",
      climb},
 };

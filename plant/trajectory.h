@@ -1,6 +1,6 @@
 #pragma once
 
-// Reference trajectories (MODEL.md section 6): the raw, unfiltered x_d, y_d, z_d and psi_d.
+// Reference trajectories (docs/model.md section 6): the raw, unfiltered x_d, y_d, z_d and psi_d.
 
 #include <functional>
 #include <string>

@@ -1,7 +1,7 @@
 #pragma once
 
-// Dryden turbulence (MODEL.md 9.4, MIL-F-8785C low altitude): the forming filters driven by unit
-// white noise, in their exact discretisation at step T (shared/notes/robustness.md 1.1 (c)),
+// Dryden turbulence (docs/model.md section 9.4, MIL-F-8785C low altitude): the forming filters
+// driven by unit white noise, in their exact discretisation at step T (docs/model.md section 9.4),
 // starting from their stationary distribution, so that each component's standard deviation is
 // sigma at every step:
 //   H_u(s) = sigma sqrt(2 tau) / (1 + tau s)

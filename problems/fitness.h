@@ -1,12 +1,12 @@
 #pragma once
 
-// The fitness of MODEL.md section 7 (paper eq. 28).
+// The fitness of docs/model.md section 7 (paper eq. 28).
 
 #include <span>
 #include <stdexcept>
 
-#include "controllers/loops.h"
-#include "plant/simulator.h"
+#include "quadtune/controllers/loops.h"
+#include "quadtune/plant/simulator.h"
 
 namespace quadtune {
 
@@ -21,8 +21,8 @@ inline double fitness(const SimulationResult<double>& r, std::span<const int> lo
   return j;
 }
 
-// MODEL.md 9.6: with an effort weight lambda > 0 the fitness is J + lambda effort, diverged runs
-// included (their effort over the samples before the failure).
+// docs/model.md section 9.6: with an effort weight lambda > 0 the fitness is J + lambda effort,
+// diverged runs included (their effort over the samples before the failure).
 inline double fitness(const SimulationResult<double>& r, std::span<const int> loops,
                       double divergence_penalty, double effort_weight) {
   const double j = fitness(r, loops, divergence_penalty);

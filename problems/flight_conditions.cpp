@@ -1,4 +1,4 @@
-#include "problems/flight_conditions.h"
+#include "quadtune/problems/flight_conditions.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <mutex>
 #include <tuple>
 
-#include "optimizers/random.h"
-#include "plant/turbulence.h"
+#include "quadtune/optimizers/random.h"
+#include "quadtune/plant/turbulence.h"
 
 namespace quadtune {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
 
-// What a flight under the realism settings of MODEL.md section 9 reads besides its reference
+// What a flight under the realism settings of docs/model.md section 9 reads besides its reference
 // table: the control schedule in whole dt steps (9.2), and the measurement noise (9.3) and the
 // air's velocity (9.4) tabulated once per (settings, seed, scenario length) and shared, as the
 // reference tables are (plant/reference_table_cache.h): every candidate, in every lane and on
@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "plant/closed_loop.h"
-#include "plant/flight_loop.h"
+#include "quadtune/plant/closed_loop.h"
+#include "quadtune/plant/flight_loop.h"
 
 namespace quadtune {
 

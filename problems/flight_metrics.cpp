@@ -1,4 +1,4 @@
-#include "problems/flight_metrics.h"
+#include "quadtune/problems/flight_metrics.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,10 +1,10 @@
 #pragma once
 
-// The step-response metrics of MODEL.md 9.6, per channel against the raw target: overshoot (% of
-// the step), rise time (from the first sample at or past 10 % of the step to the first at or past
-// 90 %, no interpolation) and settling time (the time of the first sample from which every later
-// sample lies within 2 % of the step). Effort and saturation come with the run itself
-// (SimulationResult, plant/flight_simulator.h).
+// The step-response metrics of docs/model.md section 9.6, per channel against the raw target:
+// overshoot (% of the step), rise time (from the first sample at or past 10 % of the step to the
+// first at or past 90 %, no interpolation) and settling time (the time of the first sample from
+// which every later sample lies within 2 % of the step). Effort and saturation come with the run
+// itself (SimulationResult, plant/flight_simulator.h).
 
 #include <optional>
 #include <span>

@@ -1,6 +1,6 @@
-#include "problems/flight_recording.h"
+#include "quadtune/problems/flight_recording.h"
 
-#include "problems/quadrotor_simulation.h"
+#include "quadtune/problems/quadrotor_simulation.h"
 
 namespace quadtune {
 

@@ -1,4 +1,4 @@
-#include "problems/held_out.h"
+#include "quadtune/problems/held_out.h"
 
 #include <algorithm>
 #include <chrono>
@@ -6,9 +6,9 @@
 #include <functional>
 #include <stdexcept>
 
-#include "plant/reference_table_cache.h"
-#include "problems/fitness.h"
-#include "problems/variant_batch.h"
+#include "quadtune/plant/reference_table_cache.h"
+#include "quadtune/problems/fitness.h"
+#include "quadtune/problems/variant_batch.h"
 
 namespace quadtune {
 namespace {

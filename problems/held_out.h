@@ -1,7 +1,7 @@
 #pragma once
 
-// The held-out test of MODEL.md section 10: one gain vector flown under every variant of a test
-// set on each of `step`, `figure8`, `helix` and `square`, and per trajectory the failure rate
+// The held-out test of docs/model.md section 10: one gain vector flown under every variant of a
+// test set on each of `step`, `figure8`, `helix` and `square`, and per trajectory the failure rate
 // and, over the variants that survived, the mean, worst and CVaR of J and the mean effort and
 // saturation (9.6). J is the trajectory's plain J (section 7: J_x + J_y + J_z + J_psi, no effort
 // term, no penalty): a mean with the divergence penalty in it would only count divergences.
@@ -19,10 +19,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "controllers/gains.h"
-#include "problems/model_settings.h"
-#include "problems/tuning_problem.h"
-#include "problems/variants.h"
+#include "quadtune/controllers/gains.h"
+#include "quadtune/problems/model_settings.h"
+#include "quadtune/problems/tuning_problem.h"
+#include "quadtune/problems/variants.h"
 
 namespace quadtune {
 
@@ -78,7 +78,7 @@ HeldOut held_out_test(const ModelSettings& base, const VariantSet& set,
                       const LoopGains<double>& gains,
                       const std::vector<std::string>& trajectories = kHeldOutTrajectories);
 
-// The record's `held_out` object (INTERFACES.md section 2): none-valued statistics are null.
+// The record's `held_out` object (docs/cli.md, result record): none-valued statistics are null.
 nlohmann::ordered_json to_json(const HeldOut& held_out);
 
 // The record's `held_out` of a quadrotor problem's point x: the test set (test_set()) flown on

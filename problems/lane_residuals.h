@@ -9,8 +9,8 @@
 #include <cstddef>
 #include <span>
 
-#include "plant/batch_simulator.h"
-#include "problems/quadrotor_residuals.h"
+#include "quadtune/plant/batch_simulator.h"
+#include "quadtune/problems/quadrotor_residuals.h"
 
 namespace quadtune {
 

@@ -1,4 +1,4 @@
-#include "problems/mo_reference.h"
+#include "quadtune/problems/mo_reference.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -13,7 +13,8 @@
 // A problem the file does not list gets the rule of `fallback_reference`: the ideal (0, 0) and
 // the nadir (J of the gains at zero, 1), i.e. the region better than not controlling at all (the
 // vehicle only compensates gravity and stays where it starts) with a rotor effort below the hover
-// speed (MODEL.md 9.6: effort 1 is an RMS deviation of W_h). It has no reference front.
+// speed (docs/model.md section 9.6: effort 1 is an RMS deviation of W_h). It has no reference
+// front.
 
 #include <array>
 #include <optional>
@@ -23,7 +24,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optimizers/pareto.h"
+#include "quadtune/optimizers/pareto.h"
 
 namespace quadtune {
 

@@ -1,7 +1,7 @@
-#include "problems/model_settings.h"
-#include "problems/flight_conditions.h"
-#include "util/closest_name.h"
-#include "util/join.h"
+#include "quadtune/problems/model_settings.h"
+#include "quadtune/problems/flight_conditions.h"
+#include "quadtune/util/closest_name.h"
+#include "quadtune/util/join.h"
 
 #include <charconv>
 #include <cmath>
@@ -109,7 +109,7 @@ Setting seed(const char* name, const char* description, std::uint64_t RealismSet
           [member](const ModelSettings& s) { return nlohmann::json(s.plant.realism.*member); }};
 }
 
-// A number of MODEL.md section 9.
+// A number of docs/model.md section 9.
 Setting realism(const char* name, const char* description, double RealismSettings::*member) {
   return number(
       name, description, [member](auto& s) -> auto& { return s.plant.realism.*member; });
@@ -176,7 +176,7 @@ const std::vector<Setting>& settings_table() {
       number(
           "divergence_penalty", "J of a diverged run is this + (T - t_f) / T",
           [](auto& s) -> auto& { return s.divergence_penalty; }),
-      // MODEL.md section 9: flight realism; every default keeps sections 1-8 exact.
+      // docs/model.md section 9: flight realism; every default keeps sections 1-8 exact.
       realism("motor_tau", "9.1 rotor speed lag, s; > 0 makes the rotors lagged (0 = none)",
               &RealismSettings::motor_tau),
       realism("control_rate",
@@ -378,12 +378,12 @@ std::string validate(const ModelSettings& s) {
   const RealismSettings& r = s.plant.realism;
   const double dt = s.plant.dt;
   if (s.plant.rotor_model == RotorModel::kLagged && !(r.motor_tau > 0.0))
-    return "setting rotor_model=lagged needs motor_tau > 0 (MODEL.md 9.1)";
+    return "setting rotor_model=lagged needs motor_tau > 0 (docs/model.md section 9.1)";
   if (r.motor_tau > 0.0 && r.motor_tau < dt)
     return "setting motor_tau = " + format_number(r.motor_tau) +
            " s is below dt = " + format_number(dt) + " s, where RK4 is unstable";
   if (r.control_delay > 0.0 && !(r.control_rate > 0.0))
-    return "setting control_delay needs a control_rate (MODEL.md 9.2)";
+    return "setting control_delay needs a control_rate (docs/model.md section 9.2)";
   if (r.control_rate > 0.0) {
     const std::optional<long> period = whole_steps(1.0 / r.control_rate, dt);
     if (!period || *period < 1)
@@ -393,8 +393,8 @@ std::string validate(const ModelSettings& s) {
       return "setting control_delay = " + format_number(r.control_delay) +
              " s is not a whole number of dt = " + format_number(dt) + " s steps";
   }
-  // A setting that the others leave without effect would be ignored silently (MODEL.md 9.1,
-  // 9.3-9.4).
+  // A setting that the others leave without effect would be ignored silently (docs/model.md
+  // section 9.1, 9.3-9.4).
   if (s.plant.rotor_model == RotorModel::kSaturated && r.motor_tau > 0.0)
     return "setting rotor_model=saturated has no effect with motor_tau > 0, which makes the "
            "rotors lagged (and lagged rotors saturate too)";

@@ -1,8 +1,8 @@
 #pragma once
 
 // Every setting of the benchmark model in one place: the plant, the controller, the search box and
-// the fitness. Each [resolved] choice of MODEL.md is a named setting with the document's value as
-// its default, settable by name (`--set name=value` on the command line).
+// the fitness. Each [resolved] choice of docs/model.md is a named setting with the document's value
+// as its default, settable by name (`--set name=value` on the command line).
 
 #include <string>
 #include <string_view>
@@ -10,9 +10,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "controllers/decentralized_pid.h"
-#include "controllers/gains.h"
-#include "plant/closed_loop.h"
+#include "quadtune/controllers/decentralized_pid.h"
+#include "quadtune/controllers/gains.h"
+#include "quadtune/plant/closed_loop.h"
 
 namespace quadtune {
 
@@ -20,9 +20,9 @@ struct ModelSettings {
   PlantSettings plant;
   PidSettings pid;
   GainBox box;
-  // MODEL.md section 7: a diverged run scores penalty + (T - t_f) / T.
+  // docs/model.md section 7: a diverged run scores penalty + (T - t_f) / T.
   double divergence_penalty = 1e3;
-  // MODEL.md 9.6: the fitness is J + effort_weight * effort.
+  // docs/model.md section 9.6: the fitness is J + effort_weight * effort.
   double effort_weight = 0.0;
 
   bool operator==(const ModelSettings&) const = default;
@@ -51,9 +51,9 @@ nlohmann::json to_json(const ModelSettings& settings);
 std::string validate_values(const ModelSettings& settings);
 
 // An empty string when the settings are usable together, or a one-line reason why not: the
-// value ranges, and what depends on several settings (MODEL.md 9.1-9.2: the lagged rotor model
-// and motor_tau, control periods and delays in whole dt steps), which is checked once all are
-// set, so that their order on the command line does not matter.
+// value ranges, and what depends on several settings (docs/model.md section 9.1-9.2: the lagged
+// rotor model and motor_tau, control periods and delays in whole dt steps), which is checked once
+// all are set, so that their order on the command line does not matter.
 std::string validate(const ModelSettings& settings);
 
 }  // namespace quadtune

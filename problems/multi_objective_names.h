@@ -7,7 +7,7 @@
 
 #include <string_view>
 
-#include "optimizers/mo_test_functions.h"
+#include "quadtune/optimizers/mo_test_functions.h"
 
 namespace quadtune {
 

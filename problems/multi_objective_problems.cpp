@@ -1,12 +1,12 @@
-#include "problems/multi_objective_problems.h"
+#include "quadtune/problems/multi_objective_problems.h"
 
 #include <stdexcept>
 
-#include "optimizers/test_functions.h"
-#include "problems/mo_reference.h"
-#include "problems/problem_registry.h"
-#include "problems/quadrotor_batch.h"
-#include "problems/robust_problem.h"
+#include "quadtune/optimizers/test_functions.h"
+#include "quadtune/problems/mo_reference.h"
+#include "quadtune/problems/problem_registry.h"
+#include "quadtune/problems/quadrotor_batch.h"
+#include "quadtune/problems/robust_problem.h"
 
 namespace quadtune {
 namespace {

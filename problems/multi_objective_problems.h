@@ -3,9 +3,10 @@
 // The engineer's trade-off as a bi-objective problem: `mo:P` for any quadrotor problem P (`step`,
 // `step18`, `loop:...`, `robust:S1+S2+...`) minimises (J, effort) over P's gains:
 //
-//   J       P's fitness (MODEL.md section 7; for a robust problem the mean over its flights, a
+//   J       P's fitness (docs/model.md section 7; for a robust problem the mean over its flights, a
 //           diverged flight with its penalty), with no effort term (effort_weight must be 0);
-//   effort  MODEL.md 9.6's rotor effort, the RMS over samples and rotors of (W_i - W_h) / W_h,
+//   effort  docs/model.md section 9.6's rotor effort, the RMS over samples and rotors of (W_i -
+//   W_h) / W_h,
 //           averaged over the same flights as J (a diverged flight's over its samples before the
 //           failure).
 //
@@ -22,10 +23,10 @@
 #include <string_view>
 #include <vector>
 
-#include "optimizers/multi_objective_problem.h"
-#include "problems/model_settings.h"
-#include "problems/multi_objective_names.h"
-#include "problems/tuning_problem.h"
+#include "quadtune/optimizers/multi_objective_problem.h"
+#include "quadtune/problems/model_settings.h"
+#include "quadtune/problems/multi_objective_names.h"
+#include "quadtune/problems/tuning_problem.h"
 
 namespace quadtune {
 

@@ -1,16 +1,16 @@
-#include "problems/problem_registry.h"
+#include "quadtune/problems/problem_registry.h"
 
 #include <stdexcept>
 
-#include "problems/fitness.h"
-#include "problems/quadrotor_batch.h"
+#include "quadtune/problems/fitness.h"
+#include "quadtune/problems/quadrotor_batch.h"
 #ifdef QUADTUNE_HAVE_CERES
-#include "problems/quadrotor_derivatives.h"
+#include "quadtune/problems/quadrotor_derivatives.h"
 #endif
-#include "optimizers/test_functions.h"
-#include "problems/quadrotor_simulation.h"
-#include "problems/robust_problem.h"
-#include "util/join.h"
+#include "quadtune/optimizers/test_functions.h"
+#include "quadtune/problems/quadrotor_simulation.h"
+#include "quadtune/problems/robust_problem.h"
+#include "quadtune/util/join.h"
 
 namespace quadtune {
 
@@ -57,7 +57,7 @@ const std::vector<TuningProblemDefinition>& quadrotor_problem_definitions() {
        {kLoopPsi},
        {"step"}},
   };
-  // Then the named robust problems of MODEL.md sections 10-11 (problems/robust_problem.h); any
+  // Then the named robust problems of docs/model.md sections 10-11 (problems/robust_problem.h); any
   // other robust:S1+S2+... is made on demand.
   static const std::vector<TuningProblemDefinition> definitions = [] {
     std::vector<TuningProblemDefinition> all = nominal;

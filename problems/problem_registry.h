@@ -1,6 +1,6 @@
 #pragma once
 
-// The named quadrotor tuning problems: `step`, `step18` and the per-loop problems of MODEL.md
+// The named quadrotor tuning problems: `step`, `step18` and the per-loop problems of docs/model.md
 // section 7, and the robust problems `robust:S1+S2+...` of sections 10 and 11.
 
 #include <memory>
@@ -10,8 +10,8 @@
 #include <utility>
 #include <vector>
 
-#include "optimizers/problem.h"
-#include "problems/tuning_problem.h"
+#include "quadtune/optimizers/problem.h"
+#include "quadtune/problems/tuning_problem.h"
 
 namespace quadtune {
 
@@ -43,7 +43,7 @@ NamedProblem make_named_problem(std::string_view name, const ModelSettings& sett
 // std::invalid_argument, naming the valid problems, for an unknown name.
 Problem make_problem(std::string_view name, const ModelSettings& settings = {});
 
-// The held-out scenarios on which tuned gains are checked (MODEL.md section 6).
+// The held-out scenarios on which tuned gains are checked (docs/model.md section 6).
 inline const std::vector<std::string> kGeneralisationScenarios = {"figure8", "helix", "square"};
 
 // J = J_x + J_y + J_z + J_psi of the problem's gains x (completed with the paper's) on each

@@ -1,14 +1,14 @@
-#include "problems/quadrotor_batch.h"
+#include "quadtune/problems/quadrotor_batch.h"
 
 #include <algorithm>
 #include <array>
 
-#include "plant/batch_simulator.h"
-#include "plant/flight_batch_simulator.h"
-#include "problems/lane_residuals.h"
-#include "problems/quadrotor_simulation.h"
-#include "problems/robust_problem.h"
-#include "problems/variant_batch.h"
+#include "quadtune/plant/batch_simulator.h"
+#include "quadtune/plant/flight_batch_simulator.h"
+#include "quadtune/problems/lane_residuals.h"
+#include "quadtune/problems/quadrotor_simulation.h"
+#include "quadtune/problems/robust_problem.h"
+#include "quadtune/problems/variant_batch.h"
 
 namespace quadtune {
 namespace {
@@ -91,7 +91,7 @@ std::vector<SimulationResult<double>> simulate_batch(const ModelSettings& settin
                                                      Record&& record, bool flight_metrics = false) {
   if (gains.empty()) return {};
   // The flight loop gives the idealised loop's runs bit for bit, and measures effort and
-  // saturation too (MODEL.md 9.6).
+  // saturation too (docs/model.md section 9.6).
   if (!flight_metrics && !needs_flight_loop(settings))
     return simulate_refilling(settings, table, gains, record);
   return fly_refilling(settings, table, gains, record);

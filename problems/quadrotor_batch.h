@@ -1,8 +1,8 @@
 #pragma once
 
 // The quadrotor fitness for many candidates at once: the templated closed loop on
-// xsimd::batch<double>, one candidate per SIMD lane (plant/batch_simulator.h, DESIGN.md
-// section 8). The problems' Problem::batch_objective (problems/problem_registry.cpp).
+// xsimd::batch<double>, one candidate per SIMD lane (plant/batch_simulator.h, docs/design.md
+// section 5.4). The problems' Problem::batch_objective (problems/problem_registry.cpp).
 //
 // Any number of candidates, streamed through the batch_lane_count() lanes: a lane whose candidate
 // has diverged or finished takes the next one (refill): at once in the idealised loop
@@ -21,11 +21,11 @@
 #include <span>
 #include <vector>
 
-#include "optimizers/problem.h"
-#include "plant/reference_table.h"
-#include "plant/simulator.h"
-#include "problems/model_settings.h"
-#include "problems/tuning_problem.h"
+#include "quadtune/optimizers/problem.h"
+#include "quadtune/plant/reference_table.h"
+#include "quadtune/plant/simulator.h"
+#include "quadtune/problems/model_settings.h"
+#include "quadtune/problems/tuning_problem.h"
 
 namespace quadtune {
 
@@ -34,7 +34,7 @@ std::size_t batch_lane_count();
 
 // simulate_quadrotor for each set of gains, the sets side by side in SIMD lanes. With
 // `flight_metrics`, settings that would fly the idealised loop fly the flight loop, which gives
-// the same runs bit for bit and measures the effort and saturation (MODEL.md 9.6).
+// the same runs bit for bit and measures the effort and saturation (docs/model.md section 9.6).
 std::vector<SimulationResult<double>> simulate_quadrotor_batch(
     const ModelSettings& settings, const ReferenceTable& table,
     std::span<const LoopGains<double>> gains, bool flight_metrics = false);

@@ -10,11 +10,11 @@
 #include <span>
 #include <vector>
 
-#include "plant/attitude_trig.h"
-#include "problems/fitness.h"
-#include "problems/quadrotor_residuals.h"
-#include "problems/robust_problem.h"
-#include "problems/tuning_problem.h"
+#include "quadtune/plant/attitude_trig.h"
+#include "quadtune/problems/fitness.h"
+#include "quadtune/problems/quadrotor_residuals.h"
+#include "quadtune/problems/robust_problem.h"
+#include "quadtune/problems/tuning_problem.h"
 
 namespace quadtune {
 
@@ -113,7 +113,7 @@ double gradient_n(const QuadrotorTuningProblem& problem, std::span<const double>
     if (!run.diverged)
       for (int loop : problem.definition().fitness_loops)
         for (int k = 0; k < N; ++k) sum[static_cast<std::size_t>(k)] += run.rmse[loop].v[k];
-    // MODEL.md 9.6: the effort term, diverged runs included.
+    // docs/model.md section 9.6: the effort term, diverged runs included.
     if (effort_weight > 0.0)
       for (int k = 0; k < N; ++k)
         sum[static_cast<std::size_t>(k)] += effort_weight * run.effort.v[k];

@@ -1,10 +1,10 @@
-#include "problems/quadrotor_derivatives.h"
+#include "quadtune/problems/quadrotor_derivatives.h"
 
 #include <algorithm>
 #include <stdexcept>
 #include <vector>
 
-#include "problems/quadrotor_derivative_kernels.h"
+#include "quadtune/problems/quadrotor_derivative_kernels.h"
 
 namespace quadtune {
 

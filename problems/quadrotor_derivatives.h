@@ -1,12 +1,12 @@
 #pragma once
 
 // Exact derivatives of the quadrotor problems by forward-mode automatic differentiation: the same
-// templated simulation run on ceres::Jet, one dual part per tuned gain (DESIGN.md section 8).
-// Only built with Ceres (QUADTUNE_WITH_CERES).
+// templated simulation run on ceres::Jet, one dual part per tuned gain (docs/design.md
+// section 5.6). Only built with Ceres (QUADTUNE_WITH_CERES).
 
 #include <span>
 
-#include "problems/tuning_problem.h"
+#include "quadtune/problems/tuning_problem.h"
 
 namespace quadtune {
 

@@ -1,5 +1,5 @@
 // The automatic-derivative kernels on Jet<double, 3>: see quadrotor_derivative_kernels.h.
-#include "problems/quadrotor_derivative_kernels.h"
+#include "quadtune/problems/quadrotor_derivative_kernels.h"
 
 namespace quadtune {
 QUADTUNE_DERIVATIVE_KERNELS(3);

@@ -2,19 +2,20 @@
 
 // The quadrotor problems' residual form (for least-squares methods): the per-sample tracking
 // errors of the fitness loops, each scaled by 1/sqrt(K). Group g holds loop fitness_loops[g] over
-// the samples j = 1..K, so its sum of squares is J_loop^2 (MODEL.md section 7), and the objective
-// J = sum_g ||r_g||. Templated on the scalar, so ceres::Jet gives the Jacobian.
+// the samples j = 1..K, so its sum of squares is J_loop^2 (docs/model.md section 7), and the
+// objective J = sum_g ||r_g||. Templated on the scalar, so ceres::Jet gives the Jacobian.
 
 #include <cmath>
 #include <span>
 
-#include "problems/quadrotor_simulation.h"
+#include "quadtune/problems/quadrotor_simulation.h"
 
 namespace quadtune {
 
 // The residual count of `loops` over `samples` samples: one group per loop, and with an effort
 // weight lambda > 0 a last group of 4 per sample, lambda (W_i - W_h) / W_h / sqrt(4 K), whose norm
-// is lambda effort (MODEL.md 9.6), so that J + lambda effort is again the sum of the groups' norms.
+// is lambda effort (docs/model.md section 9.6), so that J + lambda effort is again the sum of the
+// groups' norms.
 inline std::size_t residual_count_of(const ModelSettings& settings, std::size_t loops,
                                      std::size_t samples) {
   return (loops + (settings.effort_weight > 0.0 ? 4 : 0)) * samples;

@@ -7,19 +7,19 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include "controllers/decentralized_pid.h"
-#include "plant/flight_simulator.h"
-#include "plant/reference_stream.h"
-#include "plant/simulator.h"
-#include "problems/flight_conditions.h"
-#include "problems/model_settings.h"
+#include "quadtune/controllers/decentralized_pid.h"
+#include "quadtune/plant/flight_simulator.h"
+#include "quadtune/plant/reference_stream.h"
+#include "quadtune/plant/simulator.h"
+#include "quadtune/problems/flight_conditions.h"
+#include "quadtune/problems/model_settings.h"
 
 namespace quadtune {
 
 template <class T>
 using QuadrotorLoop = ClosedLoop<DecentralizedPid<T>>;
 
-// Whether the settings need the flight loop of MODEL.md section 9 (plant/flight_loop.h): a
+// Whether the settings need the flight loop of docs/model.md section 9 (plant/flight_loop.h): a
 // realism setting away from its default, or an effort in the fitness. Otherwise the idealised
 // loop of sections 1-8 (ClosedLoop) flies, which gives the same results, bit for bit, faster.
 inline bool needs_flight_loop(const ModelSettings& settings) {
@@ -80,8 +80,8 @@ SimulationResult<T> simulate_quadrotor(const ModelSettings& settings, const Refe
                         settings.plant.divergence_angle, std::forward<Recorder>(record));
 }
 
-// The same run through the literal 38-state ODE of MODEL.md section 5 (slower; the reference of
-// the idealised loop, so it refuses the realism settings).
+// The same run through the literal 38-state ODE of docs/model.md section 5 (slower; the reference
+// of the idealised loop, so it refuses the realism settings).
 template <class T, class Recorder = NoRecorder>
 SimulationResult<T> simulate_quadrotor_full_ode(const ModelSettings& settings,
                                                 const Trajectory& trajectory,

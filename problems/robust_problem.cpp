@@ -1,12 +1,12 @@
-#include "problems/robust_problem.h"
+#include "quadtune/problems/robust_problem.h"
 
 #include <algorithm>
 #include <stdexcept>
 #include <string>
 
-#include "plant/trajectory.h"
-#include "problems/fitness.h"
-#include "util/join.h"
+#include "quadtune/plant/trajectory.h"
+#include "quadtune/problems/fitness.h"
+#include "quadtune/util/join.h"
 
 namespace quadtune {
 namespace {
@@ -53,7 +53,7 @@ TuningProblemDefinition robust_problem_definition(std::string_view name) {
   return {std::string(name),
           "12 shared gains on " + join_in_words(scenarios) +
               ", J = the mean of J_x + J_y + J_z + J_psi over the " + flights +
-              " (MODEL.md sections 10-11; `quadtune variants " + std::string(name) + "`)",
+              " (docs/model.md sections 10-11; `quadtune variants " + std::string(name) + "`)",
           GainLayout::kShared12,
           {},
           {std::begin(kJointFitnessLoops), std::end(kJointFitnessLoops)},

@@ -1,6 +1,6 @@
 #pragma once
 
-// The robust problems of MODEL.md sections 10 and 11: `robust:S1+S2+...` tunes the 12 gains of
+// The robust problems of docs/model.md sections 10 and 11: `robust:S1+S2+...` tunes the 12 gains of
 // `step` for the mean J over the 16 variants of the training set (problems/variants.h) on each of
 // the listed scenarios, each variant one flight with its settings applied on top of the
 // problem's. A diverged flight counts with its section 7 penalty, so any divergence dominates the
@@ -15,9 +15,9 @@
 #include <string_view>
 #include <vector>
 
-#include "problems/model_settings.h"
-#include "problems/tuning_problem.h"
-#include "problems/variants.h"
+#include "quadtune/problems/model_settings.h"
+#include "quadtune/problems/tuning_problem.h"
+#include "quadtune/problems/variants.h"
 
 namespace quadtune {
 

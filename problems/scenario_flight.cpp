@@ -1,4 +1,4 @@
-#include "problems/scenario_flight.h"
+#include "quadtune/problems/scenario_flight.h"
 
 #include <algorithm>
 
@@ -6,11 +6,11 @@
 #include <optional>
 #include <vector>
 
-#include "controllers/gains.h"
-#include "plant/reference_stream.h"
-#include "plant/trajectory.h"
-#include "problems/fitness.h"
-#include "problems/flight_metrics.h"
+#include "quadtune/controllers/gains.h"
+#include "quadtune/plant/reference_stream.h"
+#include "quadtune/plant/trajectory.h"
+#include "quadtune/problems/fitness.h"
+#include "quadtune/problems/flight_metrics.h"
 
 namespace quadtune {
 namespace {
@@ -23,7 +23,8 @@ nlohmann::json optional_number(const std::optional<double>& v) {
   return v ? number_or_null(*v) : nlohmann::json(nullptr);
 }
 
-// The time series of the x, y, z and psi channels, for the step metrics (MODEL.md 9.6).
+// The time series of the x, y, z and psi channels, for the step metrics (docs/model.md
+// section 9.6).
 struct ChannelSeries {
   std::vector<double> t;
   std::array<std::vector<double>, kReferenceChannels> y;
@@ -39,7 +40,7 @@ struct ChannelSeries {
   }
 };
 
-// MODEL.md 9.6: effort and saturation, and for `step` each channel's step response.
+// docs/model.md section 9.6: effort and saturation, and for `step` each channel's step response.
 nlohmann::ordered_json metrics_json(const SimulationResult<double>& run,
                                     const ChannelSeries* step) {
   nlohmann::ordered_json metrics = {{"effort", number_or_null(run.effort)},
@@ -125,7 +126,8 @@ nlohmann::ordered_json fly_scenario(const std::string& scenario, const FlightGai
   const ReferenceStream references(trajectory, settings.plant.prefilter, settings.plant.dt);
   const LoopGains<double> loop_gains =
       expand_gains(gains.layout, std::span<const double>(gains.values));
-  // The step metrics are for `step` (MODEL.md 9.6), whose raw references are the targets.
+  // The step metrics are for `step` (docs/model.md section 9.6), whose raw references are the
+  // targets.
   std::optional<ChannelSeries> step;
   if (scenario == "step") step.emplace();
   const SimulationResult<double> run =

@@ -12,9 +12,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "controllers/gains.h"
-#include "problems/flight_recording.h"
-#include "problems/model_settings.h"
+#include "quadtune/controllers/gains.h"
+#include "quadtune/problems/flight_recording.h"
+#include "quadtune/problems/model_settings.h"
 
 namespace quadtune {
 
@@ -41,9 +41,9 @@ FlightGains flight_gains(std::span<const double> values);
 
 // Flies `scenario` under `gains` with `settings` (valid, validate() of problems/model_settings.h),
 // handing every sample to `sink` (if set), and returns the --json object but its `version`:
-// scenario, J, rmse, diverged, t_fail, steps, planned_steps, T, dt, gains and metrics (MODEL.md
-// 9.6; for `step` also each channel's step response). Throws std::invalid_argument for an unknown
-// scenario.
+// scenario, J, rmse, diverged, t_fail, steps, planned_steps, T, dt, gains and metrics
+// (docs/model.md section 9.6; for `step` also each channel's step response). Throws
+// std::invalid_argument for an unknown scenario.
 nlohmann::ordered_json fly_scenario(const std::string& scenario, const FlightGains& gains,
                                     const ModelSettings& settings, const FlightSampleSink& sink);
 

@@ -1,15 +1,15 @@
-#include "problems/tuning_problem.h"
+#include "quadtune/problems/tuning_problem.h"
 
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
 
-#include "plant/reference_table_cache.h"
-#include "problems/fitness.h"
-#include "problems/quadrotor_residuals.h"
-#include "problems/quadrotor_simulation.h"
-#include "problems/robust_problem.h"
-#include "problems/variant_batch.h"
+#include "quadtune/plant/reference_table_cache.h"
+#include "quadtune/problems/fitness.h"
+#include "quadtune/problems/quadrotor_residuals.h"
+#include "quadtune/problems/quadrotor_simulation.h"
+#include "quadtune/problems/robust_problem.h"
+#include "quadtune/problems/variant_batch.h"
 
 namespace quadtune {
 

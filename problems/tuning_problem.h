@@ -1,21 +1,21 @@
 #pragma once
 
-// A tuning problem: gains in, J out (MODEL.md section 7). It owns its scenarios' shared reference
-// tables, so evaluations cost only the 18-state closed loop. A robust problem (MODEL.md sections
-// 10 and 11, problems/robust_problem.h) flies one flight per variant of its variant set on each of
-// its scenarios, and its J is their mean; every other problem flies one flight, under its
-// settings, on its one scenario.
+// A tuning problem: gains in, J out (docs/model.md section 7). It owns its scenarios' shared
+// reference tables, so evaluations cost only the 18-state closed loop. A robust problem
+// (docs/model.md sections 10 and 11, problems/robust_problem.h) flies one flight per variant of its
+// variant set on each of its scenarios, and its J is their mean; every other problem flies one
+// flight, under its settings, on its one scenario.
 
 #include <memory>
 #include <span>
 #include <string>
 #include <vector>
 
-#include "plant/reference_table.h"
-#include "plant/simulator.h"
-#include "plant/trajectory.h"
-#include "problems/model_settings.h"
-#include "problems/variants.h"
+#include "quadtune/plant/reference_table.h"
+#include "quadtune/plant/simulator.h"
+#include "quadtune/plant/trajectory.h"
+#include "quadtune/problems/model_settings.h"
+#include "quadtune/problems/variants.h"
 
 namespace quadtune {
 
@@ -27,10 +27,10 @@ struct TuningProblemDefinition {
   // others stay at the paper's values.
   std::vector<int> tuned_gains;
   std::vector<int> fitness_loops;  // J = sum of J_i over these loops
-  // The scenarios flown; more than one only for a robust problem (MODEL.md section 11).
+  // The scenarios flown; more than one only for a robust problem (docs/model.md section 11).
   std::vector<std::string> scenarios = {"step"};
-  // MODEL.md section 10: with a variant set, the fitness is the mean J over its variants on each
-  // scenario, each flown with its assignments applied on top of the problem's settings.
+  // docs/model.md section 10: with a variant set, the fitness is the mean J over its variants on
+  // each scenario, each flown with its assignments applied on top of the problem's settings.
   const VariantSet* variants = nullptr;
 };
 
@@ -66,7 +66,7 @@ class QuadrotorTuningProblem {
   // The run of each flight at x, in flights()' order, as flight_fitness flies them. With
   // `flight_metrics`, a flight whose settings would fly the idealised loop flies the flight loop
   // instead, which gives the same run bit for bit and measures the effort and saturation
-  // (MODEL.md 9.6; a robust problem's flights always do).
+  // (docs/model.md section 9.6; a robust problem's flights always do).
   std::vector<SimulationResult<double>> flight_runs(std::span<const double> x,
                                                     bool flight_metrics = false) const;
 

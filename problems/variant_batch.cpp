@@ -1,12 +1,12 @@
-#include "problems/variant_batch.h"
+#include "quadtune/problems/variant_batch.h"
 
 #include <algorithm>
 #include <array>
 #include <memory>
 #include <stdexcept>
 
-#include "plant/flight_batch_simulator.h"
-#include "problems/quadrotor_simulation.h"
+#include "quadtune/plant/flight_batch_simulator.h"
+#include "quadtune/problems/quadrotor_simulation.h"
 
 namespace quadtune {
 namespace {

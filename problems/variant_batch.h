@@ -1,9 +1,9 @@
 #pragma once
 
 // One set of gains flown under several settings at once, one setting per SIMD lane: the flights
-// of a variant set (MODEL.md section 10), which differ in model error, motor_tau, drag, control
-// delay and their noise and wind tables, side by side (plant/flight_loop.h with the lane type the
-// batch itself). The reference trajectory and the controller are shared.
+// of a variant set (docs/model.md section 10), which differ in model error, motor_tau, drag,
+// control delay and their noise and wind tables, side by side (plant/flight_loop.h with the lane
+// type the batch itself). The reference trajectory and the controller are shared.
 //
 // Each lane's result is the one simulate_quadrotor gives for its settings alone, bit for bit (the
 // same failing step for a diverged flight): every lane's parameters are computed as the single
@@ -14,16 +14,16 @@
 #include <span>
 #include <vector>
 
-#include "controllers/gains.h"
-#include "plant/reference_table.h"
-#include "plant/simulator.h"
-#include "problems/lane_residuals.h"
-#include "problems/model_settings.h"
+#include "quadtune/controllers/gains.h"
+#include "quadtune/plant/reference_table.h"
+#include "quadtune/plant/simulator.h"
+#include "quadtune/problems/lane_residuals.h"
+#include "quadtune/problems/model_settings.h"
 
 namespace quadtune {
 
 // Whether flights under settings a and b can share a batch: they differ at most in what each
-// lane holds for itself (MODEL.md 9.1 motor_tau but not whether the rotors lag, 9.2
+// lane holds for itself (docs/model.md section 9.1 motor_tau but not whether the rotors lag, 9.2
 // control_delay, 9.3-9.4 the noise levels, disturbance_seed, drag, wind and turbulence but not
 // whether there is noise or drag, 9.5 the scales).
 bool can_share_lanes(const ModelSettings& a, const ModelSettings& b);

@@ -1,4 +1,4 @@
-#include "problems/variants.h"
+#include "quadtune/problems/variants.h"
 
 #include <charconv>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "optimizers/random.h"
+#include "quadtune/optimizers/random.h"
 
 namespace quadtune {
 namespace {
@@ -25,8 +25,8 @@ double uniform_below(Random& random, double low, double high) {
   return v < high ? v : std::nextafter(high, low);
 }
 
-// MODEL.md section 10, the table of `flight`, in its order. Every draw comes from `random`, in a
-// fixed order, so the set is a function of its seed alone.
+// docs/model.md section 10, the table of `flight`, in its order. Every draw comes from `random`, in
+// a fixed order, so the set is a function of its seed alone.
 Variant draw_flight_variant(Random& random, std::size_t index) {
   constexpr double kControlDelays[] = {0.0, 0.002, 0.004};  // s, uniform on {0, 2, 4} ms
   Variant v;

@@ -1,6 +1,6 @@
 #pragma once
 
-// Variants and variant sets (MODEL.md section 10): a variant is one set of realism settings
+// Variants and variant sets (docs/model.md section 10): a variant is one set of realism settings
 // (section 9) plus a disturbance_seed, drawn from the distribution `flight`; a variant set is N of
 // them drawn deterministically from a set seed. The training set is what `robust:step` averages
 // over; the test set is what the held-out check flies, and no optimizer ever sees it.
@@ -11,11 +11,11 @@
 #include <utility>
 #include <vector>
 
-#include "problems/model_settings.h"
+#include "quadtune/problems/model_settings.h"
 
 namespace quadtune {
 
-// One draw of MODEL.md section 10's distribution `flight`.
+// One draw of docs/model.md section 10's distribution `flight`.
 struct Variant {
   std::size_t index = 0;  // 0-based within its set
   // Every setting the variant changes, disturbance_seed included, as `--set name=value` text.

@@ -1,11 +1,11 @@
-#include "reports/analysis.h"
+#include "quadtune/reports/analysis.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-#include "reports/statistics.h"
+#include "quadtune/reports/statistics.h"
 
 namespace quadtune::reports {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
 
-// The numbers of the report for one problem (DESIGN.md section 7), computed from the records with
+// The numbers of the report for one problem (docs/reports.md), computed from the records with
 // the statistics of reports/statistics.h, reports/significance.h and reports/runtime_profiles.h.
 // The tables, figures and findings are all drawn from these.
 
@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "reports/benchmark_data.h"
-#include "reports/campaign_data.h"
-#include "reports/costs.h"
-#include "reports/evaluation_timer.h"
-#include "reports/reference_optima.h"
-#include "reports/runtime_profiles.h"
-#include "reports/significance.h"
+#include "quadtune/reports/benchmark_data.h"
+#include "quadtune/reports/campaign_data.h"
+#include "quadtune/reports/costs.h"
+#include "quadtune/reports/evaluation_timer.h"
+#include "quadtune/reports/reference_optima.h"
+#include "quadtune/reports/runtime_profiles.h"
+#include "quadtune/reports/significance.h"
 
 namespace quadtune::reports {
 
@@ -119,8 +119,8 @@ struct CrossProblemRanking {
 std::optional<CrossProblemRanking> rank_across_problems(const std::vector<ProblemAnalysis>& all);
 
 // A run's final J as the statistics use it: a record without a finite J counts as worse than every
-// diverged run (whose J is at most penalty + 1, MODEL.md section 7), so that quantiles and ranks
-// stay defined.
+// diverged run (whose J is at most penalty + 1, docs/model.md section 7), so that quantiles and
+// ranks stay defined.
 double rankable(double final_j);
 
 }  // namespace quadtune::reports

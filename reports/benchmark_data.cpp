@@ -1,4 +1,4 @@
-#include "reports/benchmark_data.h"
+#include "quadtune/reports/benchmark_data.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,8 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "util/file_text.h"
-#include "util/json_text.h"
+#include "quadtune/util/file_text.h"
+#include "quadtune/util/json_text.h"
 
 namespace quadtune::reports {
 namespace {

@@ -1,7 +1,7 @@
 #pragma once
 
 // Google Benchmark JSON from quadtune-bench (`--benchmark_out=F --benchmark_out_format=json`, see
-// bench/quadtune_bench.cpp): the measurements the cost table uses.
+// benchmarks/quadtune_bench.cpp): the measurements the cost table uses.
 
 #include <filesystem>
 #include <map>

@@ -23,8 +23,8 @@
 #include <map>
 #include <stdexcept>
 
-#include "reports/export_runs.h"
-#include "reports/format.h"
+#include "quadtune/reports/export_runs.h"
+#include "quadtune/reports/format.h"
 
 namespace quadtune::reports {
 namespace {

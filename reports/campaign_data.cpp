@@ -1,4 +1,4 @@
-#include "reports/campaign_data.h"
+#include "quadtune/reports/campaign_data.h"
 
 #include <cmath>
 #include <limits>
@@ -6,8 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "util/file_text.h"
-#include "util/json_text.h"
+#include "quadtune/util/file_text.h"
+#include "quadtune/util/json_text.h"
 
 namespace quadtune::reports {
 namespace {

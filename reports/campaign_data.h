@@ -1,7 +1,7 @@
 #pragma once
 
 // A campaign directory as the report reads it: DIR/campaign.json (the resolved config and its
-// provenance) and DIR/results.jsonl (one result record per line, DESIGN.md section 6). Fields the
+// provenance) and DIR/results.jsonl (one result record per line, docs/cli.md). Fields the
 // report does not know are ignored.
 
 #include <filesystem>
@@ -13,13 +13,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "reports/held_out_data.h"
-#include "reports/mo_data.h"
+#include "quadtune/reports/held_out_data.h"
+#include "quadtune/reports/mo_data.h"
 
 namespace quadtune::reports {
 
-// MODEL.md section 7: a diverged run scores this penalty plus (T - t_f) / T, so any J at or above
-// it marks a diverged point.
+// docs/model.md section 7: a diverged run scores this penalty plus (T - t_f) / T, so any J at or
+// above it marks a diverged point.
 inline constexpr double kDivergencePenalty = 1e3;
 
 // A record's cost (campaign/result_record.h): the optimizer's own CPU time outside evaluations and

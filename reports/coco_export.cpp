@@ -17,8 +17,8 @@
 #include <map>
 #include <set>
 
-#include "reports/export_runs.h"
-#include "reports/runtime_profiles.h"
+#include "quadtune/reports/export_runs.h"
+#include "quadtune/reports/runtime_profiles.h"
 
 namespace quadtune::reports {
 namespace {

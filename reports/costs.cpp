@@ -1,13 +1,13 @@
-#include "reports/costs.h"
+#include "quadtune/reports/costs.h"
 
 #include <stdexcept>
 
-#include "reports/statistics.h"
+#include "quadtune/reports/statistics.h"
 
 namespace quadtune::reports {
 namespace {
 
-// The quadtune-bench benchmarks (bench/quadtune_bench.cpp) that time one problem's paths, each
+// The quadtune-bench benchmarks (benchmarks/quadtune_bench.cpp) that time one problem's paths, each
 // with a counter s_per_eval in seconds per point.
 struct Benchmarked {
   const char* problem;

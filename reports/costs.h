@@ -1,9 +1,9 @@
 #pragma once
 
-// Costs that belong to the optimizer (issue 21): a run's cost is its optimizer's own CPU time
-// outside evaluations (the record's cost field, campaign/result_record.h) plus, for the points it
-// sent down each evaluation path, the problem's own cost per point on that path, from Google
-// Benchmark JSON where it measured the problem and else timed once by the report
+// Costs that belong to the optimizer (docs/reports.md, cost): a run's cost is its optimizer's own
+// CPU time outside evaluations (the record's cost field, campaign/result_record.h) plus, for the
+// points it sent down each evaluation path, the problem's own cost per point on that path, from
+// Google Benchmark JSON where it measured the problem and else timed once by the report
 // (reports/evaluation_timer.h). Neither depends on what else the campaign ran beside the cell, as
 // wall_s does (lane sharing, robust cells on the same cores), so wall_s is context only.
 
@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "reports/benchmark_data.h"
-#include "reports/campaign_data.h"
-#include "reports/evaluation_timer.h"
+#include "quadtune/reports/benchmark_data.h"
+#include "quadtune/reports/campaign_data.h"
+#include "quadtune/reports/evaluation_timer.h"
 
 namespace quadtune::reports {
 

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "reports/export_runs.h"
+#include "quadtune/reports/export_runs.h"
 
 namespace quadtune::reports {
 namespace {

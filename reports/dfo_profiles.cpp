@@ -1,4 +1,4 @@
-#include "reports/dfo_profiles.h"
+#include "quadtune/reports/dfo_profiles.h"
 
 #include <algorithm>
 #include <cmath>

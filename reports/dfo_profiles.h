@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "reports/runtime_profiles.h"
+#include "quadtune/reports/runtime_profiles.h"
 
 namespace quadtune::reports {
 

@@ -1,4 +1,4 @@
-#include "reports/document.h"
+#include "quadtune/reports/document.h"
 
 #include <cctype>
 #include <set>

@@ -1,9 +1,9 @@
 #pragma once
 
 // What the report needs to know of a problem's own cost, declared here so that reports/ never
-// includes a problem header (DESIGN.md section 2): cli/report_flights.h implements it by timing
-// the problem's callbacks a few times. The cost table sets these beside each optimizer's own CPU
-// time from its records (reports/costs.h).
+// includes a problem header (docs/design.md section 2): cli/report_flights.h implements it by
+// timing the problem's callbacks a few times. The cost table sets these beside each optimizer's own
+// CPU time from its records (reports/costs.h).
 
 #include <cstddef>
 #include <optional>

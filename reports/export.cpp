@@ -1,10 +1,10 @@
-#include "reports/export.h"
+#include "quadtune/reports/export.h"
 
 #include <stdexcept>
 
-#include "reports/campaign_data.h"
-#include "reports/export_runs.h"
-#include "reports/staging_dir.h"
+#include "quadtune/reports/campaign_data.h"
+#include "quadtune/reports/export_runs.h"
+#include "quadtune/reports/staging_dir.h"
 
 namespace quadtune::reports {
 namespace {

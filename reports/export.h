@@ -1,7 +1,7 @@
 #pragma once
 
 // `quadtune export DIR --format ioh|coco|csv --out OUTDIR`: a campaign's runs in the formats the
-// field's tools read (DESIGN.md section 5; shared notes benchmark-formats.md):
+// field's tools read (docs/cli.md; docs/reports.md, exports):
 //   ioh   IOHexperimenter's Analyzer logger format (v0.3), which IOHanalyzer reads: one folder per
 //         optimizer, each with a JSON per problem and a .dat per (problem, dimension);
 //   coco  COCO's bbob-new2 format (.info, .dat, .tdat), which cocopp reads: one folder per
@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "reports/reference_optima.h"
+#include "quadtune/reports/reference_optima.h"
 
 namespace quadtune::reports {
 

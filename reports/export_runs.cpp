@@ -1,4 +1,4 @@
-#include "reports/export_runs.h"
+#include "quadtune/reports/export_runs.h"
 
 #include <cctype>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <set>
 #include <stdexcept>
 
-#include "reports/format.h"
-#include "util/file_text.h"
+#include "quadtune/reports/format.h"
+#include "quadtune/util/file_text.h"
 
 namespace quadtune::reports {
 

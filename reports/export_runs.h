@@ -11,8 +11,8 @@
 #include <utility>
 #include <vector>
 
-#include "reports/campaign_data.h"
-#include "reports/reference_optima.h"
+#include "quadtune/reports/campaign_data.h"
+#include "quadtune/reports/reference_optima.h"
 
 namespace quadtune::reports {
 

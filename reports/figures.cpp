@@ -1,11 +1,11 @@
-#include "reports/figures.h"
+#include "quadtune/reports/figures.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
-#include "reports/statistics.h"
+#include "quadtune/reports/statistics.h"
 
 namespace quadtune::reports {
 namespace {

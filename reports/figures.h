@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "reports/flight_traces.h"
-#include "reports/gnuplot.h"
-#include "reports/runtime_profiles.h"
+#include "quadtune/reports/flight_traces.h"
+#include "quadtune/reports/gnuplot.h"
+#include "quadtune/reports/runtime_profiles.h"
 
 namespace quadtune::reports {
 

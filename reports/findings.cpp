@@ -1,12 +1,12 @@
-#include "reports/findings.h"
+#include "quadtune/reports/findings.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
 
-#include "reports/format.h"
-#include "reports/tables.h"
+#include "quadtune/reports/format.h"
+#include "quadtune/reports/tables.h"
 
 namespace quadtune::reports {
 namespace {

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "reports/analysis.h"
-#include "reports/flights.h"
-#include "reports/profile_sets.h"
+#include "quadtune/reports/analysis.h"
+#include "quadtune/reports/flights.h"
+#include "quadtune/reports/profile_sets.h"
 
 namespace quadtune::reports {
 

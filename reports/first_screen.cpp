@@ -1,11 +1,11 @@
-#include "reports/first_screen.h"
+#include "quadtune/reports/first_screen.h"
 
 #include <cmath>
 #include <limits>
 
-#include "reports/findings.h"
-#include "reports/format.h"
-#include "reports/robustness_sections.h"
+#include "quadtune/reports/findings.h"
+#include "quadtune/reports/format.h"
+#include "quadtune/reports/robustness_sections.h"
 
 namespace quadtune::reports {
 namespace {

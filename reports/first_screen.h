@@ -1,6 +1,6 @@
 #pragma once
 
-// The page's first screen (issue 21): per problem, who is best, by how much, whether that is
+// The page's first screen (docs/reports.md): per problem, who is best, by how much, whether that is
 // significant, at what cost, and whether the best's gains survive the test set; then one short
 // sentence per finding. Everything is drawn from the analyses the sections use.
 
@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "reports/analysis.h"
-#include "reports/document.h"
-#include "reports/robustness.h"
+#include "quadtune/reports/analysis.h"
+#include "quadtune/reports/document.h"
+#include "quadtune/reports/robustness.h"
 
 namespace quadtune::reports {
 

@@ -1,7 +1,7 @@
 #pragma once
 
 // What the report needs from the plant, declared here so that reports/ never includes a plant or
-// benchmark header (DESIGN.md section 2): cli/report_flights.h implements it with the
+// benchmark header (docs/design.md section 2): cli/report_flights.h implements it with the
 // simulation the tuning problems use.
 
 #include <span>
@@ -20,7 +20,7 @@ struct FlightTrace {
   std::vector<double> x, y, z;                  // position, m
   std::vector<double> x_ref, y_ref, z_ref;      // prefiltered references, m
   double j = 0.0;         // J = J_x + J_y + J_z + J_psi, the penalty when diverged
-  bool diverged = false;  // MODEL.md section 5
+  bool diverged = false;  // docs/model.md section 5
   double failure_time = 0.0;
 };
 
@@ -31,7 +31,7 @@ class FlightSimulator {
   // Throws std::invalid_argument for an unknown problem or scenario or a wrong gain count.
   virtual FlightTrace fly(const std::string& problem, std::span<const double> best_gains,
                           const std::string& scenario) const = 0;
-  // The paper's gains (MODEL.md section 8) flown on `scenario`.
+  // The paper's gains (docs/model.md section 8) flown on `scenario`.
   virtual FlightTrace fly_paper_gains(const std::string& scenario) const = 0;
 };
 

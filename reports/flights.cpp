@@ -1,8 +1,8 @@
-#include "reports/flights.h"
+#include "quadtune/reports/flights.h"
 
 #include <stdexcept>
 
-#include "reports/figures.h"
+#include "quadtune/reports/figures.h"
 
 namespace quadtune::reports {
 

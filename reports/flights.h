@@ -1,15 +1,15 @@
 #pragma once
 
 // The best gains of each optimizer on one problem (its best record over seeds), and the paper's
-// gains, flown once, nominally, on the training trajectory and the paper's others (MODEL.md
+// gains, flown once, nominally, on the training trajectory and the paper's others (docs/model.md
 // section 6) for the table of the paper's trajectories and the paper's figures.
 
 #include <map>
 #include <string>
 #include <vector>
 
-#include "reports/analysis.h"
-#include "reports/flight_traces.h"
+#include "quadtune/reports/analysis.h"
+#include "quadtune/reports/flight_traces.h"
 
 namespace quadtune::reports {
 

@@ -1,11 +1,11 @@
-#include "reports/format.h"
+#include "quadtune/reports/format.h"
 
 #include <cctype>
 
 #include <cmath>
 #include <cstdio>
 
-#include "reports/campaign_data.h"
+#include "quadtune/reports/campaign_data.h"
 
 namespace quadtune::reports {
 

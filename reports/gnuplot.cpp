@@ -1,4 +1,4 @@
-#include "reports/gnuplot.h"
+#include "quadtune/reports/gnuplot.h"
 
 #include <sys/wait.h>
 
@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "util/file_text.h"
+#include "quadtune/util/file_text.h"
 
 namespace quadtune::reports {
 namespace {

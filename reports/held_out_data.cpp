@@ -1,4 +1,4 @@
-#include "reports/held_out_data.h"
+#include "quadtune/reports/held_out_data.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,8 +1,9 @@
 #pragma once
 
-// A result record's `held_out` object (MODEL.md section 10; the schema agreed in the campaign's
-// record writer): the run's best gains flown on the test set, 32 variants of the distribution
-// `flight` on step, figure8, helix and square. The report's robustness part reads only this.
+// A result record's `held_out` object (docs/model.md section 10; the schema agreed in the
+// campaign's record writer): the run's best gains flown on the test set, 32 variants of the
+// distribution `flight` on step, figure8, helix and square. The report's robustness part reads only
+// this.
 
 #include <optional>
 #include <string>

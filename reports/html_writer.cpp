@@ -1,4 +1,4 @@
-#include "reports/html_writer.h"
+#include "quadtune/reports/html_writer.h"
 
 #include <sstream>
 

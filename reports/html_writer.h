@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "reports/document.h"
+#include "quadtune/reports/document.h"
 
 namespace quadtune::reports {
 

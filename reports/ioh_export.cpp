@@ -1,5 +1,5 @@
 // The IOHprofiler export (reports/export.h): the Analyzer logger's format of IOHexperimenter
-// v0.3 (include/ioh/logger/analyzer.hpp), as the fixture in shared/fixtures/ioh-analyzer shows
+// v0.3 (include/ioh/logger/analyzer.hpp), as the fixture in tests/fixtures/ioh-analyzer shows
 // it, for IOHanalyzer's reader (R/readFiles.R, read_IOH_v1plus):
 //   <optimizer>/IOHprofiler_f<id>_<name>.json                  one per problem (function)
 //   <optimizer>/data_f<id>_<name>/IOHprofiler_f<id>_DIM<n>.dat   one per (problem, dimension)
@@ -11,7 +11,7 @@
 #include <cstdio>
 #include <map>
 
-#include "reports/export_runs.h"
+#include "quadtune/reports/export_runs.h"
 
 namespace quadtune::reports {
 namespace {

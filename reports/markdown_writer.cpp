@@ -1,4 +1,4 @@
-#include "reports/markdown_writer.h"
+#include "quadtune/reports/markdown_writer.h"
 
 #include <sstream>
 

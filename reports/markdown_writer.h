@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "reports/document.h"
+#include "quadtune/reports/document.h"
 
 namespace quadtune::reports {
 

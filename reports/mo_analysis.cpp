@@ -1,4 +1,4 @@
-#include "reports/mo_analysis.h"
+#include "quadtune/reports/mo_analysis.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "reports/statistics.h"
+#include "quadtune/reports/statistics.h"
 
 namespace quadtune::reports {
 namespace {

@@ -15,7 +15,8 @@
 //     suites", 2016; cocopp): the gap of a run after t evaluations is the reference front's
 //     hypervolume minus the run's, and the ECDF is the fraction of (run, target) pairs with the gap
 //     at or below the target, over targets 10^0 down to 10^-3 (5 a decade);
-//   - the held-out test (MODEL.md section 10) of the front's three points: per optimizer and point,
+//   - the held-out test (docs/model.md section 10) of the front's three points: per optimizer and
+//   point,
 //     the median failure rate over the runs and the median survivors' mean J.
 
 #include <array>
@@ -23,9 +24,9 @@
 #include <string>
 #include <vector>
 
-#include "reports/analysis.h"
-#include "reports/campaign_data.h"
-#include "reports/runtime_profiles.h"
+#include "quadtune/reports/analysis.h"
+#include "quadtune/reports/campaign_data.h"
+#include "quadtune/reports/runtime_profiles.h"
 
 namespace quadtune::reports {
 

@@ -1,4 +1,4 @@
-#include "reports/mo_data.h"
+#include "quadtune/reports/mo_data.h"
 
 #include <cmath>
 #include <limits>

@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "reports/held_out_data.h"
+#include "quadtune/reports/held_out_data.h"
 
 namespace quadtune::reports {
 

@@ -1,14 +1,14 @@
-#include "reports/mo_sections.h"
+#include "quadtune/reports/mo_sections.h"
 
-#include "reports/significance.h"
+#include "quadtune/reports/significance.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "reports/format.h"
-#include "reports/statistics.h"
-#include "reports/tables.h"
+#include "quadtune/reports/format.h"
+#include "quadtune/reports/statistics.h"
+#include "quadtune/reports/tables.h"
 
 namespace quadtune::reports {
 namespace {

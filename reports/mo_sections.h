@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "reports/document.h"
-#include "reports/figures.h"
-#include "reports/mo_analysis.h"
+#include "quadtune/reports/document.h"
+#include "quadtune/reports/figures.h"
+#include "quadtune/reports/mo_analysis.h"
 
 namespace quadtune::reports {
 

@@ -1,4 +1,4 @@
-#include "reports/profile_sets.h"
+#include "quadtune/reports/profile_sets.h"
 
 #include <map>
 #include <utility>

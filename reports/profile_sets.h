@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "reports/campaign_data.h"
-#include "reports/dfo_profiles.h"
+#include "quadtune/reports/campaign_data.h"
+#include "quadtune/reports/dfo_profiles.h"
 
 namespace quadtune::reports {
 

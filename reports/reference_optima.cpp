@@ -1,4 +1,4 @@
-#include "reports/reference_optima.h"
+#include "quadtune/reports/reference_optima.h"
 
 #include <algorithm>
 #include <charconv>

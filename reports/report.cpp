@@ -1,4 +1,4 @@
-#include "reports/report.h"
+#include "quadtune/reports/report.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,26 +8,26 @@
 #include <optional>
 #include <stdexcept>
 
-#include "reports/analysis.h"
-#include "reports/benchmark_data.h"
-#include "reports/campaign_data.h"
-#include "reports/figures.h"
-#include "reports/findings.h"
-#include "reports/first_screen.h"
-#include "reports/flights.h"
-#include "reports/format.h"
-#include "reports/gnuplot.h"
-#include "reports/html_writer.h"
-#include "reports/markdown_writer.h"
-#include "reports/mo_analysis.h"
-#include "reports/mo_sections.h"
-#include "reports/profile_sets.h"
-#include "reports/robustness.h"
-#include "reports/robustness_sections.h"
-#include "reports/staging_dir.h"
-#include "reports/tables.h"
-#include "util/file_text.h"
-#include "util/join.h"
+#include "quadtune/reports/analysis.h"
+#include "quadtune/reports/benchmark_data.h"
+#include "quadtune/reports/campaign_data.h"
+#include "quadtune/reports/figures.h"
+#include "quadtune/reports/findings.h"
+#include "quadtune/reports/first_screen.h"
+#include "quadtune/reports/flights.h"
+#include "quadtune/reports/format.h"
+#include "quadtune/reports/gnuplot.h"
+#include "quadtune/reports/html_writer.h"
+#include "quadtune/reports/markdown_writer.h"
+#include "quadtune/reports/mo_analysis.h"
+#include "quadtune/reports/mo_sections.h"
+#include "quadtune/reports/profile_sets.h"
+#include "quadtune/reports/robustness.h"
+#include "quadtune/reports/robustness_sections.h"
+#include "quadtune/reports/staging_dir.h"
+#include "quadtune/reports/tables.h"
+#include "quadtune/util/file_text.h"
+#include "quadtune/util/join.h"
 
 namespace quadtune::reports {
 namespace {

@@ -1,7 +1,7 @@
 #pragma once
 
 // `quadtune report`: reads a campaign directory (and optionally Google Benchmark JSON) and writes
-// REPORTDIR/index.html, REPORTDIR/report.md and REPORTDIR/figures/*.svg (DESIGN.md section 7).
+// REPORTDIR/index.html, REPORTDIR/report.md and REPORTDIR/figures/*.svg (docs/reports.md).
 // The report is assembled in a sibling folder and renamed into place only when complete, so a
 // failure never leaves half a report.
 
@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "reports/evaluation_timer.h"
-#include "reports/flight_traces.h"
+#include "quadtune/reports/evaluation_timer.h"
+#include "quadtune/reports/flight_traces.h"
 
 namespace quadtune::reports {
 

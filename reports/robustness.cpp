@@ -1,10 +1,10 @@
-#include "reports/robustness.h"
+#include "quadtune/reports/robustness.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "reports/statistics.h"
+#include "quadtune/reports/statistics.h"
 
 namespace quadtune::reports {
 namespace {

@@ -1,6 +1,6 @@
 #pragma once
 
-// The numbers of the report's robustness part (MODEL.md section 10, DESIGN.md section 7): per
+// The numbers of the report's robustness part (docs/model.md section 10, docs/reports.md): per
 // problem, the optimizers ranked on the test set over seeds, by the median failure rate over the
 // 128 test flights first and then by the median of the survivors' mean J, each with a rank-sum
 // test against the problem's baseline, Holm-corrected; per trajectory the failure rate, J, effort
@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "reports/campaign_data.h"
-#include "reports/significance.h"
-#include "reports/statistics.h"
+#include "quadtune/reports/campaign_data.h"
+#include "quadtune/reports/significance.h"
+#include "quadtune/reports/statistics.h"
 
 namespace quadtune::reports {
 
@@ -24,7 +24,7 @@ bool is_robust_problem(const std::string& problem);
 bool is_training_problem(const std::string& problem);
 
 // The median (type 7, as reports/statistics.h) with a null (no survivor) ranking after every
-// number (INTERFACES.md section 2): nullopt where the median reaches a null; nullopt when empty.
+// number (docs/cli.md, result record): nullopt where the median reaches a null; nullopt when empty.
 std::optional<double> median_nulls_last(const std::vector<std::optional<double>>& values);
 // The median of the numbers alone, nullopt when there is none.
 std::optional<double> median_of_present(const std::vector<std::optional<double>>& values);
@@ -68,8 +68,8 @@ struct ProblemRobustness {
   const OptimizerRobustness* find(const std::string& optimizer) const;
 };
 
-// The ranking as MODEL.md section 10 orders it: the median failure rate, then the median mean J
-// (a null after every number), then the campaign's order.
+// The ranking as docs/model.md section 10 orders it: the median failure rate, then the median mean
+// J (a null after every number), then the campaign's order.
 bool ranks_before(const OptimizerRobustness& a, const OptimizerRobustness& b);
 
 // nullopt when no record of `problem` holds held_out (an older campaign, or not a quadrotor one).

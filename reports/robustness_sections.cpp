@@ -1,11 +1,11 @@
-#include "reports/robustness_sections.h"
+#include "quadtune/reports/robustness_sections.h"
 
 #include <algorithm>
 #include <functional>
 
-#include "reports/findings.h"
-#include "reports/format.h"
-#include "reports/tables.h"
+#include "quadtune/reports/findings.h"
+#include "quadtune/reports/format.h"
+#include "quadtune/reports/tables.h"
 
 namespace quadtune::reports {
 namespace {
@@ -78,7 +78,8 @@ std::string rate_with_interval(double rate, const Interval& i) {
 Table robustness_ranking_table(const ProblemRobustness& r) {
   Table t;
   t.caption =
-      "Ranked on the test set (MODEL.md section 10): the median over seeds of the failure rate "
+      "Ranked on the test set (docs/model.md section 10): the median over seeds of the failure "
+      "rate "
       "over all test flights (with a 95% bootstrap interval over the seeds) first, then the "
       "median of the survivors' mean J over the trajectories (a seed with no survivor on some "
       "trajectory has none, and ranks after every number). Each criterion has its own two-sided "
@@ -121,7 +122,8 @@ Table effort_table(const ProblemRobustness& r) {
   Table t = per_trajectory_table(
       r,
       "Effort (RMS of (W_i - W_h) / W_h) and saturation (the share of samples with a commanded "
-      "W_i^2 outside [0, W_max^2]), MODEL.md section 9.6: each the survivors' mean, median over "
+      "W_i^2 outside [0, W_max^2]), docs/model.md section 9.6: each the survivors' mean, median "
+      "over "
       "the seeds that have survivors on the trajectory.",
       [](const TrajectoryRobustness& x) -> std::string {
         if (!x.median_effort) return kNoSurvivor;
@@ -317,7 +319,8 @@ std::vector<Section> robustness_sections(const ProblemRobustness& r) {
   ranking.notes.push_back(
       "Each run's best gains flown on the test set, which no optimizer sees in training: " +
       std::to_string(r.variants) + " variants of the distribution " + r.distribution +
-      " (MODEL.md section 10: motor lag, control delay, sensor noise, wind and model error), set "
+      " (docs/model.md section 10: motor lag, control delay, sensor noise, wind and model error), "
+      "set "
       "seed " +
       std::to_string(r.set_seed) + ", on each of " + list_names(r.trajectories) +
       ". A flight fails when it diverges; J statistics are over the survivors, without the "
@@ -362,7 +365,7 @@ Section training_section(const TrainingComparison& c) {
             {}};
   s.notes.push_back(
       "Which training finds gains that fly: the robust problems train on the training set of "
-      "MODEL.md section 10 (16 variants of the distribution flight, set seed 1) on their "
+      "docs/model.md section 10 (16 variants of the distribution flight, set seed 1) on their "
       "scenarios, step on the idealised flight alone. All are judged on the same " +
       std::to_string(first.robustness->variants) + " test variants (set seed " +
       std::to_string(first.robustness->set_seed) + ") on " +

@@ -1,15 +1,15 @@
 #pragma once
 
-// The report's robustness part (DESIGN.md section 7) as sections: its tables and the findings that
+// The report's robustness part (docs/reports.md) as sections: its tables and the findings that
 // open their headings, from the numbers of reports/robustness.h. report.cpp adds the box plot.
 
 #include <map>
 #include <string>
 #include <vector>
 
-#include "reports/document.h"
-#include "reports/figures.h"
-#include "reports/robustness.h"
+#include "quadtune/reports/document.h"
+#include "quadtune/reports/figures.h"
+#include "quadtune/reports/robustness.h"
 
 namespace quadtune::reports {
 

@@ -1,4 +1,4 @@
-#include "reports/runtime_profiles.h"
+#include "quadtune/reports/runtime_profiles.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "reports/statistics.h"
+#include "quadtune/reports/statistics.h"
 
 namespace quadtune::reports {
 namespace {

@@ -3,7 +3,7 @@
 // Fixed-target and fixed-budget views of optimizer runs, after COCO (Hansen et al., "COCO: a
 // platform for comparing continuous optimizers in a black-box setting", 2021): hitting times,
 // the expected running time ERT, runtime ECDFs and best-so-far curves. A run is its history of
-// improvements, as in the result record (DESIGN.md section 6).
+// improvements, as in the result record (docs/cli.md).
 
 #include <cstddef>
 #include <optional>

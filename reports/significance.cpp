@@ -1,10 +1,10 @@
-#include "reports/significance.h"
+#include "quadtune/reports/significance.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "reports/format.h"
-#include "reports/statistics.h"
+#include "quadtune/reports/format.h"
+#include "quadtune/reports/statistics.h"
 
 namespace quadtune::reports {
 

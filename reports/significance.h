@@ -1,10 +1,10 @@
 #pragma once
 
-// The report's hypothesis tests and what they can show (DESIGN.md section 7): two-sided rank-sum
+// The report's hypothesis tests and what they can show (docs/reports.md): two-sided rank-sum
 // tests of optimizers against a baseline or of every pair, Holm-corrected over the family; the
-// significance floor that the seeds allow (issue 20: with n seeds per optimizer and k corrected
-// comparisons the smallest exact p is k 2 / C(2n, n), so too few seeds can separate nothing); and
-// p-values in words.
+// significance floor that the seeds allow (docs/reports.md: with n seeds per optimizer and k
+// corrected comparisons the smallest exact p is k 2 / C(2n, n), so too few seeds can separate
+// nothing); and p-values in words.
 
 #include <cstddef>
 #include <optional>

@@ -1,4 +1,4 @@
-#include "reports/staging_dir.h"
+#include "quadtune/reports/staging_dir.h"
 
 #include <unistd.h>
 

@@ -1,4 +1,4 @@
-#include "reports/statistics.h"
+#include "quadtune/reports/statistics.h"
 
 #include <algorithm>
 #include <cmath>

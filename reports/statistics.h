@@ -1,6 +1,6 @@
 #pragma once
 
-// Descriptive statistics and the hypothesis tests of the report (DESIGN.md section 7): quantiles,
+// Descriptive statistics and the hypothesis tests of the report (docs/reports.md): quantiles,
 // the two-sided Mann-Whitney rank-sum test, Holm's step-down correction and Friedman's test.
 // Depends on nothing but the standard library.
 

@@ -1,9 +1,9 @@
-#include "reports/tables.h"
+#include "quadtune/reports/tables.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "reports/format.h"
+#include "quadtune/reports/format.h"
 
 namespace quadtune::reports {
 namespace {
@@ -94,7 +94,8 @@ void drop_empty_rows(Table& t, const std::vector<std::string>& empty) {
 Table accuracy_table(const ProblemAnalysis& a) {
   Table t;
   t.caption = "Final J over seeds (lower is better), by median; a best point is diverged at J >= " +
-              format_number(kDivergencePenalty) + " (MODEL.md section 7) or without a finite J.";
+              format_number(kDivergencePenalty) +
+              " (docs/model.md section 7) or without a finite J.";
   t.header = {"optimizer", "runs", "median J", "IQR", "best J", "worst J", "diverged best points"};
   for (const OptimizerResults* o : a.by_median()) {
     const AccuracySummary& s = o->accuracy;

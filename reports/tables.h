@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "reports/analysis.h"
-#include "reports/document.h"
-#include "reports/flights.h"
+#include "quadtune/reports/analysis.h"
+#include "quadtune/reports/document.h"
+#include "quadtune/reports/flights.h"
 
 namespace quadtune::reports {
 

@@ -74,13 +74,20 @@ gtest_discover_tests(quadtune-tests DISCOVERY_TIMEOUT 60)
 # The report's tests run the quadtune tool, which must be built first.
 add_dependencies(quadtune-tests quadtune_cli)
 
-# An optimizer written out of tree against the installed package (README: "Your own optimizer").
+# An optimizer written out of tree against the installed package (docs/optimizers.md, out of tree).
 add_test(NAME OutOfTree.CompassSearchOnSphere
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSANITIZE=${QUADTUNE_SANITIZE}
           -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/out_of_tree
           -P ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree/run_test.cmake)
 set_tests_properties(OutOfTree.CompassSearchOnSphere PROPERTIES TIMEOUT 300)
+# The same project against the build tree's package (-Dquadtune_DIR=build).
+add_test(NAME OutOfTree.AgainstTheBuildTree
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSANITIZE=${QUADTUNE_SANITIZE}
+          -DBUILD_TREE=ON -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/out_of_tree_build_tree
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree/run_test.cmake)
+set_tests_properties(OutOfTree.AgainstTheBuildTree PROPERTIES TIMEOUT 300)
 
 # Only optimizers/pagmo_adapter.cpp, compiled without AVX, may include pagmo (the Eigen alignment
 # trap, optimizers/pagmo_optimizer.h).
@@ -148,13 +155,8 @@ add_test(NAME Docs.TablesAreQuadtuneListMarkdown
           -DCOMPARE=${QUADTUNE_COMPARE_DOCS} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/docs
           -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/list_markdown.cmake)
 
-# No tracked file names a path outside the repository (docs/development.md). Off until every
-# reference points into docs/.
-option(QUADTUNE_CHECK_OUTSIDE_PATHS "Test that no tracked file names a path outside the repository"
-       OFF)
-if(QUADTUNE_CHECK_OUTSIDE_PATHS)
-  add_test(NAME Docs.NoPathOutsideTheRepository
-    COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/no_outside_paths.cmake)
-  set_tests_properties(Docs.NoPathOutsideTheRepository PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
-endif()
+# No tracked file names a path outside the repository (docs/development.md).
+add_test(NAME Docs.NoPathOutsideTheRepository
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/docs/no_outside_paths.cmake)
+set_tests_properties(Docs.NoPathOutsideTheRepository PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optimizers/registry.h"
+#include "quadtune/optimizers/registry.h"
 
 namespace quadtune::testing {
 

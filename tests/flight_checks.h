@@ -9,7 +9,7 @@
 #include <cstring>
 #include <string>
 
-#include "plant/simulator.h"
+#include "quadtune/plant/simulator.h"
 
 namespace quadtune::testing {
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "optimizers/registry.h"
+#include "quadtune/optimizers/registry.h"
 
 namespace quadtune::testing {
 

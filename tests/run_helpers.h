@@ -7,8 +7,8 @@
 #include <limits>
 #include <vector>
 
-#include "optimizers/observers.h"
-#include "optimizers/summary.h"
+#include "quadtune/optimizers/observers.h"
+#include "quadtune/optimizers/summary.h"
 
 namespace quadtune::testing {
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "optimizers/registry.h"
-#include "util/join.h"
+#include "quadtune/optimizers/registry.h"
+#include "quadtune/util/join.h"
 
 namespace quadtune::testing {
 

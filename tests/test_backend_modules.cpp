@@ -13,8 +13,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "campaign/tuning_run.h"
-#include "optimizers/registry.h"
+#include "quadtune/campaign/tuning_run.h"
+#include "quadtune/optimizers/registry.h"
 #include "tests/cli_runner.h"
 
 namespace quadtune {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "optimizers/bat.h"
+#include "quadtune/optimizers/bat.h"
 
 namespace quadtune {
 namespace {

@@ -16,11 +16,11 @@
 #include <tuple>
 #include <vector>
 
-#include "plant/batch_simulator.h"
-#include "plant/simd.h"
-#include "problems/problem_registry.h"
-#include "problems/quadrotor_batch.h"
-#include "problems/quadrotor_simulation.h"
+#include "quadtune/plant/batch_simulator.h"
+#include "quadtune/plant/simd.h"
+#include "quadtune/problems/problem_registry.h"
+#include "quadtune/problems/quadrotor_batch.h"
+#include "quadtune/problems/quadrotor_simulation.h"
 
 namespace quadtune {
 namespace {

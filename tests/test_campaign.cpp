@@ -17,9 +17,9 @@
 #include <sstream>
 #include <thread>
 
-#include "campaign/campaign.h"
-#include "optimizers/optimizer.h"
-#include "optimizers/registry.h"
+#include "quadtune/campaign/campaign.h"
+#include "quadtune/optimizers/optimizer.h"
+#include "quadtune/optimizers/registry.h"
 #include "tests/campaign_helpers.h"
 
 namespace quadtune {

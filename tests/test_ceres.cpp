@@ -13,12 +13,12 @@
 #include <string>
 #include <vector>
 
-#include "optimizers/minimize.h"
-#include "optimizers/observers.h"
-#include "optimizers/registry.h"
-#include "optimizers/residual_normal_equations.h"
-#include "optimizers/test_functions.h"
-#include "problems/problem_registry.h"
+#include "quadtune/optimizers/minimize.h"
+#include "quadtune/optimizers/observers.h"
+#include "quadtune/optimizers/registry.h"
+#include "quadtune/optimizers/residual_normal_equations.h"
+#include "quadtune/optimizers/test_functions.h"
+#include "quadtune/problems/problem_registry.h"
 
 namespace quadtune {
 namespace {

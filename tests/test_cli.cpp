@@ -1,4 +1,4 @@
-// The `quadtune` command-line contract (DESIGN.md section 5): JSON fields, CSV, exit statuses.
+// The `quadtune` command-line contract (docs/cli.md): JSON fields, CSV, exit statuses.
 
 #include <gtest/gtest.h>
 
@@ -61,7 +61,7 @@ TEST(Cli, SimulateJsonHasTheContractFields) {
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("scenario"), "step");
-  EXPECT_NEAR(j.at("J").get<double>(), 0.436295, 0.436295e-4);  // MODEL.md section 8
+  EXPECT_NEAR(j.at("J").get<double>(), 0.436295, 0.436295e-4);  // docs/model.md section 8
   for (const char* loop : {"x", "y", "z", "phi", "theta", "psi"})
     EXPECT_TRUE(j.at("rmse").at(loop).is_number()) << loop;
   EXPECT_NEAR(j["rmse"]["x"].get<double>(), 0.240679, 0.240679e-4);
@@ -201,7 +201,7 @@ TEST(Cli, TuneOnTheQuadrotorReportsGeneralisation) {
   EXPECT_EQ(j["best_gains"][9], j["best_x"][0]);
 }
 
-// MODEL.md section 9: the paper's gains with lagged, saturated rotors at 500 Hz (the README's
+// docs/model.md section 9: the paper's gains with lagged, saturated rotors at 500 Hz (the README's
 // example), noise and turbulence.
 constexpr const char* kRealism =
     "--set motor_tau=0.025 --set control_rate=500 --set control_delay=0.002 "
@@ -412,7 +412,7 @@ const BadInput kBadInputs[] = {
     {"unknown_problem", "tune --optimizer random --problem hover", "unknown problem 'hover'"},
     {"bad_dimension", "tune --optimizer random --problem sphere:0", "dimension"},
     {"missing_optimizer", "tune --problem sphere:2", "--optimizer"},
-    // MODEL.md section 9
+    // docs/model.md section 9
     {"control_rate_not_whole_steps", "simulate --scenario step --set control_rate=300",
      "control_rate"},
     {"control_delay_not_whole_steps",

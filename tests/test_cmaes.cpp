@@ -11,14 +11,14 @@
 #include <string>
 #include <vector>
 
-#include "optimizers/cmaes_boundary.h"
-#include "optimizers/cmaes_state.h"
-#include "optimizers/ellipsoid.h"
-#include "optimizers/minimize.h"
-#include "optimizers/observers.h"
-#include "optimizers/registry.h"
-#include "optimizers/symmetric_eigen.h"
-#include "optimizers/test_functions.h"
+#include "quadtune/optimizers/cmaes_boundary.h"
+#include "quadtune/optimizers/cmaes_state.h"
+#include "quadtune/optimizers/ellipsoid.h"
+#include "quadtune/optimizers/minimize.h"
+#include "quadtune/optimizers/observers.h"
+#include "quadtune/optimizers/registry.h"
+#include "quadtune/optimizers/symmetric_eigen.h"
+#include "quadtune/optimizers/test_functions.h"
 #include "tests/run_helpers.h"
 
 namespace quadtune {

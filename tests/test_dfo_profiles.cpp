@@ -8,8 +8,8 @@
 #include <optional>
 #include <vector>
 
-#include "reports/dfo_profiles.h"
-#include "reports/profile_sets.h"
+#include "quadtune/reports/dfo_profiles.h"
+#include "quadtune/reports/profile_sets.h"
 
 namespace {
 

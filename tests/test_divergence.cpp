@@ -1,5 +1,5 @@
-// Divergence (MODEL.md section 5) and its fitness penalty (section 7): a diverged run stops at the
-// failing step and scores 1e3 + (T - t_f) / T, finite, and better the longer it survived.
+// Divergence (docs/model.md section 5) and its fitness penalty (section 7): a diverged run stops at
+// the failing step and scores 1e3 + (T - t_f) / T, finite, and better the longer it survived.
 
 #include <gtest/gtest.h>
 
@@ -9,9 +9,9 @@
 #include <span>
 #include <vector>
 
-#include "problems/fitness.h"
-#include "problems/problem_registry.h"
-#include "problems/quadrotor_simulation.h"
+#include "quadtune/problems/fitness.h"
+#include "quadtune/problems/problem_registry.h"
+#include "quadtune/problems/quadrotor_simulation.h"
 
 namespace quadtune {
 namespace {

@@ -1,6 +1,6 @@
 // The simulation is templated on its scalar (plant/scalar.h): a forward-mode dual number runs the
 // same closed loop and yields dJ/dk. Its value must be the double path's J, and its derivative a
-// finite difference of it (MODEL.md sections 5 and 7).
+// finite difference of it (docs/model.md sections 5 and 7).
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 #include <span>
 #include <vector>
 
-#include "problems/fitness.h"
-#include "problems/quadrotor_simulation.h"
+#include "quadtune/problems/fitness.h"
+#include "quadtune/problems/quadrotor_simulation.h"
 
 namespace quadtune {
 namespace {
@@ -158,7 +158,7 @@ const ReferenceTable& step_table() {
 
 class DualGradientStep : public ::testing::TestWithParam<int> {};
 
-// The `step` scenario with the paper's gains (MODEL.md section 8).
+// The `step` scenario with the paper's gains (docs/model.md section 8).
 //
 // There the tilt limit binds (phi_d or theta_d sits at pi/4 on about 3000 of the 10001 nodes, see
 // TiltLimitBindsOnStep). Which RK4 stages are clamped changes with the gains, so J(k) is only

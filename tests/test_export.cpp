@@ -20,7 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "reports/reference_optima.h"
+#include "quadtune/reports/reference_optima.h"
 #include "tests/cli_runner.h"
 
 namespace {

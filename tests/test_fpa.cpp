@@ -9,10 +9,10 @@
 #include <span>
 #include <vector>
 
-#include "optimizers/fpa.h"
-#include "optimizers/fpa_yang.h"
-#include "optimizers/levy.h"
-#include "optimizers/test_functions.h"
+#include "quadtune/optimizers/fpa.h"
+#include "quadtune/optimizers/fpa_yang.h"
+#include "quadtune/optimizers/levy.h"
+#include "quadtune/optimizers/test_functions.h"
 
 namespace quadtune {
 namespace {

@@ -12,11 +12,11 @@
 #include <utility>
 #include <vector>
 
-#include "optimizers/ga_operators.h"
-#include "optimizers/minimize.h"
-#include "optimizers/observers.h"
-#include "optimizers/registry.h"
-#include "optimizers/test_functions.h"
+#include "quadtune/optimizers/ga_operators.h"
+#include "quadtune/optimizers/minimize.h"
+#include "quadtune/optimizers/observers.h"
+#include "quadtune/optimizers/registry.h"
+#include "quadtune/optimizers/test_functions.h"
 
 namespace quadtune {
 namespace {

@@ -1,4 +1,4 @@
-// Gain layouts and parsing (MODEL.md section 4), the model settings, and the named problems of
+// Gain layouts and parsing (docs/model.md section 4), the model settings, and the named problems of
 // section 7.
 
 #include <gtest/gtest.h>
@@ -14,13 +14,13 @@
 #include <string>
 #include <vector>
 
-#include "controllers/gains.h"
-#include "plant/reference_table.h"
-#include "problems/fitness.h"
-#include "problems/model_settings.h"
-#include "problems/problem_registry.h"
-#include "problems/quadrotor_simulation.h"
-#include "problems/variants.h"
+#include "quadtune/controllers/gains.h"
+#include "quadtune/plant/reference_table.h"
+#include "quadtune/problems/fitness.h"
+#include "quadtune/problems/model_settings.h"
+#include "quadtune/problems/problem_registry.h"
+#include "quadtune/problems/quadrotor_simulation.h"
+#include "quadtune/problems/variants.h"
 
 namespace quadtune {
 namespace {
@@ -140,7 +140,7 @@ TEST(GainLayouts, PaperGainsAgreeAcrossLayouts) {
       expand_gains(GainLayout::kIndependent18, std::span<const double>(k18));
   for (int loop = 0; loop < kLoopCount; ++loop)
     expect_triple(b[loop], a[loop].kp, a[loop].ki, a[loop].kd, loop_name(loop));
-  expect_triple(a[kLoopZ], 24.53, 1.01, 12.49, "z");  // MODEL.md section 8
+  expect_triple(a[kLoopZ], 24.53, 1.01, 12.49, "z");  // docs/model.md section 8
   EXPECT_EQ(paper_gains(GainLayout::kShared12),
             std::vector<double>(kPaperGains.begin(), kPaperGains.end()));
 }
@@ -290,8 +290,8 @@ TEST(ModelSettingsTest, DtMustDivideTheScenario) {
 }
 
 // Every number setting has a range: a value far beyond any vehicle (1e13) is refused, naming the
-// setting, its interval and the value; and every variant of the training and test sets (MODEL.md
-// section 10) lies inside every range.
+// setting, its interval and the value; and every variant of the training and test sets
+// (docs/model.md section 10) lies inside every range.
 TEST(ModelSettingsTest, EveryNumberSettingHasARange) {
   const nlohmann::json defaults = to_json(ModelSettings{});
   int numbers = 0;
@@ -476,7 +476,7 @@ TEST(Problems, StepAtPaperGains) {
   EXPECT_EQ(p.paper_point(), std::vector<double>(kPaperGains.begin(), kPaperGains.end()));
   EXPECT_EQ(p.lower_bounds(), std::vector<double>(12, 0.0));
   EXPECT_EQ(p.upper_bounds(), gain_upper_bounds(GainLayout::kShared12));
-  EXPECT_NEAR(p(p.paper_point()), 0.436295, 1e-4 * 0.436295);  // MODEL.md section 8
+  EXPECT_NEAR(p(p.paper_point()), 0.436295, 1e-4 * 0.436295);  // docs/model.md section 8
   EXPECT_THROW(p(std::vector<double>(11, 1.0)), std::invalid_argument);
 }
 

@@ -1,8 +1,8 @@
-// What quadtune guarantees (README), each with its fault injected into the real `quadtune`:
-// two campaigns on one folder, records of a recorded cell, a file size limit (RLIMIT_FSIZE with
-// SIGXFSZ ignored: writes fail with EFBIG, as on a full disk) on the campaign, the report and
-// `simulate --csv`, SIGINT and SIGTERM sent to a running campaign, and numbers at the edge of
-// their ranges.
+// What quadtune guarantees (docs/guarantees.md), each with its fault injected into the real
+// `quadtune`: two campaigns on one folder, records of a recorded cell, a file size limit
+// (RLIMIT_FSIZE with SIGXFSZ ignored: writes fail with EFBIG, as on a full disk) on the campaign,
+// the report and `simulate --csv`, SIGINT and SIGTERM sent to a running campaign, and numbers at
+// the edge of their ranges.
 
 #include <gtest/gtest.h>
 
@@ -20,13 +20,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include "campaign/campaign.h"
-#include "campaign/campaign_lock.h"
-#include "campaign/campaign_progress.h"
-#include "campaign/result_record.h"
+#include "quadtune/campaign/campaign.h"
+#include "quadtune/campaign/campaign_lock.h"
+#include "quadtune/campaign/campaign_progress.h"
+#include "quadtune/campaign/result_record.h"
+#include "quadtune/util/json_text.h"
 #include "tests/campaign_helpers.h"
 #include "tests/child_process.h"
-#include "util/json_text.h"
 
 namespace quadtune {
 namespace {

@@ -1,4 +1,4 @@
-// The held-out test (problems/held_out.h, MODEL.md section 10): variants side by side in SIMD
+// The held-out test (problems/held_out.h, docs/model.md section 10): variants side by side in SIMD
 // lanes fly what each variant flies alone; the statistics against a direct computation from
 // scalar flights; and `held_out` in the result records of `tune` and `campaign`.
 
@@ -15,16 +15,16 @@
 #include <tuple>
 #include <vector>
 
-#include "campaign/campaign.h"
-#include "campaign/campaign_config.h"
-#include "optimizers/registry.h"
-#include "plant/reference_table_cache.h"
-#include "problems/fitness.h"
-#include "problems/flight_conditions.h"
-#include "problems/held_out.h"
-#include "problems/quadrotor_simulation.h"
-#include "problems/variant_batch.h"
-#include "problems/variants.h"
+#include "quadtune/campaign/campaign.h"
+#include "quadtune/campaign/campaign_config.h"
+#include "quadtune/optimizers/registry.h"
+#include "quadtune/plant/reference_table_cache.h"
+#include "quadtune/problems/fitness.h"
+#include "quadtune/problems/flight_conditions.h"
+#include "quadtune/problems/held_out.h"
+#include "quadtune/problems/quadrotor_simulation.h"
+#include "quadtune/problems/variant_batch.h"
+#include "quadtune/problems/variants.h"
 #include "tests/campaign_helpers.h"
 #include "tests/cli_runner.h"
 #include "tests/flight_checks.h"
@@ -38,7 +38,7 @@ ModelSettings with(std::initializer_list<std::string> assignments, ModelSettings
   return s;
 }
 
-// A variant of MODEL.md section 10's `flight` distribution, its draws given by i.
+// A variant of docs/model.md section 10's `flight` distribution, its draws given by i.
 ModelSettings flight_variant(int i) {
   const double u = std::fmod(0.618033988749895 * (i + 1), 1.0);  // spread over [0, 1)
   const std::string tau = std::to_string(0.0125 + 0.0375 * u);
@@ -54,7 +54,8 @@ ModelSettings flight_variant(int i) {
        "disturbance_seed=" + std::to_string(100 + i)});
 }
 
-// Lags that the paper's gains do not survive on `step` (MODEL.md 10: failures come with lag).
+// Lags that the paper's gains do not survive on `step` (docs/model.md section 10: failures come
+// with lag).
 ModelSettings diverging_variant() {
   return with({"motor_tau=0.2", "control_delay=0.004", "mass_scale=1.2"}, flight_variant(0));
 }
@@ -167,7 +168,7 @@ TEST(VariantLanes, ARefilledLaneFliesItsNextVariantAsItFliesAlone) {
   EXPECT_LT(lanes[0].steps, table->steps() / 2);
 }
 
-// The statistics by their definitions (MODEL.md section 10) on a hand-made trajectory: 7
+// The statistics by their definitions (docs/model.md section 10) on a hand-made trajectory: 7
 // survivors, so the CVaR is the mean of the worst ceil(1.4) = 2.
 TEST(HeldOut, TrajectoryStatisticsByDefinition) {
   std::vector<HeldOutFlight> flights;
@@ -277,7 +278,7 @@ nlohmann::json expected_held_out(const nlohmann::json& record, const ModelSettin
       nlohmann::json::parse(to_json(held_out_test(base, test_set(), gains)).dump()));
 }
 
-// `tune` writes the schema of INTERFACES.md section 2, computed from the run's best point on the
+// `tune` writes the held_out schema of docs/cli.md, computed from the run's best point on the
 // test set on top of the run's own --set settings.
 TEST(HeldOut, InTheTuneRecord) {
   const testing::CliRun r = testing::run_quadtune_cli(

@@ -24,12 +24,12 @@
 #include <thread>
 #include <vector>
 
-#include "campaign/campaign.h"
-#include "campaign/shared_evaluator.h"
-#include "optimizers/context.h"
-#include "optimizers/external_work.h"
-#include "optimizers/optimizer.h"
-#include "optimizers/registry.h"
+#include "quadtune/campaign/campaign.h"
+#include "quadtune/campaign/shared_evaluator.h"
+#include "quadtune/optimizers/context.h"
+#include "quadtune/optimizers/external_work.h"
+#include "quadtune/optimizers/optimizer.h"
+#include "quadtune/optimizers/registry.h"
 #include "tests/campaign_helpers.h"
 #include "tests/child_process.h"
 

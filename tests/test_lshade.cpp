@@ -7,11 +7,11 @@
 #include <cmath>
 #include <vector>
 
-#include "optimizers/lshade_memory.h"
-#include "optimizers/minimize.h"
-#include "optimizers/observers.h"
-#include "optimizers/registry.h"
-#include "optimizers/test_functions.h"
+#include "quadtune/optimizers/lshade_memory.h"
+#include "quadtune/optimizers/minimize.h"
+#include "quadtune/optimizers/observers.h"
+#include "quadtune/optimizers/registry.h"
+#include "quadtune/optimizers/test_functions.h"
 #include "tests/run_helpers.h"
 
 namespace quadtune {

@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optimizers/pareto.h"
+#include "quadtune/optimizers/pareto.h"
 #include "tests/cli_runner.h"
 
 namespace {

@@ -1,7 +1,8 @@
 // The bi-objective quadrotor problems mo:P (problems/multi_objective_problems.h): (J, effort)
 // from the same flights in one pass, bit for bit the same on the batch and the scalar path; J the
-// problem P's own J; the effort MODEL.md 9.6's, averaged over the flights; bad names refused in
-// one line; and NSGA-II beating random sampling's hypervolume on mo:step at a fixed budget.
+// problem P's own J; the effort docs/model.md section 9.6's, averaged over the flights; bad names
+// refused in one line; and NSGA-II beating random sampling's hypervolume on mo:step at a fixed
+// budget.
 
 #include <gtest/gtest.h>
 
@@ -10,13 +11,13 @@
 #include <string>
 #include <vector>
 
-#include "optimizers/minimize.h"
-#include "optimizers/random.h"
-#include "optimizers/registry.h"
-#include "problems/mo_reference.h"
-#include "problems/multi_objective_problems.h"
-#include "problems/problem_registry.h"
-#include "problems/robust_problem.h"
+#include "quadtune/optimizers/minimize.h"
+#include "quadtune/optimizers/random.h"
+#include "quadtune/optimizers/registry.h"
+#include "quadtune/problems/mo_reference.h"
+#include "quadtune/problems/multi_objective_problems.h"
+#include "quadtune/problems/problem_registry.h"
+#include "quadtune/problems/robust_problem.h"
 #include "tests/error_of.h"
 
 namespace quadtune {
@@ -69,8 +70,8 @@ TEST(MultiObjectiveProblems, BatchAndScalarPathsAgreeBitForBitOnLoopAndRobustPro
   expect_paths_agree("mo:robust:step+climb", 0);
 }
 
-// The effort is the mean of the flights' own efforts (MODEL.md 9.6), each flight's measured by the
-// flight loop: for a robust problem, the runs of its variants.
+// The effort is the mean of the flights' own efforts (docs/model.md section 9.6), each flight's
+// measured by the flight loop: for a robust problem, the runs of its variants.
 TEST(MultiObjectiveProblems, TheEffortIsTheMeanOverTheSameFlightsAsJ) {
   const QuadrotorTuningProblem robust = make_tradeoff_quadrotor_problem("mo:robust:step");
   const std::vector<double> x = robust.paper_point();

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "optimizers/minimize.h"
-#include "optimizers/mo_test_functions.h"
-#include "optimizers/test_functions.h"
+#include "quadtune/optimizers/minimize.h"
+#include "quadtune/optimizers/mo_test_functions.h"
+#include "quadtune/optimizers/test_functions.h"
 #include "tests/multi_objective_cases.h"
 #include "tests/suite_helpers.h"
 

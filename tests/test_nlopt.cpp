@@ -14,11 +14,11 @@
 #include <tuple>
 #include <vector>
 
-#include "optimizers/minimize.h"
-#include "optimizers/nlopt_optimizer.h"
-#include "optimizers/observers.h"
-#include "optimizers/registry.h"
-#include "optimizers/test_functions.h"
+#include "quadtune/optimizers/minimize.h"
+#include "quadtune/optimizers/nlopt_optimizer.h"
+#include "quadtune/optimizers/observers.h"
+#include "quadtune/optimizers/registry.h"
+#include "quadtune/optimizers/test_functions.h"
 #include "tests/error_of.h"
 
 namespace quadtune {

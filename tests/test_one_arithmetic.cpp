@@ -1,9 +1,9 @@
-// One arithmetic (issue 13): a candidate's J is the same double, to the last bit, however it is
-// evaluated: alone on the scalar path, in a batch in any lane beside any companions, from any
-// thread, nominal and under every realism setting of MODEL.md section 9, for the batch objective
-// of every quadrotor problem. The scalar path and the SIMD lanes run the same floating-point
-// operations (plant/sincos.h), so EXPECT_EQ on doubles, never a tolerance. It holds at any lane
-// count: nothing here assumes the 8 lanes of AVX-512.
+// One arithmetic (docs/design.md section 5.3): a candidate's J is the same double, to the last bit,
+// however it is evaluated: alone on the scalar path, in a batch in any lane beside any companions,
+// from any thread, nominal and under every realism setting of docs/model.md section 9, for the
+// batch objective of every quadrotor problem. The scalar path and the SIMD lanes run the same
+// floating-point operations (plant/sincos.h), so EXPECT_EQ on doubles, never a tolerance. It holds
+// at any lane count: nothing here assumes the 8 lanes of AVX-512.
 
 #include <gtest/gtest.h>
 
@@ -21,9 +21,9 @@
 #include <thread>
 #include <vector>
 
-#include "plant/simd.h"
-#include "problems/problem_registry.h"
-#include "problems/quadrotor_batch.h"
+#include "quadtune/plant/simd.h"
+#include "quadtune/problems/problem_registry.h"
+#include "quadtune/problems/quadrotor_batch.h"
 
 namespace quadtune {
 namespace {

@@ -9,12 +9,12 @@
 #include <numeric>
 #include <stdexcept>
 
-#include "optimizers/minimize.h"
-#include "optimizers/observers.h"
-#include "optimizers/options.h"
-#include "optimizers/random_search.h"
-#include "optimizers/registry.h"
-#include "optimizers/test_functions.h"
+#include "quadtune/optimizers/minimize.h"
+#include "quadtune/optimizers/observers.h"
+#include "quadtune/optimizers/options.h"
+#include "quadtune/optimizers/random_search.h"
+#include "quadtune/optimizers/registry.h"
+#include "quadtune/optimizers/test_functions.h"
 
 namespace quadtune {
 namespace {

@@ -1,8 +1,8 @@
-// The standard cases every registered optimizer must pass (DESIGN.md section 3): invalid options
-// are rejected, a zero budget makes no evaluation, the same seed gives the same trace, different
-// seeds differ, the budget is never exceeded, and it converges on sphere and Rosenbrock. Each test
-// runs on the problems of its list that the optimizer accepts (Optimizer::check): least-squares
-// optimizers need a residual form, which rastrigin and ackley lack.
+// The standard cases every registered optimizer must pass (docs/design.md section 3): invalid
+// options are rejected, a zero budget makes no evaluation, the same seed gives the same trace,
+// different seeds differ, the budget is never exceeded, and it converges on sphere and Rosenbrock.
+// Each test runs on the problems of its list that the optimizer accepts (Optimizer::check):
+// least-squares optimizers need a residual form, which rastrigin and ackley lack.
 
 #include <gtest/gtest.h>
 
@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "optimizers/minimize.h"
-#include "optimizers/test_functions.h"
+#include "quadtune/optimizers/minimize.h"
+#include "quadtune/optimizers/test_functions.h"
 #include "tests/optimizer_cases.h"
 #include "tests/suite_helpers.h"
 

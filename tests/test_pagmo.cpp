@@ -14,11 +14,11 @@
 #include <string>
 #include <vector>
 
-#include "optimizers/minimize.h"
-#include "optimizers/observers.h"
-#include "optimizers/pagmo_optimizer.h"
-#include "optimizers/registry.h"
-#include "optimizers/test_functions.h"
+#include "quadtune/optimizers/minimize.h"
+#include "quadtune/optimizers/observers.h"
+#include "quadtune/optimizers/pagmo_optimizer.h"
+#include "quadtune/optimizers/registry.h"
+#include "quadtune/optimizers/test_functions.h"
 #include "tests/error_of.h"
 
 namespace quadtune {

@@ -8,8 +8,8 @@
 #include <limits>
 #include <vector>
 
-#include "optimizers/pareto.h"
-#include "optimizers/pareto_archive.h"
+#include "quadtune/optimizers/pareto.h"
+#include "quadtune/optimizers/pareto_archive.h"
 
 namespace quadtune {
 namespace {

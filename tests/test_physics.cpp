@@ -1,4 +1,5 @@
-// Physical invariants of the plant (MODEL.md sections 1, 2) and of the closed loop (section 5).
+// Physical invariants of the plant (docs/model.md sections 1, 2) and of the closed loop (section
+// 5).
 
 #include <gtest/gtest.h>
 
@@ -8,10 +9,10 @@
 #include <random>
 #include <span>
 
-#include "plant/dynamics.h"
-#include "plant/rk4.h"
-#include "plant/rotor.h"
-#include "problems/quadrotor_simulation.h"
+#include "quadtune/plant/dynamics.h"
+#include "quadtune/plant/rk4.h"
+#include "quadtune/plant/rotor.h"
+#include "quadtune/problems/quadrotor_simulation.h"
 
 namespace quadtune {
 namespace {
@@ -114,7 +115,7 @@ TEST(Physics, MixerInverseRoundTrips) {
 }
 
 // Equal rotor speeds: pure thrust 4 b W^2, no torque, and Wr = 0 (eq. 3, 4). The hover speed
-// sqrt(m g / 4 b) is about 213 rad/s (MODEL.md section 1).
+// sqrt(m g / 4 b) is about 213 rad/s (docs/model.md section 1).
 TEST(Physics, EqualSpeedsGivePureThrust) {
   const QuadrotorParameters p;
   const double w = 213.0;

@@ -1,4 +1,4 @@
-// The reference prefilter F(s) = K a^5 / (s + a)^5 of MODEL.md section 3, as integrated by the
+// The reference prefilter F(s) = K a^5 / (s + a)^5 of docs/model.md section 3, as integrated by the
 // shared ReferenceTable (section 5: RK4 at dt = 1 ms).
 
 #include <gtest/gtest.h>
@@ -6,10 +6,10 @@
 #include <cmath>
 #include <span>
 
-#include "plant/reference_table.h"
-#include "problems/fitness.h"
-#include "problems/model_settings.h"
-#include "problems/quadrotor_simulation.h"
+#include "quadtune/plant/reference_table.h"
+#include "quadtune/problems/fitness.h"
+#include "quadtune/problems/model_settings.h"
+#include "quadtune/problems/quadrotor_simulation.h"
 
 namespace quadtune {
 namespace {

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <vector>
 
-#include "optimizers/minimize.h"
-#include "optimizers/population.h"
-#include "optimizers/pso.h"
-#include "optimizers/registry.h"
-#include "optimizers/test_functions.h"
+#include "quadtune/optimizers/minimize.h"
+#include "quadtune/optimizers/population.h"
+#include "quadtune/optimizers/pso.h"
+#include "quadtune/optimizers/registry.h"
+#include "quadtune/optimizers/test_functions.h"
 
 namespace quadtune {
 namespace {

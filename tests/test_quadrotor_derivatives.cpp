@@ -15,9 +15,9 @@
 #include <cmath>
 #include <vector>
 
-#include "optimizers/random.h"
-#include "problems/problem_registry.h"
-#include "problems/quadrotor_derivatives.h"
+#include "quadtune/optimizers/random.h"
+#include "quadtune/problems/problem_registry.h"
+#include "quadtune/problems/quadrotor_derivatives.h"
 
 namespace quadtune {
 namespace {

@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include "optimizers/minimize.h"
-#include "optimizers/registry.h"
-#include "problems/problem_registry.h"
+#include "quadtune/optimizers/minimize.h"
+#include "quadtune/optimizers/registry.h"
+#include "quadtune/problems/problem_registry.h"
 
 namespace quadtune {
 namespace {

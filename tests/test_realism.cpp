@@ -1,7 +1,7 @@
-// The flight realism of MODEL.md section 9 (plant/flight_loop.h): at the defaults the flight loop
-// is the idealised loop bit for bit; each mechanism alone against an analytic or limiting case; the
-// tabulated noise and turbulence against their stated statistics; common random numbers on the
-// scalar and batch paths and across threads; batch against scalar under realism; and one
+// The flight realism of docs/model.md section 9 (plant/flight_loop.h): at the defaults the flight
+// loop is the idealised loop bit for bit; each mechanism alone against an analytic or limiting
+// case; the tabulated noise and turbulence against their stated statistics; common random numbers
+// on the scalar and batch paths and across threads; batch against scalar under realism; and one
 // derivative through the sampled controller against finite differences.
 
 #include <gtest/gtest.h>
@@ -17,19 +17,19 @@
 #include <utility>
 #include <vector>
 
-#include "campaign/tuning_run.h"
-#include "optimizers/registry.h"
-#include "plant/flight_batch_simulator.h"
-#include "plant/turbulence.h"
-#include "problems/fitness.h"
-#include "problems/flight_conditions.h"
-#include "problems/flight_recording.h"
-#include "problems/problem_registry.h"
-#include "problems/quadrotor_batch.h"
-#include "problems/quadrotor_simulation.h"
+#include "quadtune/campaign/tuning_run.h"
+#include "quadtune/optimizers/registry.h"
+#include "quadtune/plant/flight_batch_simulator.h"
+#include "quadtune/plant/turbulence.h"
+#include "quadtune/problems/fitness.h"
+#include "quadtune/problems/flight_conditions.h"
+#include "quadtune/problems/flight_recording.h"
+#include "quadtune/problems/problem_registry.h"
+#include "quadtune/problems/quadrotor_batch.h"
+#include "quadtune/problems/quadrotor_simulation.h"
 #include "tests/flight_checks.h"
 #ifdef QUADTUNE_HAVE_CERES
-#include "problems/quadrotor_derivatives.h"
+#include "quadtune/problems/quadrotor_derivatives.h"
 #endif
 
 namespace quadtune {
@@ -84,8 +84,8 @@ TEST(Realism, DefaultFlightLoopIsTheIdealisedLoopBitForBit) {
   }
 }
 
-// MODEL.md 9.6 by hand on `step` at the paper's gains: the effort is RMS of (W - W_h) / W_h and
-// the saturation the share of samples with a commanded W^2 outside [0, W_max^2].
+// docs/model.md section 9.6 by hand on `step` at the paper's gains: the effort is RMS of (W - W_h)
+// / W_h and the saturation the share of samples with a commanded W^2 outside [0, W_max^2].
 TEST(Realism, EffortAndSaturationFromTheRecordedSpeeds) {
   const ModelSettings s;
   const ReferenceTable table(make_scenario("step"), s.plant.prefilter, s.plant.dt);

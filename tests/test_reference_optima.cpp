@@ -11,9 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optimizers/test_functions.h"
-#include "problems/problem_registry.h"
-#include "reports/reference_optima.h"
+#include "quadtune/optimizers/test_functions.h"
+#include "quadtune/problems/problem_registry.h"
+#include "quadtune/reports/reference_optima.h"
 #include "tests/cli_runner.h"
 
 namespace quadtune {

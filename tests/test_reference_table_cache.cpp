@@ -6,8 +6,8 @@
 #include <thread>
 #include <vector>
 
-#include "plant/reference_table_cache.h"
-#include "plant/trajectory.h"
+#include "quadtune/plant/reference_table_cache.h"
+#include "quadtune/plant/trajectory.h"
 
 namespace quadtune {
 namespace {

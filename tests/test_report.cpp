@@ -1,6 +1,7 @@
-// `quadtune report` (DESIGN.md sections 5, 7 and 9): the report of a small campaign that the test
-// runs itself has every table and figure, well formed, with headings computed from the data; bad
-// input exits with status 2 and one line, and never leaves half a report.
+// `quadtune report` (docs/cli.md, docs/reports.md and docs/guarantees.md): the report of a small
+// campaign that the test runs itself has every table and figure, well formed, with headings
+// computed from the data; bad input exits with status 2 and one line, and never leaves half a
+// report.
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// The report's page and figures in process (issue 21): labelled ticks on every log axis, a
+// The report's page and figures in process (docs/reports.md): labelled ticks on every log axis, a
 // convergence plot that ends at the budget and draws the runs themselves below five seeds, small
 // multiples for the flight figures; a page whose first screen (the answers, then the headlines)
 // comes before the contents, whose sections have anchors and collapse, and which holds no
@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "reports/document.h"
-#include "reports/figures.h"
-#include "reports/html_writer.h"
-#include "reports/markdown_writer.h"
-#include "reports/tables.h"
+#include "quadtune/reports/document.h"
+#include "quadtune/reports/figures.h"
+#include "quadtune/reports/html_writer.h"
+#include "quadtune/reports/markdown_writer.h"
+#include "quadtune/reports/tables.h"
 
 namespace {
 
@@ -46,7 +46,7 @@ TEST(ReportFigures, ALogAxisInsideOneDecadeGetsLinearTicksWithLabels) {
     EXPECT_GE(t, 0.046);
     EXPECT_LE(t, 0.09);
   }
-  // Around 1, the test-set J's single tick of issue 21: now several.
+  // Around 1, the test-set J's single tick of an older report: now several.
   EXPECT_GE(tick_list(r::log_axis("y", 0.8, 1.3), "y").size(), 3u);
   // Two decades and more: gnuplot's decades with minor ticks, labelled with %g.
   const std::string wide = r::log_axis("x", 1.0, 200.0);

@@ -1,6 +1,6 @@
-// `robust:step` (MODEL.md section 10): the mean J over the 16 training variants, on the scalar,
-// batch and derivative paths and through the optimizers; and `quadtune variants`, whose printed
-// settings fly each variant alone with `quadtune simulate` to the same J.
+// `robust:step` (docs/model.md section 10): the mean J over the 16 training variants, on the
+// scalar, batch and derivative paths and through the optimizers; and `quadtune variants`, whose
+// printed settings fly each variant alone with `quadtune simulate` to the same J.
 
 #include <gtest/gtest.h>
 
@@ -12,15 +12,15 @@
 
 #include <nlohmann/json.hpp>
 
-#include "campaign/tuning_run.h"
-#include "optimizers/registry.h"
-#include "problems/problem_registry.h"
-#include "problems/quadrotor_batch.h"
-#include "problems/robust_problem.h"
-#include "problems/variants.h"
+#include "quadtune/campaign/tuning_run.h"
+#include "quadtune/optimizers/registry.h"
+#include "quadtune/problems/problem_registry.h"
+#include "quadtune/problems/quadrotor_batch.h"
+#include "quadtune/problems/robust_problem.h"
+#include "quadtune/problems/variants.h"
 #include "tests/cli_runner.h"
 #ifdef QUADTUNE_HAVE_CERES
-#include "problems/quadrotor_derivatives.h"
+#include "quadtune/problems/quadrotor_derivatives.h"
 #endif
 
 namespace quadtune {

@@ -1,7 +1,7 @@
-// MODEL.md section 11: the training flight `climb` and the robust problems over several scenarios,
-// `robust:S1+S2+...`, whose fitness is the mean J over the 16 training variants on each listed
-// scenario, on the scalar, batch, residual and derivative paths; `robust:step` is the one-scenario
-// case and flies as it did before there were others.
+// docs/model.md section 11: the training flight `climb` and the robust problems over several
+// scenarios, `robust:S1+S2+...`, whose fitness is the mean J over the 16 training variants on each
+// listed scenario, on the scalar, batch, residual and derivative paths; `robust:step` is the
+// one-scenario case and flies as it did before there were others.
 
 #include <gtest/gtest.h>
 
@@ -13,18 +13,18 @@
 
 #include <nlohmann/json.hpp>
 
-#include "campaign/tuning_run.h"
-#include "optimizers/registry.h"
-#include "plant/reference_table_cache.h"
-#include "problems/fitness.h"
-#include "problems/problem_registry.h"
-#include "problems/quadrotor_batch.h"
-#include "problems/quadrotor_simulation.h"
-#include "problems/robust_problem.h"
-#include "problems/variants.h"
+#include "quadtune/campaign/tuning_run.h"
+#include "quadtune/optimizers/registry.h"
+#include "quadtune/plant/reference_table_cache.h"
+#include "quadtune/problems/fitness.h"
+#include "quadtune/problems/problem_registry.h"
+#include "quadtune/problems/quadrotor_batch.h"
+#include "quadtune/problems/quadrotor_simulation.h"
+#include "quadtune/problems/robust_problem.h"
+#include "quadtune/problems/variants.h"
 #include "tests/cli_runner.h"
 #ifdef QUADTUNE_HAVE_CERES
-#include "problems/quadrotor_derivatives.h"
+#include "quadtune/problems/quadrotor_derivatives.h"
 #endif
 
 namespace quadtune {
@@ -237,7 +237,8 @@ TEST(RobustScenarios, TheToolKnowsClimbAndTheFamily) {
   const testing::CliRun sim = run_quadtune_cli("simulate --scenario climb --json");
   ASSERT_EQ(sim.status, 0) << sim.err;
   const nlohmann::json out = nlohmann::json::parse(sim.out);
-  EXPECT_NEAR(out["J"].get<double>(), 0.2599789241, 1e-4 * 0.2599789241);  // MODEL.md section 11
+  EXPECT_NEAR(out["J"].get<double>(), 0.2599789241,
+              1e-4 * 0.2599789241);  // docs/model.md section 11
   EXPECT_EQ(out["steps"], 10000);
   const testing::CliRun list = run_quadtune_cli("list");
   ASSERT_EQ(list.status, 0);

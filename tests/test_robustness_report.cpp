@@ -1,4 +1,4 @@
-// The report's robustness part (MODEL.md section 10, DESIGN.md section 7): the held_out reader and
+// The report's robustness part (docs/model.md section 10, docs/reports.md): the held_out reader and
 // its policy for malformed values, the ranking (failure rate first, then the survivors' mean J,
 // medians over seeds, a null after every number), its tables; and in the report of a campaign
 // whose records carry held_out, every table and figure, the leader the test computes itself from
@@ -23,10 +23,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "reports/campaign_data.h"
-#include "reports/held_out_data.h"
-#include "reports/robustness.h"
-#include "reports/robustness_sections.h"
+#include "quadtune/reports/campaign_data.h"
+#include "quadtune/reports/held_out_data.h"
+#include "quadtune/reports/robustness.h"
+#include "quadtune/reports/robustness_sections.h"
 #include "tests/cli_runner.h"
 #include "tests/xml_check.h"
 
@@ -40,7 +40,7 @@ namespace r = quadtune::reports;
 
 const std::vector<std::string> kTrajectories = {"step", "figure8", "helix", "square"};
 
-// A held_out object of the agreed schema (INTERFACES.md section 2) with made-up but consistent
+// A held_out object of the schema of docs/cli.md with made-up but consistent
 // numbers: 32 variants per trajectory, failures drawn so that some trajectories lose every
 // variant (their J statistics null, and then the top-level mean_J null too).
 json synthetic_held_out(std::mt19937_64& random, double failure_level) {

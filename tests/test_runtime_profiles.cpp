@@ -1,4 +1,4 @@
-#include "reports/runtime_profiles.h"
+#include "quadtune/reports/runtime_profiles.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // The report's tests and what they can show (reports/significance.h, reports/analysis.h): the
-// significance floor that the seeds allow (issue 20), Holm over a family, the pairwise matrix read
-// from both sides, Friedman's least p, and the baseline rule (issue 21).
+// significance floor that the seeds allow, Holm over a family, the pairwise matrix read
+// from both sides, Friedman's least p, and the baseline rule (docs/reports.md).
 
-#include "reports/significance.h"
+#include "quadtune/reports/significance.h"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "reports/analysis.h"
-#include "reports/statistics.h"
+#include "quadtune/reports/analysis.h"
+#include "quadtune/reports/statistics.h"
 
 namespace quadtune::reports {
 namespace {

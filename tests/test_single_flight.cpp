@@ -2,8 +2,8 @@
 // scores) reads its filtered references from a ReferenceStream (plant/reference_stream.h)
 // instead of the shared ReferenceTable: the same values at every RK4 stage, so the same samples
 // and the same J, bit for bit, on every scenario, nominal and under the realism settings, for
-// flights that survive and flights that diverge. And the steering reference loop that the speed
-// of single flights is measured against (bench/plain_loop.h) is the same flight: MODEL.md
+// flights that survive and flights that diverge. And the plain reference loop that the speed
+// of single flights is measured against (benchmarks/plain_loop.h) is the same flight: docs/model.md
 // section 8 to 1e-4.
 
 #include <gtest/gtest.h>
@@ -15,14 +15,14 @@
 #include <string>
 #include <vector>
 
-#include "bench/plain_loop.h"
-#include "plant/reference_stream.h"
-#include "plant/reference_table.h"
-#include "plant/reference_table_cache.h"
-#include "problems/fitness.h"
-#include "problems/flight_recording.h"
-#include "problems/problem_registry.h"
-#include "problems/quadrotor_simulation.h"
+#include "benchmarks/plain_loop.h"
+#include "quadtune/plant/reference_stream.h"
+#include "quadtune/plant/reference_table.h"
+#include "quadtune/plant/reference_table_cache.h"
+#include "quadtune/problems/fitness.h"
+#include "quadtune/problems/flight_recording.h"
+#include "quadtune/problems/problem_registry.h"
+#include "quadtune/problems/quadrotor_simulation.h"
 #include "tests/flight_checks.h"
 
 namespace quadtune {
@@ -163,7 +163,7 @@ TEST(SingleFlight, GeneralisationIsTheSharedTablesJ) {
   }
 }
 
-// The steering reference loop flies MODEL.md's model: section 8, and quadtune's own J to 1e-9.
+// The plain reference loop flies docs/model.md's model: section 8, and quadtune's own J to 1e-9.
 TEST(PlainLoop, ReproducesSectionEight) {
   const std::vector<std::pair<std::string, double>> section8 = {
       {"step", 0.436295}, {"figure8", 0.0412937}, {"helix", 0.108841}, {"square", 0.474891}};

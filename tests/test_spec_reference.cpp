@@ -1,12 +1,12 @@
-// MODEL.md sections 8 and 11: the paper's gains on every scenario reproduce the reference J_i and
-// J, to section 8's relative 1e-4.
+// docs/model.md sections 8 and 11: the paper's gains on every scenario reproduce the reference J_i
+// and J, to section 8's relative 1e-4.
 
 #include <gtest/gtest.h>
 
 #include <span>
 
-#include "problems/fitness.h"
-#include "problems/quadrotor_simulation.h"
+#include "quadtune/problems/fitness.h"
+#include "quadtune/problems/quadrotor_simulation.h"
 
 namespace quadtune {
 namespace {

@@ -1,4 +1,4 @@
-#include "reports/statistics.h"
+#include "quadtune/reports/statistics.h"
 
 #include <gtest/gtest.h>
 

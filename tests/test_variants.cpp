@@ -1,5 +1,5 @@
-// The variant sets of MODEL.md section 10: the distribution `flight` as tabled, deterministic and
-// disjoint training and test sets, and variants that apply as settings.
+// The variant sets of docs/model.md section 10: the distribution `flight` as tabled, deterministic
+// and disjoint training and test sets, and variants that apply as settings.
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <set>
 #include <string>
 
-#include "problems/variants.h"
+#include "quadtune/problems/variants.h"
 
 namespace quadtune {
 namespace {
@@ -39,8 +39,8 @@ TEST(Variants, SetsHaveTheirSizesSeedsAndIndices) {
   }
 }
 
-// Every draw of every variant of both sets in the ranges of MODEL.md section 10's table, the fixed
-// settings at their tabled values, and every delay of {0, 2, 4} ms drawn.
+// Every draw of every variant of both sets in the ranges of docs/model.md section 10's table, the
+// fixed settings at their tabled values, and every delay of {0, 2, 4} ms drawn.
 TEST(Variants, DrawsLieInTheTabledRanges) {
   const std::map<std::string, std::string> fixed = {
       {"rotor_model", "lagged"},   {"max_rotor_speed", "400"}, {"control_rate", "500"},

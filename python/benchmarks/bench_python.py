@@ -21,7 +21,7 @@ import numpy as np
 
 
 def paper_points(count):
-    """bench/quadtune_bench.cpp's scaled_paper_points: the paper's gains scaled by
+    """benchmarks/quadtune_bench.cpp's scaled_paper_points: the paper's gains scaled by
     0.9 + 0.2 i / count."""
     import quadtune
 

@@ -37,7 +37,7 @@ def minimize(optimizer, problem, budget, seed, options=None):
     """Runs `optimizer` (a name of quadtune.optimizers(), e.g. "cmaes" or "nlopt:LN_BOBYQA") on
     `problem` (a name, or a quadtune.Problem for its settings) for `budget` evaluations under
     `seed`, with `options` {key: value} as `--option name.key=value` takes them, and returns the
-    result record of `quadtune tune --json` (DESIGN.md section 6) as a dict. The GIL is released
+    result record of `quadtune tune --json` (docs/cli.md, result record) as a dict. The GIL is released
     while it runs. A python: optimizer runs in a process of its own, started with this
     interpreter and this package."""
     if isinstance(optimizer, str) and optimizer.startswith("python:"):

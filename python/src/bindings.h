@@ -6,8 +6,8 @@
 
 #include <string>
 
-#include "problems/model_settings.h"
-#include "problems/problem_registry.h"
+#include "quadtune/problems/model_settings.h"
+#include "quadtune/problems/problem_registry.h"
 
 namespace quadtune::python {
 

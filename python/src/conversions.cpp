@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "optimizers/point_checks.h"
+#include "quadtune/optimizers/point_checks.h"
 
 namespace quadtune::python {
 namespace {

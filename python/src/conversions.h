@@ -14,8 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "optimizers/registry.h"
-#include "problems/model_settings.h"
+#include "quadtune/optimizers/registry.h"
+#include "quadtune/problems/model_settings.h"
 
 namespace quadtune::python {
 

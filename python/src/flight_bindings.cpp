@@ -10,13 +10,13 @@
 #include <vector>
 
 #include "bindings.h"
-#include "campaign/version.h"
-#include "controllers/gains.h"
 #include "conversions.h"
-#include "optimizers/point_checks.h"
-#include "plant/trajectory.h"
-#include "problems/held_out.h"
-#include "problems/scenario_flight.h"
+#include "quadtune/campaign/version.h"
+#include "quadtune/controllers/gains.h"
+#include "quadtune/optimizers/point_checks.h"
+#include "quadtune/plant/trajectory.h"
+#include "quadtune/problems/held_out.h"
+#include "quadtune/problems/scenario_flight.h"
 
 namespace quadtune::python {
 namespace {
@@ -101,7 +101,7 @@ gains, metrics, version) and each column of its --csv (t, x, y, z, ..., psi_rate
 array, one value per sample.)doc");
   m.def("held_out", &held_out, py::arg("problem"), py::arg("x"), R"doc(
 The held-out test of the point x of a quadrotor problem (a quadtune.Problem, whose settings it
-flies on top of, or a name): the `held_out` field of a result record (MODEL.md section 10).)doc");
+flies on top of, or a name): the `held_out` field of a result record (docs/model.md section 10).)doc");
 }
 
 }  // namespace quadtune::python

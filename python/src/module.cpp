@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "bindings.h"
-#include "campaign/version.h"
-#include "optimizers/registry.h"
-#include "optimizers/test_functions.h"
-#include "problems/problem_registry.h"
+#include "quadtune/campaign/version.h"
+#include "quadtune/optimizers/registry.h"
+#include "quadtune/optimizers/test_functions.h"
+#include "quadtune/problems/problem_registry.h"
 
 namespace {
 

@@ -5,7 +5,7 @@
 #include <thread>
 #include <vector>
 
-#include "problems/quadrotor_batch.h"
+#include "quadtune/problems/quadrotor_batch.h"
 
 namespace quadtune::python {
 

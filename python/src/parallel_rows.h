@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <span>
 
-#include "optimizers/problem.h"
+#include "quadtune/optimizers/problem.h"
 
 namespace quadtune::python {
 

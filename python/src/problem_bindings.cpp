@@ -15,11 +15,11 @@
 #include <vector>
 
 #include "bindings.h"
-#include "campaign/campaign_config.h"
 #include "conversions.h"
 #include "parallel_rows.h"
-#include "problems/problem_registry.h"
-#include "reports/reference_optima.h"
+#include "quadtune/campaign/campaign_config.h"
+#include "quadtune/problems/problem_registry.h"
+#include "quadtune/reports/reference_optima.h"
 
 namespace quadtune::python {
 namespace {

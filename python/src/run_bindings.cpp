@@ -6,11 +6,11 @@
 #include <string>
 
 #include "bindings.h"
-#include "campaign/campaign_config.h"
-#include "campaign/result_record.h"
-#include "campaign/tuning_run.h"
 #include "conversions.h"
-#include "optimizers/registry.h"
+#include "quadtune/campaign/campaign_config.h"
+#include "quadtune/campaign/result_record.h"
+#include "quadtune/campaign/tuning_run.h"
+#include "quadtune/optimizers/registry.h"
 
 namespace quadtune::python {
 namespace {

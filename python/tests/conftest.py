@@ -61,7 +61,7 @@ def random_points(problem, count, seed):
 
 
 def paper_points(count):
-    """The paper's gains scaled by 0.9 + 0.2 i / count (bench/quadtune_bench.cpp's points), all
+    """The paper's gains scaled by 0.9 + 0.2 i / count (benchmarks/quadtune_bench.cpp's points), all
     stable on step."""
     import quadtune
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "reports/benchmark_data.h"
+#include "quadtune/reports/benchmark_data.h"
 #include "tests/fuzz/fuzz_target.h"
 
 QUADTUNE_FUZZ_TARGET(benchmark_json) {

@@ -1,8 +1,8 @@
 // The campaign config parser (campaign/campaign_config.h): accepted configs resolve to a
 // config that parses back to itself, within the limits on cells.
 
-#include "campaign/campaign_config.h"
-#include "optimizers/test_functions.h"
+#include "quadtune/campaign/campaign_config.h"
+#include "quadtune/optimizers/test_functions.h"
 #include "tests/fuzz/fuzz_target.h"
 
 namespace {

@@ -1,6 +1,6 @@
 // campaign.json as the report reads it (reports/campaign_data.h), with a record to label by it.
 
-#include "reports/campaign_data.h"
+#include "quadtune/reports/campaign_data.h"
 #include "tests/fuzz/fuzz_target.h"
 
 QUADTUNE_FUZZ_TARGET(campaign_json) {

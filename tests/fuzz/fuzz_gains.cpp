@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "controllers/gains.h"
+#include "quadtune/controllers/gains.h"
 #include "tests/fuzz/fuzz_target.h"
 
 QUADTUNE_FUZZ_TARGET(gains) {

@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "optimizers/registry.h"
+#include "quadtune/optimizers/registry.h"
 #include "tests/fuzz/fuzz_target.h"
 
 QUADTUNE_FUZZ_TARGET(option) {

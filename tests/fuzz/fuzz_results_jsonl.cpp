@@ -1,8 +1,8 @@
 // results.jsonl, read by the campaign on resume (campaign/results_file.h) and by the report
 // (reports/campaign_data.h).
 
-#include "campaign/results_file.h"
-#include "reports/campaign_data.h"
+#include "quadtune/campaign/results_file.h"
+#include "quadtune/reports/campaign_data.h"
 #include "tests/fuzz/fuzz_target.h"
 
 QUADTUNE_FUZZ_TARGET(results_jsonl) {

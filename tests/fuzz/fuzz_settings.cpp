@@ -3,7 +3,7 @@
 // motor_tau at least dt, ...) run once all are set, so that their order does not matter: the
 // whole set then validates to a message or to nothing, without throwing.
 
-#include "problems/model_settings.h"
+#include "quadtune/problems/model_settings.h"
 #include "tests/fuzz/fuzz_target.h"
 
 QUADTUNE_FUZZ_TARGET(settings) {

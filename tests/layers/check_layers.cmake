@@ -1,5 +1,5 @@
-# CTest script: the layer rule of docs/design.md section 2. Every #include "FOLDER/..." (or
-# "quadtune/FOLDER/...") in a project folder must name a folder that its layer may include, so that
+# CTest script: the layer rule of docs/design.md section 2. Every #include "quadtune/FOLDER/..."
+# (or, for the tests', benchmarks' and bindings' own folders, "FOLDER/...") in a project folder must name a folder that its layer may include, so that
 # no include runs back up a layer: plant <- controllers <- problems <- campaign <- cli, optimizers/
 # knowing none of them, reports/ reading result files only.
 #   cmake -DSOURCE_DIR=... -P check_layers.cmake
@@ -19,9 +19,8 @@ set(may_include_campaign problems plant controllers optimizers util)
 set(may_include_reports util)
 set(may_include_cli campaign problems plant controllers optimizers reports util)
 set(may_include_python cli campaign problems plant controllers optimizers reports util)
-set(may_include_bench bench campaign problems plant controllers optimizers util)
-set(may_include_benchmarks ${may_include_bench} benchmarks)
-set(layers util plant controllers optimizers problems campaign reports cli python bench benchmarks)
+set(may_include_benchmarks campaign problems plant controllers optimizers util)
+set(layers util plant controllers optimizers problems campaign reports cli python benchmarks)
 # Folders that may include anything (the tests) are not checked.
 
 # Checks the tree below `root`; sets `${out_offences}` to the offending "file:line: include"

@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <vector>
 
-#include <cli/cli.h>
-#include <optimizers/optimizer.h>
+#include <quadtune/cli/cli.h>
+#include <quadtune/optimizers/optimizer.h>
 
 struct CompassSearchOptions {
   double initial_step = 0.25;  // fraction of the box width

@@ -1,7 +1,7 @@
 # CTest script: no source file but optimizers/pagmo_adapter.cpp includes a pagmo header. Another
 # unit that did would be compiled with -march=native and emit its own inline destructors of
 # pagmo's cmaes and xnes (Eigen members), which the linker may keep in place of the adapter's:
-# a crash in free() (optimizers/pagmo_adapter.cpp, /work/shared/notes/pagmo.md section 4).
+# a crash in free() (optimizers/pagmo_adapter.cpp, docs/optimizers.md, pagmo's alignment trap).
 #   cmake -DSOURCE_DIR=... -P check_includes.cmake
 set(allowed "optimizers/pagmo_adapter.cpp")
 set(offenders "")

@@ -1,8 +1,8 @@
 #pragma once
 
-// The steering reference loop: the quadrotor of MODEL.md sections 1-7 written as a plain scalar
-// C++ loop, the cost that DESIGN.md section 8 and docs/benchmarks.md measure quadtune against. One
-// flight is the literal 38-state ODE of section 5 (12 plant states, 6 integrators, 20 prefilter
+// The plain reference loop: the quadrotor of docs/model.md sections 1-7 written as a plain scalar
+// C++ loop, the cost that docs/design.md section 9 and docs/benchmarks.md measure quadtune against.
+// One flight is the literal 38-state ODE of section 5 (12 plant states, 6 integrators, 20 prefilter
 // states), classical RK4 with five right-hand sides per step (k1..k4, then one more at the state
 // reached, for the fitness sample), std::sin and std::cos of every angle in every right-hand side,
 // the equations' divisions as written. It shares no code with quadtune (only <cmath>), so it is
@@ -29,7 +29,7 @@ inline bool scenario_named(const char* name, Scenario& scenario) {
   return false;
 }
 
-// T, s (MODEL.md section 6).
+// T, s (docs/model.md section 6).
 inline double duration(Scenario s) {
   switch (s) {
     case Scenario::kStep:
@@ -43,7 +43,7 @@ inline double duration(Scenario s) {
   }
 }
 
-// The raw references x_d, y_d, z_d, psi_d at t (MODEL.md section 6).
+// The raw references x_d, y_d, z_d, psi_d at t (docs/model.md section 6).
 inline void raw_reference(Scenario s, double t, double r[4]) {
   constexpr double pi = std::numbers::pi;
   r[3] = pi / 6;
@@ -78,7 +78,7 @@ struct Result {
 
 constexpr int kStates = 38;  // 12 plant, 6 integrators, 20 prefilter
 
-// d/dt of the 38 states at time t under the gains k (MODEL.md section 4's 12-gain vector); the
+// d/dt of the 38 states at time t under the gains k (docs/model.md section 4's 12-gain vector); the
 // six tracked errors e1 into `error`.
 inline void right_hand_side(Scenario s, const double k[12], double t, const double* y, double* dy,
                             double* error) {
@@ -143,7 +143,7 @@ inline void right_hand_side(Scenario s, const double k[12], double t, const doub
   }
 }
 
-// One flight from rest (MODEL.md sections 5 and 7) at step dt.
+// One flight from rest (docs/model.md sections 5 and 7) at step dt.
 inline Result fly(Scenario s, const double k[12], double dt = 1e-3) {
   const double T = duration(s);
   const long K = std::lround(T / dt);

@@ -1,4 +1,4 @@
-// quadtune-plain-flight: one flight of the steering reference loop (bench/plain_loop.h) at the
+// quadtune-plain-flight: one flight of the plain reference loop (benchmarks/plain_loop.h) at the
 // paper's gains, as a whole process, to set against `quadtune simulate --scenario S`:
 //
 //   hyperfine -N './build/quadtune-plain-flight square' './build/quadtune simulate --scenario
@@ -8,7 +8,7 @@
 
 #include <cstdio>
 
-#include "bench/plain_loop.h"
+#include "benchmarks/plain_loop.h"
 
 int main(int argc, char** argv) {
   const char* name = argc > 1 ? argv[1] : "square";

@@ -1,4 +1,4 @@
-// quadtune-bench: Google Benchmark measurements of the fitness (DESIGN.md section 8).
+// quadtune-bench: Google Benchmark measurements of the fitness (docs/benchmarks.md).
 //
 //   ./build/quadtune-bench --benchmark_out=bench.json --benchmark_out_format=json
 //
@@ -22,24 +22,24 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bench/plain_loop.h"
-#include "campaign/campaign.h"
-#include "campaign/version.h"
-#include "optimizers/minimize.h"
-#include "optimizers/registry.h"
-#include "optimizers/test_functions.h"
-#include "plant/reference_table_cache.h"
-#include "problems/flight_recording.h"
-#include "problems/held_out.h"
-#include "problems/problem_registry.h"
+#include "benchmarks/plain_loop.h"
+#include "quadtune/campaign/campaign.h"
+#include "quadtune/campaign/version.h"
+#include "quadtune/optimizers/minimize.h"
+#include "quadtune/optimizers/registry.h"
+#include "quadtune/optimizers/test_functions.h"
+#include "quadtune/plant/reference_table_cache.h"
+#include "quadtune/problems/flight_recording.h"
+#include "quadtune/problems/held_out.h"
+#include "quadtune/problems/problem_registry.h"
 #ifdef QUADTUNE_HAVE_CERES
-#include "problems/quadrotor_derivatives.h"
+#include "quadtune/problems/quadrotor_derivatives.h"
 #endif
-#include "problems/quadrotor_simulation.h"
-#include "problems/robust_problem.h"
-#include "problems/variants.h"
-#include "util/large_allocations.h"
-#include "util/thread_cpu.h"
+#include "quadtune/problems/quadrotor_simulation.h"
+#include "quadtune/problems/robust_problem.h"
+#include "quadtune/problems/variants.h"
+#include "quadtune/util/large_allocations.h"
+#include "quadtune/util/thread_cpu.h"
 
 namespace quadtune {
 namespace {
@@ -56,10 +56,10 @@ void set_step_counters(benchmark::State& state, long steps) {
   state.counters["s_per_rk4_step"] = seconds_per(static_cast<double>(steps));
 }
 
-// Every setting of MODEL.md section 9 on, for BM_StepEvaluationRealism and BM_StepBatchRealism:
-// lagged rotors (25 ms), a 500 Hz controller with a 4 ms delay, all four noise channels (the
-// levels of MODEL.md section 10), drag 0.15 N s/m against a 3 m/s wind with light turbulence,
-// and every scale away from 1.
+// Every setting of docs/model.md section 9 on, for BM_StepEvaluationRealism and
+// BM_StepBatchRealism: lagged rotors (25 ms), a 500 Hz controller with a 4 ms delay, all four noise
+// channels (the levels of docs/model.md section 10), drag 0.15 N s/m against a 3 m/s wind with
+// light turbulence, and every scale away from 1.
 ModelSettings realism_settings() {
   ModelSettings s;
   for (const char* assignment :
@@ -185,7 +185,7 @@ BENCHMARK(BM_StepBatchRealism)->Arg(8)->Unit(benchmark::kMillisecond);
 // What one robust:step evaluation (16 training variants) costs on each path, s_per_eval per
 // point, at the paper's gains scaled by up to +-10% (all stable): its 16 flights one at a time on
 // the scalar path (BM_RobustStepScalar: what a sequential optimizer's point cost before the
-// variants flew in lanes, issue 13's baseline for lane sharing); the point alone, its variants
+// variants flew in lanes, the baseline for lane sharing); the point alone, its variants
 // side by side in the lanes (BM_RobustStepPoint: `--lane-sharing off`); and 8 points through the
 // batch objective, one pass of the lanes per variant (BM_RobustStepBatch/8: what lane sharing
 // runs once 8 cells' points are pending). All three give the same J, bit for bit.
@@ -286,15 +286,15 @@ void BM_HeldOutTables(benchmark::State& state) {
 }
 BENCHMARK(BM_HeldOutTables)->Unit(benchmark::kMillisecond)->Iterations(2);
 
-// The plain loop the speed targets are measured against (bench/plain_loop.h): one `step` flight
-// as a plain 38-state RK4 loop with five right-hand sides per step, at the paper's gains.
+// The plain loop the speed targets are measured against (benchmarks/plain_loop.h): one `step`
+// flight as a plain 38-state RK4 loop with five right-hand sides per step, at the paper's gains.
 // BM_StepEvaluation and BM_StepBatch/<width> are measured against it in the same run.
 void BM_StepPlainLoop(benchmark::State& state) {
   // Checked once, outside the timed loop: a value read back after DoNotOptimize may be garbage
   // (its "+r" constraint tells GCC that the asm may have changed it).
   const double j = plain::fly(plain::Scenario::kStep, kPaperGains.data()).j;
   if (std::abs(j - 0.436295) > 0.436295e-4) {
-    state.SkipWithError(("not MODEL.md section 8's J: " + std::to_string(j)).c_str());
+    state.SkipWithError(("not docs/model.md section 8's J: " + std::to_string(j)).c_str());
     return;
   }
   for (auto _ : state) {
@@ -316,7 +316,7 @@ void BM_StepReferenceTable(benchmark::State& state) {
 BENCHMARK(BM_StepReferenceTable)->Unit(benchmark::kMillisecond);
 
 // Single flights (`quadtune simulate`, the report's figures, the generalisation scores) at the
-// paper's gains, against the steering reference loop in the same run. Arg: the scenario's index
+// paper's gains, against the plain reference loop in the same run. Arg: the scenario's index
 // in scenario_names() (0 step, 1 figure8, 2 helix, 3 square); s_per_rk4_step per step of T/dt.
 const std::string& scenario_arg(benchmark::State& state) {
   const std::string& name = scenario_names().at(static_cast<std::size_t>(state.range(0)));
@@ -328,7 +328,7 @@ void set_flight_counters(benchmark::State& state, long steps) {
   state.counters["s_per_rk4_step"] = seconds_per(static_cast<double>(steps));
 }
 
-// The steering reference loop (bench/plain_loop.h): a plain 38-state RK4 loop with five
+// The plain reference loop (benchmarks/plain_loop.h): a plain 38-state RK4 loop with five
 // right-hand sides per step, the cost that a single flight must not exceed.
 void BM_PlainLoopFlight(benchmark::State& state) {
   const std::string& name = scenario_arg(state);
