@@ -218,6 +218,7 @@ add_library(quadtune
   campaign/campaign_config.cpp
   campaign/campaign_config_problems.cpp
   campaign/campaign.cpp
+  campaign/cell_pool.cpp
   campaign/shared_evaluator.cpp
   campaign/campaign_lock.cpp
   campaign/results_file.cpp

@@ -6,25 +6,22 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <condition_variable>
 #include <cstdio>
 #include <cstring>
 #include <ctime>
-#include <deque>
 #include <exception>
 #include <filesystem>
 #include <fstream>
-#include <mutex>
 #include <optional>
 #include <ostream>
 #include <set>
 #include <span>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
 #include "campaign/campaign_lock.h"
 #include "campaign/campaign_progress.h"
+#include "campaign/cell_pool.h"
 #include "campaign/result_record.h"
 #include "campaign/results_file.h"
 #include "campaign/shared_evaluator.h"
@@ -162,6 +159,43 @@ class HoldCoreAtEnd : public Observer {
  private:
   SharedEvaluator::Cell* cell_;
 };
+
+// Runs one cell and hands back its record, or nothing if it was abandoned (stopped in the middle,
+// to run again on resume). With `lanes`, a cell of a problem that shares them simulates there, one
+// that does not on one of the lanes' cores.
+std::optional<CellRecord> run_cell(const CampaignConfig& config, const OptimizerRegistry& registry,
+                                   const ModelSettings& settings, const CampaignCell& cell,
+                                   SharedEvaluator* lanes, const std::atomic<bool>& stop) {
+  try {
+    const bool shared = lanes && shares_lanes(cell.problem);
+    std::optional<SharedEvaluator::Cell> in_flight;  // with lane sharing
+    if (shared) in_flight.emplace(*lanes);
+    StopHost stop_host(stop);
+    std::optional<ScopedExternalWorkHost> host;  // a Cell is its thread's own
+    if (!in_flight) host.emplace(&stop_host);
+    const CampaignOptimizer& o = config.optimizers[cell.optimizer];
+    StopObserver stopper(stop);
+    HoldCoreAtEnd extras(in_flight ? &*in_flight : nullptr);
+    TuningRun run;
+    auto tune = [&] {
+      run = run_tuning(registry.make(o.name, o.options), cell.problem, settings, cell.budget,
+                       cell.seed, {&stopper, &extras}, shared ? lanes : nullptr);
+    };
+    if (lanes && !shared)
+      lanes->run_on_core(tune);  // --jobs cores simulate, whatever is in flight
+    else
+      tune();
+    if (run.summary.termination == Termination::kStoppedByObserver) return std::nullopt;
+    nlohmann::ordered_json record = result_record(run.summary, run.extras);
+    record["repetition"] = cell.repetition;
+    record["campaign_seed"] = config.seed;
+    return CellRecord{record.dump(), run.summary.evaluations};
+  } catch (const StopRequested&) {
+    // The shared lanes stopped with the campaign while the cell flew its record's flights:
+    // abandoned as well.
+    return std::nullopt;
+  }
+}
 
 // Progress on stderr (campaign/campaign_progress.h): cells done of the total, evaluations per
 // second and an ETA; a bar on a terminal, a line every few seconds otherwise. One thread at a
@@ -331,114 +365,20 @@ std::exception_ptr run_cells(const CampaignConfig& config, const OptimizerRegist
   // points are pending to fill the lanes (campaign/shared_evaluator.h).
   std::optional<SharedEvaluator> lanes;
   if (lane_sharing) lanes.emplace(jobs, batch_lane_count());
-  std::mutex mutex;  // guards everything below but `next` and `stop`
-  std::condition_variable changed;
-  std::deque<std::pair<std::string, std::size_t>> finished;  // records not yet handed over
   const std::size_t thread_count = std::min(
       lanes ? std::min(jobs * kCellsPerCore * batch_lane_count(), kMostCellsInFlight) : jobs,
       cells.size());
-  std::size_t running = thread_count;  // worker threads not yet finished
-  std::exception_ptr first_error;
-  std::atomic<std::size_t> next{0};
-  std::atomic<bool> stop{false};
-  auto stop_cells = [&] {
-    stop = true;
-    if (lanes) lanes->stop();  // the cells waiting for their points stop at once
-  };
-  auto fail = [&](std::exception_ptr error) {  // with `mutex` held
-    if (!first_error) first_error = error;
-    stop_cells();
-  };
-
-  auto worker = [&] {
-    while (!stop) {
-      const std::size_t i = next++;
-      if (i >= cells.size()) break;
-      const CampaignCell& cell = cells[i];
-      try {
-        const bool shared = lanes && shares_lanes(cell.problem);
-        std::optional<SharedEvaluator::Cell> in_flight;  // with lane sharing
-        if (shared) in_flight.emplace(*lanes);
-        StopHost stop_host(stop);
-        std::optional<ScopedExternalWorkHost> host;  // a Cell is its thread's own
-        if (!in_flight) host.emplace(&stop_host);
-        const CampaignOptimizer& o = config.optimizers[cell.optimizer];
-        StopObserver stopper(stop);
-        HoldCoreAtEnd extras(in_flight ? &*in_flight : nullptr);
-        TuningRun run;
-        auto tune = [&] {
-          run = run_tuning(registry.make(o.name, o.options), cell.problem, settings, cell.budget,
-                           cell.seed, {&stopper, &extras}, shared ? &*lanes : nullptr);
-        };
-        if (lanes && !shared)
-          lanes->run_on_core(tune);  // --jobs cores simulate, whatever is in flight
-        else
-          tune();
-        // Stopped in the middle: abandoned, to run again on resume.
-        if (run.summary.termination == Termination::kStoppedByObserver) continue;
-        nlohmann::ordered_json record = result_record(run.summary, run.extras);
-        record["repetition"] = cell.repetition;
-        record["campaign_seed"] = config.seed;
-        std::lock_guard<std::mutex> lock(mutex);
-        finished.emplace_back(record.dump(), run.summary.evaluations);
-      } catch (const StopRequested&) {
-        // The shared lanes stopped with the campaign while the cell flew its record's flights:
-        // abandoned as well.
-      } catch (...) {
-        std::lock_guard<std::mutex> lock(mutex);
-        fail(std::current_exception());
-      }
-      changed.notify_one();
-    }
-    std::lock_guard<std::mutex> lock(mutex);
-    --running;
-    changed.notify_one();
-  };
-  std::vector<std::thread> threads;
-  for (std::size_t j = 0; j < thread_count; ++j) threads.emplace_back(worker);
-
-  // The calling thread hands the records over, so that on_record and poll never run
-  // concurrently (MPI needs only MPI_THREAD_FUNNELED).
-  std::unique_lock<std::mutex> lock(mutex);
-  bool handing_over = true;  // until on_record fails (a full disk): then no record more
-  for (;;) {
-    while (!finished.empty()) {
-      const auto [record, evaluations] = std::move(finished.front());
-      finished.pop_front();
-      if (!handing_over) continue;
-      lock.unlock();
-      try {
-        on_record(record, evaluations);
-      } catch (...) {
-        lock.lock();
-        fail(std::current_exception());
-        handing_over = false;
-        lock.unlock();
-      }
-      lock.lock();
-    }
-    if (running == 0) break;
-    const auto ready = [&] { return !finished.empty() || running == 0; };
-    if (!poll) {
-      changed.wait(lock, ready);
-      continue;
-    }
-    lock.unlock();
-    bool stop_now = false;
-    try {
-      stop_now = poll();
-    } catch (...) {
-      lock.lock();
-      fail(std::current_exception());
-      lock.unlock();
-    }
-    lock.lock();
-    if (stop_now && !stop) stop_cells();
-    changed.wait_for(lock, std::chrono::milliseconds(5), ready);
-  }
-  lock.unlock();
-  for (std::thread& t : threads) t.join();
-  return first_error;
+  // The cells waiting for their points stop at once.
+  CellPool pool([&] {
+    if (lanes) lanes->stop();
+  });
+  return pool.run(
+      thread_count, cells.size(),
+      [&](std::size_t i) {
+        return run_cell(config, registry, settings, cells[i], lanes ? &*lanes : nullptr,
+                        pool.stop_flag());
+      },
+      [&](const CellRecord& done) { on_record(done.record, done.evaluations); }, poll);
 }
 
 int interrupt_signal(const CampaignRunOptions& options) {
