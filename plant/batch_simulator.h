@@ -12,13 +12,14 @@
 // the one run_simulation gives it alone, bit for bit, with the same failing step, in whatever
 // lane and beside whatever companions: the lanes run the scalar path's floating-point operations,
 // sin and cos included (plant/sincos.h), whatever the lane count. (The flight loop's batched
-// driver, plant/flight_batch_simulator.h, refills its lanes the same way.)
+// driver, plant/flight_batch_simulator.h, refills its lanes the same way; both keep their lanes'
+// candidates in a LaneScheduler, plant/lane_scheduler.h.)
 
 #include <array>
 #include <cstddef>
-#include <type_traits>
 #include <vector>
 
+#include "plant/lane_scheduler.h"
 #include "plant/simd.h"
 #include "plant/simulator.h"
 
@@ -34,42 +35,6 @@ auto diverged_lanes(const State& y, double divergence_angle) {
   for (const Batch& v : y) diverged = diverged | !isfinite(v);
   return diverged;
 }
-
-// only(lane): the mask that is true in lane `lane` alone (the batched drivers' lane bookkeeping).
-template <class Batch>
-class LaneMask {
- public:
-  LaneMask() {
-    double numbers[Batch::size];
-    for (std::size_t lane = 0; lane < Batch::size; ++lane)
-      numbers[lane] = static_cast<double>(lane);
-    number_ = Batch::load_unaligned(numbers);
-  }
-  auto operator()(std::size_t lane) const { return number_ == Batch(static_cast<double>(lane)); }
-
- private:
-  Batch number_;
-};
-
-// What a batched driver tells a sample recorder after each step: which lanes' samples count
-// (those a candidate flies, past its node 0), and each such lane's candidate and node n (the
-// sample at t_n, n = 1..K, as run_simulation records it). The recorder gets it with the step's
-// evaluation, whose values are batches: lane l's value is its candidate's.
-template <std::size_t kLanes>
-struct LaneSamples {
-  std::array<bool, kLanes> counted{};
-  std::array<std::size_t, kLanes> candidate{};
-  std::array<long, kLanes> node{};
-};
-
-// The recorder of the batched drivers that records nothing (and costs nothing).
-struct NoLaneRecorder {
-  template <class... Args>
-  void operator()(const Args&...) const {}
-};
-
-template <class Record>
-constexpr bool records_lanes = !std::is_same_v<std::decay_t<Record>, NoLaneRecorder>;
 
 // run_simulation (along the shared table) for `count` candidates through the Batch::size lanes of
 // `loop`, one result per candidate, each the one run_simulation gives that candidate alone, bit
@@ -95,22 +60,15 @@ std::vector<SimulationResult<double>> run_refilling_batch(const Loop& loop,
 
   std::vector<SimulationResult<double>> results(count, planned_result<double>(table));
   if (count == 0) return results;
-  const LaneMask<Batch> only;
-
-  std::array<std::size_t, kLanes> candidate{};  // each lane's candidate while it runs
-  std::array<long, kLanes> step{};              // each lane's node: t_step
-  std::size_t next = 0;                         // the next pending candidate
-  Mask running(false);
+  LaneScheduler<Batch> lanes(count);
+  std::array<long, kLanes> step{};  // each lane's node: t_step
   // Puts the next candidate, if any, into `lane`, at node 0; true if it did.
   auto refill = [&](std::size_t lane) {
-    if (next == count) return false;
-    load(lane, next);
-    candidate[lane] = next++;
+    if (!lanes.load_next(lane, load)) return false;
     step[lane] = 0;
     return true;
   };
-  for (std::size_t lane = 0; lane < kLanes; ++lane)
-    if (refill(lane)) running = running | only(lane);
+  lanes.fill_idle(load);  // every lane at node 0
 
   // While every running lane is at the same step, they share the table's broadcast references;
   // the other lanes follow that step, so that every lane's step is one the table holds.
@@ -147,8 +105,7 @@ std::vector<SimulationResult<double>> run_refilling_batch(const Loop& loop,
   auto finish = [&](std::size_t lane, long samples) {
     std::array<double, kTracked> lane_sums;
     for (int i = 0; i < kTracked; ++i) lane_sums[i] = sum_of_squares[i].get(lane);
-    set_rmse(results[candidate[lane]], lane_sums, samples);
-    running = running & !only(lane);
+    set_rmse(results[lanes.finish(lane)], lane_sums, samples);
   };
   // Lanes not running restart from rest, with no sums: a diverged lane carries no infinity or
   // NaN from step to step, and a refilled one starts as its candidate would alone.
@@ -158,58 +115,53 @@ std::vector<SimulationResult<double>> run_refilling_batch(const Loop& loop,
   };
 
   evaluate_nodes();
-  while (any(running)) {
+  while (any(lanes.running())) {
     advance();  // step n = step[lane] of each lane, from t_n to t_{n+1}
-    const Mask failed = running & diverged_lanes(y, divergence_angle);
+    const Mask failed = lanes.running() & diverged_lanes(y, divergence_angle);
     Mask refilled(false);
     if (any(failed))
       for (std::size_t lane = 0; lane < kLanes; ++lane)
         if (failed.get(lane)) {
-          mark_diverged(results[candidate[lane]], step[lane], dt);
+          mark_diverged(results[lanes.candidate(lane)], step[lane], dt);
           finish(lane, step[lane]);  // a diverged run counts the samples before its failing step
-          if (refill(lane)) refilled = refilled | only(lane);
+          if (refill(lane)) refilled = refilled | lanes.only(lane);
         }
-    if (all(running)) {
+    if (all(lanes.running())) {
       for (long& n : step) ++n;
     } else {
       for (std::size_t lane = 0; lane < kLanes; ++lane)
-        if (running.get(lane)) ++step[lane];
-      rest_others(running);
-      align(running | refilled);
+        if (lanes.running().get(lane)) ++step[lane];
+      rest_others(lanes.running());
+      align(lanes.running() | refilled);
     }
     // The sample at t_{n+1}, as in run_simulation; other lanes add nothing, and a refilled lane
     // gets its first derivative (node 0).
     const auto evaluation = evaluate_nodes();
     for (int i = 0; i < kTracked; ++i) {
       const Batch& e = evaluation.control.error[i];
-      sum_of_squares[i] = sum_of_squares[i] + select(running, e * e, Batch(0.0));
+      sum_of_squares[i] = sum_of_squares[i] + select(lanes.running(), e * e, Batch(0.0));
     }
-    if constexpr (records_lanes<Record>) {
-      LaneSamples<kLanes> samples;
-      for (std::size_t lane = 0; lane < kLanes; ++lane) {
-        samples.counted[lane] = running.get(lane);
-        samples.candidate[lane] = candidate[lane];
-        samples.node[lane] = step[lane];
-      }
-      record(samples, evaluation);
-    }
-    running = running | refilled;
+    if constexpr (records_lanes<Record>)
+      record(lanes.samples(lanes.running(), [&](std::size_t lane) { return step[lane]; }),
+             evaluation);
+    lanes.start(refilled);
     // Candidates at their last node are done, and their lanes take the next ones at node 0.
     Mask finished(false);
     if (!in_step || step[0] == steps)
       for (std::size_t lane = 0; lane < kLanes; ++lane)
-        if (running.get(lane) && step[lane] == steps) finished = finished | only(lane);
+        if (lanes.running().get(lane) && step[lane] == steps)
+          finished = finished | lanes.only(lane);
     if (any(finished)) {
       Mask restarted(false);
       for (std::size_t lane = 0; lane < kLanes; ++lane)
         if (finished.get(lane)) {
-          results[candidate[lane]].steps = steps;
+          results[lanes.candidate(lane)].steps = steps;
           finish(lane, steps);
-          if (refill(lane)) restarted = restarted | only(lane);
+          if (refill(lane)) restarted = restarted | lanes.only(lane);
         }
-      rest_others(running);
-      running = running | restarted;
-      align(running);
+      rest_others(lanes.running());
+      lanes.start(restarted);
+      align(lanes.running());
       if (any(restarted)) evaluate_nodes();  // the others' derivatives come out the same
     }
   }

@@ -14,6 +14,7 @@
 
 #include "plant/batch_simulator.h"
 #include "plant/flight_simulator.h"
+#include "plant/lane_scheduler.h"
 
 namespace quadtune {
 
@@ -26,7 +27,7 @@ namespace quadtune {
 // control instant; lanes then run at different steps, each reading its own step's references,
 // noise and wind. Lanes with no candidate left stay at rest. `ticks`, when given, receives the
 // steps the batch took. `record(samples, sample)`, when given, sees every counted sample
-// (LaneSamples, plant/batch_simulator.h).
+// (LaneSamples, plant/lane_scheduler.h).
 template <class Stepper, class Load, class Record = NoLaneRecorder>
 std::vector<SimulationResult<double>> run_refilling_flight_batch(
     Stepper& stepper, double divergence_angle, double hover_speed, std::size_t count, Load&& load,
@@ -44,42 +45,30 @@ std::vector<SimulationResult<double>> run_refilling_flight_batch(
     r.duration = static_cast<double>(steps) * stepper.dt();
   }
   if (count == 0) return results;
-  const LaneMask<Batch> only;
-
   const Batch zero(0.0);
   const Batch upper(stepper.max_squared_speed());
   FlightSums<Batch, Batch, kTracked> sums;
   sums.squared_error.fill(zero);
   sums.squared_effort = zero;
   sums.saturated = zero;
-  std::array<std::size_t, kLanes> candidate{};
-  std::size_t next = 0;  // the next pending candidate
-  Mask running(false);
+  LaneScheduler<Batch> lanes(count);
   // The lanes not running take the next candidates, from tick n.
   auto refill = [&](long n) {
-    Mask started(false);
-    for (std::size_t lane = 0; lane < kLanes && next < count; ++lane)
-      if (!running.get(lane)) {
-        load(lane, next);
-        candidate[lane] = next++;
-        started = started | only(lane);
-      }
+    const Mask started = lanes.fill_idle(load);
     if (none(started)) return;
     for (Batch& v : sums.squared_error) v = select(started, zero, v);
     sums.squared_effort = select(started, zero, sums.squared_effort);
     sums.saturated = select(started, zero, sums.saturated);
     stepper.restart(started, n);
-    running = running | started;
   };
 
   // The lane's candidate is done after `samples` samples; its lane is free.
   auto finish = [&](std::size_t lane, long samples) {
-    SimulationResult<double>& r = results[candidate[lane]];
+    SimulationResult<double>& r = results[lanes.finish(lane)];
     FlightSums<double, double, kTracked> lane_sums;
     for (int i = 0; i < kTracked; ++i) lane_sums.squared_error[i] = sums.squared_error[i].get(lane);
     set_flight_metrics(r, lane_sums, sums.saturated.get(lane), sums.squared_effort.get(lane),
                        samples);
-    running = running & !only(lane);
   };
 
   // After the running lanes changed at tick n: the lanes with no candidate take the clock of a
@@ -91,11 +80,11 @@ std::vector<SimulationResult<double>> run_refilling_flight_batch(
     long start = n;
     first_end = std::numeric_limits<long>::max();
     for (std::size_t lane = 0; lane < kLanes; ++lane)
-      if (running.get(lane)) {
+      if (lanes.running().get(lane)) {
         if (first_end == std::numeric_limits<long>::max()) start = stepper.start_of(lane);
         first_end = std::min(first_end, stepper.start_of(lane) + steps);
       }
-    stepper.set_clock(!running, start);
+    stepper.set_clock(!lanes.running(), start);
   };
 
   refill(0);
@@ -104,28 +93,28 @@ std::vector<SimulationResult<double>> run_refilling_flight_batch(
   long n = 0;  // the tick: lane l is at its node n - start_l
   for (;;) {
     stepper.advance(n);  // every running lane's step n - start_l
-    const Mask failed = running & diverged_lanes(stepper.state(), divergence_angle);
+    const Mask failed = lanes.running() & diverged_lanes(stepper.state(), divergence_angle);
     if (any(failed)) {
       for (std::size_t lane = 0; lane < kLanes; ++lane)
         if (failed.get(lane)) {
           const long step = n - stepper.start_of(lane);
-          mark_diverged(results[candidate[lane]], step, stepper.dt());
+          mark_diverged(results[lanes.candidate(lane)], step, stepper.dt());
           finish(lane, step);  // the samples before its failing step
         }
       running_changed(n + 1);
     }
-    if (!all(running)) stepper.freeze(running);
+    if (!all(lanes.running())) stepper.freeze(lanes.running());
     ++n;
     Mask fresh(false);  // lanes starting at tick n: node n is their node 0, no sample
-    if (!all(running) && next < count && (period == 0 || n % period == 0)) {
-      const Mask before = running;
+    if (!all(lanes.running()) && lanes.pending() && (period == 0 || n % period == 0)) {
+      const Mask before = lanes.running();
       refill(n);
-      fresh = running & !before;
+      fresh = lanes.running() & !before;
       running_changed(n);  // lanes still idle may have had no running lane to follow
     }
-    if (none(running) && next == count) break;  // else lanes wait for a control instant
+    if (lanes.done()) break;  // else lanes wait for a control instant
     const auto sample = stepper.node(n);
-    const Mask counted = running & !fresh;
+    const Mask counted = lanes.running() & !fresh;
     for (int i = 0; i < kTracked; ++i) {
       const Batch& e = sample.control.error[i];
       sums.squared_error[i] = sums.squared_error[i] + select(counted, e * e, zero);
@@ -135,23 +124,17 @@ std::vector<SimulationResult<double>> run_refilling_flight_batch(
     Mask outside(false);
     for (const Batch& w : sample.commanded) outside = outside | (w < zero) | (w > upper);
     sums.saturated = sums.saturated + select(counted & outside, Batch(1.0), zero);
-    if constexpr (records_lanes<Record>) {
-      LaneSamples<kLanes> samples;
-      for (std::size_t lane = 0; lane < kLanes; ++lane) {
-        samples.counted[lane] = counted.get(lane);
-        samples.candidate[lane] = candidate[lane];
-        samples.node[lane] = n - stepper.start_of(lane);
-      }
-      record(samples, sample);
-    }
+    if constexpr (records_lanes<Record>)
+      record(lanes.samples(counted, [&](std::size_t lane) { return n - stepper.start_of(lane); }),
+             sample);
     // Candidates at their last node are done.
     if (n >= first_end) {
       for (std::size_t lane = 0; lane < kLanes; ++lane)
         if (counted.get(lane) && n - stepper.start_of(lane) == steps) {
-          results[candidate[lane]].steps = steps;
+          results[lanes.candidate(lane)].steps = steps;
           finish(lane, steps);
         }
-      if (none(running) && next == count) break;
+      if (lanes.done()) break;
       running_changed(n);
     }
   }

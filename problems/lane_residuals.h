@@ -1,7 +1,7 @@
 #pragma once
 
 // The residual form in the SIMD lanes: a sample recorder for the batched drivers
-// (LaneSamples, plant/batch_simulator.h) that writes each lane's residual samples where its
+// (LaneSamples, plant/lane_scheduler.h) that writes each lane's residual samples where its
 // candidate's go, with the scalar path's arithmetic (FlightResidualLayout), so that a point's
 // residuals are the same bits in any lane as on the scalar path (simulate_residuals).
 
@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <span>
 
-#include "plant/batch_simulator.h"
+#include "plant/lane_scheduler.h"
 #include "problems/quadrotor_residuals.h"
 
 namespace quadtune {
