@@ -21,7 +21,7 @@ add_library(quadtune_fuzz_parsers STATIC
   ${PROJECT_SOURCE_DIR}/reports/held_out_data.cpp
   ${PROJECT_SOURCE_DIR}/reports/mo_data.cpp
   ${PROJECT_SOURCE_DIR}/reports/benchmark_data.cpp)
-target_include_directories(quadtune_fuzz_parsers PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(quadtune_fuzz_parsers PUBLIC ${QUADTUNE_BUILD_INCLUDE_DIR} ${PROJECT_SOURCE_DIR})
 target_include_directories(quadtune_fuzz_parsers SYSTEM PUBLIC ${QUADTUNE_XSIMD_INCLUDE_DIRS})
 target_link_libraries(quadtune_fuzz_parsers PUBLIC nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_features(quadtune_fuzz_parsers PUBLIC cxx_std_20)
