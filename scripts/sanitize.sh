@@ -30,7 +30,7 @@ Campaign\.(SurvivesSigkillAndResumes|RunCellsStopsWhenPollAsks)|
 Cli\.(RealismIsReproducible|TuneOnTheQuadrotorReportsGeneralisation)|
 HeldOut\.(InTheTuneRecord|InCampaignRecordsAtAnyThreadCount)|Export\.|
 SingleFlight\.(SameSamples|SameRun)|Realism\.DerivativeOptimizersRunUnderRealism|
-VariantLanes\.EachLaneIsTheScalarFlight|LaneSharing\.(QuadrotorRecordsAreTheSame|APollThatAsksStopsQuadrotor)|
+VariantLanes\.EachLaneIsTheScalarFlight|LaneSharing\.(QuadrotorRecordsAreTheSame|APollThatAsksStopsQuadrotor|EachRecordSaysWhatItsPointsCost)|
 RobustStep\.DerivativesAreTheMean
 EXCLUDED
 )"
