@@ -31,6 +31,6 @@ Cli\.(RealismIsReproducible|TuneOnTheQuadrotorReportsGeneralisation)|
 HeldOut\.(InTheTuneRecord|InCampaignRecordsAtAnyThreadCount)|Export\.|
 SingleFlight\.(SameSamples|SameRun)|Realism\.DerivativeOptimizersRunUnderRealism|
 VariantLanes\.EachLaneIsTheScalarFlight|LaneSharing\.(QuadrotorRecordsAreTheSame|APollThatAsksStopsQuadrotor|EachRecordSaysWhatItsPointsCost)|
-RobustStep\.DerivativesAreTheMean
+RobustStep\.DerivativesAreTheMean|MultiObjectiveProblems\.Nsga2BeatsRandomSamplingOnStep|MultiObjectiveCampaign\.
 EXCLUDED
 )"
