@@ -14,7 +14,9 @@
 # campaign flies loop:yaw), the lane-sharing quadrotor campaigns, robust:step's optimizer runs
 # and its bit-for-bit lanes over 16 variants (over two minutes each instrumented;
 # RobustStep.BatchMatchesScalar checks the same lanes on fewer points), and
-# GaAndPsoBeatRandomSearchOnStep (a convergence claim over 3000 batched evaluations). Every other
+# GaAndPsoBeatRandomSearchOnStep (a convergence claim over 3000 batched evaluations), the
+# multi-objective quadrotor runs, and the generated optimizer table (a sanitized build has no
+# Python package, so no python: family to list). Every other
 # test runs here, the batch, lane-sharing, one-arithmetic, variant and held-out statistics tests
 # among them; the parsers are fuzzed under the same sanitizers (scripts/fuzz.sh).
 set -euo pipefail
@@ -31,6 +33,6 @@ Cli\.(RealismIsReproducible|TuneOnTheQuadrotorReportsGeneralisation)|
 HeldOut\.(InTheTuneRecord|InCampaignRecordsAtAnyThreadCount)|Export\.|
 SingleFlight\.(SameSamples|SameRun)|Realism\.DerivativeOptimizersRunUnderRealism|
 VariantLanes\.EachLaneIsTheScalarFlight|LaneSharing\.(QuadrotorRecordsAreTheSame|APollThatAsksStopsQuadrotor|EachRecordSaysWhatItsPointsCost)|
-RobustStep\.DerivativesAreTheMean|MultiObjectiveProblems\.Nsga2BeatsRandomSamplingOnStep|MultiObjectiveCampaign\.
+RobustStep\.DerivativesAreTheMean|Docs\.TablesAreQuadtuneListMarkdown|MultiObjectiveProblems\.Nsga2BeatsRandomSamplingOnStep|MultiObjectiveCampaign\.
 EXCLUDED
 )"
