@@ -112,6 +112,14 @@ struct Variation {
   double mutation_probability;  // per coordinate
 };
 
+// The variation of an optimizer's options (crossover_probability, crossover_eta, mutation_eta and
+// mutation_rate, the expected coordinates mutated per child) in dimension n.
+template <class Options>
+Variation variation_of(const Options& o, std::size_t n) {
+  return {o.crossover_probability, o.crossover_eta, o.mutation_eta,
+          std::min(1.0, o.mutation_rate / static_cast<double>(n))};
+}
+
 // "" when the variation's parameters are usable (given as an optimizer's options: crossover
 // probability, the two distribution indices and mutation_rate, the expected coordinates mutated
 // per child), else a one-line reason naming the option.

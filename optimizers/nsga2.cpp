@@ -87,9 +87,7 @@ Outcome Nsga2::run(MultiObjectiveContext& context) const {
   const std::size_t size = options_.population;
   const std::span<const double> lower = context.lower();
   const std::span<const double> upper = context.upper();
-  const Variation variation{options_.crossover_probability, options_.crossover_eta,
-                            options_.mutation_eta,
-                            std::min(1.0, options_.mutation_rate / static_cast<double>(n))};
+  const Variation variation = variation_of(options_, n);
   Random& random = context.random();
 
   Members current(size, n, m);
