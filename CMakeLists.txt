@@ -164,6 +164,7 @@ set(QUADTUNE_OPTIMIZER_SOURCES
   optimizers/context.cpp
   optimizers/external_work.cpp
   optimizers/point_checks.cpp
+  optimizers/evaluation_memory.cpp
   optimizers/minimize.cpp
   optimizers/registry.cpp
   optimizers/observers.cpp

@@ -22,7 +22,9 @@ nlohmann::ordered_json cost_json(const OptimizerCost& c) {
             {"batch_points", c.batch_points},
             {"residuals", c.residual_calls},
             {"residual_jacobian", c.jacobian_calls},
-            {"gradient", c.gradient_calls}}}};
+            {"gradient", c.gradient_calls},
+            {"repeated",
+             {{"objective", c.repeated_objective}, {"batch_points", c.repeated_batch_points}}}}}};
 }
 
 }  // namespace

@@ -34,6 +34,10 @@ struct OptimizerCost {
   std::size_t residual_calls = 0;  // residuals (the scalar path, in residual form)
   std::size_t jacobian_calls = 0;  // residuals with their exact Jacobian (autodiff)
   std::size_t gradient_calls = 0;  // the objective with its exact gradient (autodiff)
+  // Of objective_calls and batch_points, those answered from the run's memory of points it had
+  // already evaluated, without a flight (optimizers/evaluation_memory.h).
+  std::size_t repeated_objective = 0;
+  std::size_t repeated_batch_points = 0;
 };
 
 struct RecordExtras {

@@ -12,6 +12,7 @@
 
 #include "quadtune/campaign/multi_objective_record.h"
 #include "quadtune/campaign/shared_evaluator.h"
+#include "quadtune/optimizers/evaluation_memory.h"
 #include "quadtune/optimizers/mo_test_functions.h"
 #include "quadtune/optimizers/test_functions.h"
 #include "quadtune/problems/fitness.h"
@@ -194,7 +195,7 @@ TuningRun run_multi_objective_tuning(const Optimizer& optimizer, std::string_vie
     extras = [&](const std::vector<double>& x) {
       return PointExtras{
           quadrotor->full_gains(x),
-          to_json(held_out_test(quadrotor->settings(), test_set(), quadrotor->loop_gains(x)))};
+          to_json(remembered_held_out_test(quadrotor->settings(), quadrotor->loop_gains(x)))};
     };
   run.extras.multi_objective = multi_objective_record(result, extras, function_id);
   if (quadrotor && !run.summary.best_x.empty()) {
@@ -230,6 +231,10 @@ TuningRun run_tuning(const Optimizer& optimizer, std::string_view problem_name,
   // The same problem with the same settings shares lanes.
   if (lanes)
     problem = lanes->share(std::string(problem_name) + " " + to_json(settings).dump(), problem);
+  // A quadrotor point asked for again is answered from the run's memory, not flown again
+  // (optimizers/evaluation_memory.h); inside the meter, so the lookups are the problem's time.
+  EvaluationMemory memory;
+  if (quadrotor) problem = memory.remembering(std::move(problem));
   CostMeter meter;
   problem = meter.metered(std::move(problem));
   std::vector<UnmeteredObserver> unmetered;
@@ -238,6 +243,8 @@ TuningRun run_tuning(const Optimizer& optimizer, std::string_view problem_name,
   for (Observer* o : observers) all.push_back(&unmetered.emplace_back(*o, meter));
   TuningRun run{minimize(optimizer, problem, {budget, seed, std::move(all)}), {}};
   run.extras.cost = meter.cost();
+  run.extras.cost->repeated_objective = memory.repeats().objective;
+  run.extras.cost->repeated_batch_points = memory.repeats().batch_points;
   if (quadrotor && !run.summary.best_x.empty()) {
     run.extras.generalisation =
         lanes ? generalisation_in_lanes(*lanes, *quadrotor, run.summary.best_x)

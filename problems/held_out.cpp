@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <functional>
+#include <map>
+#include <mutex>
 #include <stdexcept>
+#include <string>
 
 #include "quadtune/plant/reference_table_cache.h"
 #include "quadtune/problems/fitness.h"
@@ -145,9 +149,34 @@ nlohmann::ordered_json to_json(const HeldOut& h) {
           {"seconds", h.seconds}};
 }
 
+HeldOut remembered_held_out_test(const ModelSettings& base, const LoopGains<double>& gains) {
+  // The process's tests so far, by settings and gains (their bits). Many cells of a campaign
+  // end on the same gains, bit for bit: on loop:altitude and loop:yaw most optimizers stop at
+  // the box's corner [40, 0, 20] (docs/benchmarks.md).
+  static std::mutex mutex;
+  static std::map<std::string, HeldOut> tests;
+  constexpr std::size_t kCapacity = 4096;  // a few kB each
+  static_assert(sizeof(gains) == sizeof(double) * 3 * kLoopCount, "gains are plain doubles");
+  std::string key = to_json(base).dump();
+  key.append(reinterpret_cast<const char*>(gains.data()), sizeof(gains));
+  const auto started = std::chrono::steady_clock::now();
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    if (const auto it = tests.find(key); it != tests.end()) {
+      HeldOut h = it->second;
+      h.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      return h;
+    }
+  }
+  HeldOut h = held_out_test(base, test_set(), gains);  // unlocked: other cells test meanwhile
+  std::lock_guard<std::mutex> lock(mutex);
+  if (tests.size() < kCapacity) tests.emplace(std::move(key), h);
+  return h;
+}
+
 nlohmann::ordered_json held_out_record(const QuadrotorTuningProblem& problem,
                                        std::span<const double> x) {
-  return to_json(held_out_test(problem.settings(), test_set(), problem.loop_gains(x)));
+  return to_json(remembered_held_out_test(problem.settings(), problem.loop_gains(x)));
 }
 
 }  // namespace quadtune

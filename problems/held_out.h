@@ -81,6 +81,11 @@ HeldOut held_out_test(const ModelSettings& base, const VariantSet& set,
 // The record's `held_out` object (docs/cli.md, result record): none-valued statistics are null.
 nlohmann::ordered_json to_json(const HeldOut& held_out);
 
+// held_out_test(base, test_set(), gains), remembered for the process's life: the same settings
+// and gains (bit for bit) again give the first test's result without flying it, its `seconds`
+// then the lookup's. The test is deterministic, so nothing else differs.
+HeldOut remembered_held_out_test(const ModelSettings& base, const LoopGains<double>& gains);
+
 // The record's `held_out` of a quadrotor problem's point x: the test set (test_set()) flown on
 // top of the problem's settings, under x completed with the untuned gains.
 nlohmann::ordered_json held_out_record(const QuadrotorTuningProblem& problem,

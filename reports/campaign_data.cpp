@@ -80,6 +80,13 @@ std::optional<RecordCost> parse_cost(const nlohmann::json& record) {
     c.residuals = cost_number(*calls, "residuals");
     c.residual_jacobian = cost_number(*calls, "residual_jacobian");
     c.gradient = cost_number(*calls, "gradient");
+    if (const auto repeated = calls->find("repeated"); repeated != calls->end()) {
+      if (!repeated->is_object()) throw std::invalid_argument("'cost' repeated is not an object");
+      c.repeated_objective = cost_number(*repeated, "objective");
+      c.repeated_batch_points = cost_number(*repeated, "batch_points");
+      if (c.repeated_objective > c.objective || c.repeated_batch_points > c.batch_points)
+        throw std::invalid_argument("'cost' repeats more points than its calls evaluated");
+    }
   }
   return c;
 }

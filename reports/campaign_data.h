@@ -28,6 +28,9 @@ struct RecordCost {
   double optimizer_cpu_s = 0.0;
   double objective = 0.0, batch_points = 0.0, batch_calls = 0.0, residuals = 0.0,
          residual_jacobian = 0.0, gradient = 0.0;
+  // Of objective and batch_points, those answered from the run's memory, not flown (the record's
+  // cost.calls.repeated; 0 in records written before it).
+  double repeated_objective = 0.0, repeated_batch_points = 0.0;
 };
 
 struct RunRecord {

@@ -43,8 +43,10 @@ std::optional<double> ProblemCosts::evaluation_seconds(const RecordCost& c) cons
     total += points * *each;
     return true;
   };
-  // Residuals cost what the objective does: the same flight, its residuals kept.
-  if (!add(c.objective + c.residuals, seconds.objective) || !add(c.batch_points, seconds.batch) ||
+  // Residuals cost what the objective does: the same flight, its residuals kept. A point answered
+  // from the run's memory costs no flight.
+  if (!add(c.objective - c.repeated_objective + c.residuals, seconds.objective) ||
+      !add(c.batch_points - c.repeated_batch_points, seconds.batch) ||
       !add(c.residual_jacobian, seconds.residual_jacobian) || !add(c.gradient, seconds.gradient))
     return std::nullopt;
   return total;

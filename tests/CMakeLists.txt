@@ -45,6 +45,7 @@ add_executable(quadtune-tests
   test_robust_problem.cpp
   test_robust_scenarios.cpp
   test_held_out.cpp
+  test_evaluation_memory.cpp
   test_robustness_report.cpp
   test_backend_modules.cpp
   test_pareto.cpp

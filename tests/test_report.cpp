@@ -416,7 +416,8 @@ TEST(Report, CostsComeFromAGoogleBenchmarkFileWhenGiven) {
             std::string::npos);
   EXPECT_NE(md.find("abc123"), std::string::npos);
   // Each optimizer's cost per run on step, computed here from its records and the benchmark: its
-  // own CPU time plus its points' cost on their paths, median over the seeds.
+  // own CPU time plus its points' cost on their paths (those answered from the run's memory cost
+  // no flight), median over the seeds.
   std::map<std::string, std::vector<double>> per_run;
   std::istringstream lines(read_file(campaign_dir() / "results.jsonl"));
   std::string line;
@@ -424,10 +425,12 @@ TEST(Report, CostsComeFromAGoogleBenchmarkFileWhenGiven) {
     const nlohmann::json rec = nlohmann::json::parse(line);
     if (rec["problem"] != "step") continue;
     const nlohmann::json& calls = rec["cost"]["calls"];
-    per_run[rec["optimizer"]].push_back(
-        rec["cost"]["optimizer_cpu_s"].get<double>() +
-        0.003 * (calls["objective"].get<double>() + calls["residuals"].get<double>()) +
-        0.0004 * calls["batch_points"].get<double>());
+    per_run[rec["optimizer"]].push_back(rec["cost"]["optimizer_cpu_s"].get<double>() +
+                                        0.003 * (calls["objective"].get<double>() -
+                                                 calls["repeated"]["objective"].get<double>() +
+                                                 calls["residuals"].get<double>()) +
+                                        0.0004 * (calls["batch_points"].get<double>() -
+                                                  calls["repeated"]["batch_points"].get<double>()));
   }
   const std::size_t table =
       md.find("| optimizer | evaluations (mean) | paths |", md.find("(step: cost)"));
@@ -596,6 +599,32 @@ TEST(Report, BadInputExitsWithStatusTwoAndOneLine) {
   expect_usage_error("report " + campaign_dir().string() + " --out " + occupied.string(),
                      "not a report", {});
   EXPECT_EQ(read_file(occupied / "notes.txt"), "mine");
+}
+
+// A record that says it repeated more points than it evaluated is not a record: skipped, with
+// a warning that says why, as any malformed line.
+TEST(Report, ARecordThatRepeatsMorePointsThanItEvaluatedIsSkipped) {
+  const fs::path root = scratch("overcounted");
+  const fs::path overcounted = root / "campaign";
+  fs::create_directories(overcounted);
+  fs::copy_file(campaign_dir() / "campaign.json", overcounted / "campaign.json");
+  std::istringstream lines(read_file(campaign_dir() / "results.jsonl"));
+  std::string line, text;
+  for (int i = 0; std::getline(lines, line); ++i) {
+    nlohmann::json rec = nlohmann::json::parse(line);
+    if (i == 0)
+      rec["cost"]["calls"]["repeated"]["batch_points"] =
+          rec["cost"]["calls"]["batch_points"].get<double>() + 1;
+    text += rec.dump() + "\n";
+  }
+  write_file(overcounted / "results.jsonl", text);
+  const CliResult r =
+      run_quadtune("report " + overcounted.string() + " --out " + (root / "out").string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("line 1 is not a result record ('cost' repeats more points than its calls "
+                       "evaluated); skipped"),
+            std::string::npos)
+      << r.err;
 }
 
 // --baseline tests against the one named; --all-pairs adds the matrix; the config's name titles
