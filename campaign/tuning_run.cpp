@@ -20,6 +20,7 @@
 #include "quadtune/problems/mo_reference.h"
 #include "quadtune/problems/multi_objective_problems.h"
 #include "quadtune/problems/problem_registry.h"
+#include "quadtune/util/remembered.h"
 #include "quadtune/util/thread_cpu.h"
 
 namespace quadtune {
@@ -48,6 +49,16 @@ std::vector<std::pair<std::string, double>> generalisation_in_lanes(
     out.emplace_back(scenario, shared.objective(gains));
   }
   return out;
+}
+
+// A record's generalisation scores, remembered for the process's life by the problem's settings
+// and the full gains (util/remembered.h): in the lanes or not, they are the same J.
+template <class Compute>
+ScenarioScores remembered_generalisation(const QuadrotorTuningProblem& problem,
+                                         std::span<const double> x, Compute&& compute) {
+  static Remembered<ScenarioScores> scores(1 << 16);
+  return scores.get(bits_key(to_json(problem.settings()).dump(), problem.full_gains(x)),
+                    std::forward<Compute>(compute));
 }
 
 // The cost of one reading of the clock (a system call, not the vDSO): the least of a few
@@ -246,9 +257,10 @@ TuningRun run_tuning(const Optimizer& optimizer, std::string_view problem_name,
   run.extras.cost->repeated_objective = memory.repeats().objective;
   run.extras.cost->repeated_batch_points = memory.repeats().batch_points;
   if (quadrotor && !run.summary.best_x.empty()) {
-    run.extras.generalisation =
-        lanes ? generalisation_in_lanes(*lanes, *quadrotor, run.summary.best_x)
-              : generalisation(*quadrotor, run.summary.best_x);
+    run.extras.generalisation = remembered_generalisation(*quadrotor, run.summary.best_x, [&] {
+      return lanes ? generalisation_in_lanes(*lanes, *quadrotor, run.summary.best_x)
+                   : generalisation(*quadrotor, run.summary.best_x);
+    });
     // A run stopped by an observer is abandoned (an interrupted campaign cell, run again on
     // resume): its test would only delay the stop.
     if (run.summary.termination != Termination::kStoppedByObserver)

@@ -3,16 +3,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstring>
 #include <functional>
-#include <map>
-#include <mutex>
 #include <stdexcept>
-#include <string>
 
 #include "quadtune/plant/reference_table_cache.h"
 #include "quadtune/problems/fitness.h"
 #include "quadtune/problems/variant_batch.h"
+#include "quadtune/util/remembered.h"
 
 namespace quadtune {
 namespace {
@@ -150,27 +147,22 @@ nlohmann::ordered_json to_json(const HeldOut& h) {
 }
 
 HeldOut remembered_held_out_test(const ModelSettings& base, const LoopGains<double>& gains) {
-  // The process's tests so far, by settings and gains (their bits). Many cells of a campaign
-  // end on the same gains, bit for bit: on loop:altitude and loop:yaw most optimizers stop at
-  // the box's corner [40, 0, 20] (docs/benchmarks.md).
-  static std::mutex mutex;
-  static std::map<std::string, HeldOut> tests;
-  constexpr std::size_t kCapacity = 4096;  // a few kB each
-  static_assert(sizeof(gains) == sizeof(double) * 3 * kLoopCount, "gains are plain doubles");
-  std::string key = to_json(base).dump();
-  key.append(reinterpret_cast<const char*>(gains.data()), sizeof(gains));
-  const auto started = std::chrono::steady_clock::now();
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (const auto it = tests.find(key); it != tests.end()) {
-      HeldOut h = it->second;
-      h.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      return h;
-    }
+  static Remembered<HeldOut> tests(4096);  // a few kB each
+  double values[3 * kLoopCount];
+  for (std::size_t loop = 0; loop < gains.size(); ++loop) {
+    values[3 * loop] = gains[loop].kp;
+    values[3 * loop + 1] = gains[loop].ki;
+    values[3 * loop + 2] = gains[loop].kd;
   }
-  HeldOut h = held_out_test(base, test_set(), gains);  // unlocked: other cells test meanwhile
-  std::lock_guard<std::mutex> lock(mutex);
-  if (tests.size() < kCapacity) tests.emplace(std::move(key), h);
+  const auto started = std::chrono::steady_clock::now();
+  bool flown = false;
+  HeldOut h = tests.get(bits_key(to_json(base).dump(), values), [&] {
+    flown = true;
+    return held_out_test(base, test_set(), gains);
+  });
+  // A remembered test's time is the lookup's.
+  if (!flown)
+    h.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return h;
 }
 
