@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "quadtune/optimizers/gram_accumulation.h"
 #include "quadtune/optimizers/symmetric_eigen.h"
 
 namespace quadtune {
@@ -30,19 +31,8 @@ void ResidualNormalEquations::set(std::span<const double> r, std::span<const dou
   std::fill(grams_.begin(), grams_.end(), 0.0);
   std::fill(crosses_.begin(), crosses_.end(), 0.0);
   for (std::size_t g = 0, begin = 0; g < ends_.size(); begin = ends_[g++]) {
-    double* gram = grams_.data() + g * n_ * n_;
-    double* cross = crosses_.data() + g * n_;
-    // The whole square, row by row: fixed-length inner loops, which vectorise.
-    for (std::size_t i = begin; i < ends_[g]; ++i) {
-      const double* row = jacobian.data() + i * n_;
-      const double ri = r[i];
-      for (std::size_t j = 0; j < n_; ++j) cross[j] += row[j] * ri;
-      for (std::size_t j = 0; j < n_; ++j) {
-        const double rj = row[j];
-        double* out = gram + j * n_;
-        for (std::size_t k = 0; k < n_; ++k) out[k] += rj * row[k];
-      }
-    }
+    accumulate_normal_equations(jacobian.data() + begin * n_, r.data() + begin, ends_[g] - begin,
+                                n_, grams_.data() + g * n_ * n_, crosses_.data() + g * n_);
   }
 }
 

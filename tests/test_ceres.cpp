@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "quadtune/optimizers/gram_accumulation.h"
 #include "quadtune/optimizers/minimize.h"
 #include "quadtune/optimizers/observers.h"
 #include "quadtune/optimizers/registry.h"
@@ -373,6 +374,39 @@ TEST(Ceres, AnObserverStopsTheRun) {
 // The compressed rows are the model they compress: for any step d, ||A d + a||^2 equals
 // sum_g w_g^2 ||J_g d + r_g||^2 to rounding, with a group whose Jacobian is rank-deficient (a
 // column of zeros, two equal columns), one where r lies outside J's range, and uneven weights.
+// The normal equations' inner loop gives the plain row-by-row sums, bit for bit, for the
+// quadrotor's column counts (kept in registers) and any other (the generic loop), added to what
+// G and b already hold.
+TEST(ResidualNormalEquations, AccumulationIsThePlainSumOfEveryRow) {
+  std::mt19937_64 random(7);
+  std::normal_distribution<double> normal;
+  for (std::size_t n : {1u, 3u, 5u, 12u, 18u}) {
+    const std::size_t rows = 301;
+    std::vector<double> jacobian(rows * n), r(rows);
+    for (double& v : jacobian) v = normal(random);
+    for (double& v : r) v = normal(random);
+    std::vector<double> gram(n * n), cross(n);
+    for (double& v : gram) v = normal(random);
+    for (double& v : cross) v = normal(random);
+    std::vector<double> expected_gram = gram, expected_cross = cross;
+    for (std::size_t i = 0; i < rows; ++i)
+      for (std::size_t j = 0; j < n; ++j) {
+        expected_cross[j] += jacobian[i * n + j] * r[i];
+        for (std::size_t k = 0; k < n; ++k)
+          expected_gram[j * n + k] += jacobian[i * n + j] * jacobian[i * n + k];
+      }
+    // Symmetric to begin with, as a Gram matrix is (the register path mirrors its triangle).
+    for (std::size_t j = 0; j < n; ++j)
+      for (std::size_t k = 0; k < j; ++k) {
+        gram[j * n + k] = gram[k * n + j];
+        expected_gram[j * n + k] = expected_gram[k * n + j];
+      }
+    accumulate_normal_equations(jacobian.data(), r.data(), rows, n, gram.data(), cross.data());
+    EXPECT_EQ(gram, expected_gram) << "n = " << n;
+    EXPECT_EQ(cross, expected_cross) << "n = " << n;
+  }
+}
+
 TEST(ResidualNormalEquations, CompressedRowsGiveTheSameModel) {
   constexpr std::size_t n = 4;
   const std::vector<std::size_t> ends = {30, 31, 80};
