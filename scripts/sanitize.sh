@@ -16,7 +16,9 @@
 # RobustStep.BatchMatchesScalar checks the same lanes on fewer points), and
 # GaAndPsoBeatRandomSearchOnStep (a convergence claim over 3000 batched evaluations), the
 # multi-objective quadrotor runs, and the generated optimizer table (a sanitized build has no
-# Python package, so no python: family to list). Every other
+# Python package, so no python: family to list), and the evaluation memory's quadrotor run and
+# held-out test (77 s and 150 s instrumented; they passed under both sanitizers on 2026-12-22, and
+# its unit tests stay). Every other
 # test runs here, the batch, lane-sharing, one-arithmetic, variant and held-out statistics tests
 # among them; the parsers are fuzzed under the same sanitizers (scripts/fuzz.sh).
 set -euo pipefail
@@ -33,6 +35,7 @@ Cli\.(RealismIsReproducible|TuneOnTheQuadrotorReportsGeneralisation)|
 HeldOut\.(InTheTuneRecord|InCampaignRecordsAtAnyThreadCount)|Export\.|
 SingleFlight\.(SameSamples|SameRun)|Realism\.DerivativeOptimizersRunUnderRealism|
 VariantLanes\.EachLaneIsTheScalarFlight|LaneSharing\.(QuadrotorRecordsAreTheSame|APollThatAsksStopsQuadrotor|EachRecordSaysWhatItsPointsCost)|
-RobustStep\.DerivativesAreTheMean|Docs\.TablesAreQuadtuneListMarkdown|MultiObjectiveProblems\.Nsga2BeatsRandomSamplingOnStep|MultiObjectiveCampaign\.
+RobustStep\.DerivativesAreTheMean|Docs\.TablesAreQuadtuneListMarkdown|MultiObjectiveProblems\.Nsga2BeatsRandomSamplingOnStep|MultiObjectiveCampaign\.|
+EvaluationMemory\.(AQuadrotorRunIsTheRunWithoutIt|AHeldOutTestIsRememberedByItsSettingsAndGains)
 EXCLUDED
 )"
