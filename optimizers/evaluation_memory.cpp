@@ -1,18 +1,17 @@
 #include "quadtune/optimizers/evaluation_memory.h"
 
-#include <cstring>
 #include <vector>
+
+#include "quadtune/util/remembered.h"
 
 namespace quadtune {
 
 EvaluationMemory::EvaluationMemory(std::size_t capacity) : capacity_(capacity) {}
 
-// The point's bits: -0.0 and 0.0 are two points here, which can only cost a flight, never give
-// a wrong value.
+// The point's bits (util/remembered.h): -0.0 and 0.0 are two points here, which can only cost a
+// flight, never give a wrong value.
 std::string EvaluationMemory::key_of(std::span<const double> x) {
-  std::string key(x.size() * sizeof(double), '\0');
-  if (!x.empty()) std::memcpy(key.data(), x.data(), key.size());
-  return key;
+  return bits_key({}, x);
 }
 
 EvaluationMemory::Repeats EvaluationMemory::repeats() const {
@@ -52,8 +51,8 @@ void EvaluationMemory::batch(const Problem::BatchObjective& evaluate, const Poin
                              std::span<double> values) {
   const std::size_t count = points.size();
   std::vector<std::string> keys(count);
-  // For each point: where its value comes from, an index into `fresh` (kRemembered: values[i] is
-  // already set from memory).
+  // For each point: the index of its value in the batch of fresh points (kRemembered: values[i]
+  // is already set from memory).
   constexpr std::size_t kRemembered = static_cast<std::size_t>(-1);
   std::vector<std::size_t> source(count, kRemembered);
   std::vector<double> fresh_coordinates;
