@@ -54,8 +54,12 @@ def test_two_threads_finish_sooner_than_one_doing_both():
         for t in threads:
             t.join()
 
-    one = best_of(3, lambda: (p.evaluate(X), p.evaluate(X)))
-    two = best_of(3, in_two_threads)
+    # Interleaved, the least of five each: another job's burst slows one round of one of them,
+    # not every round of it.
+    one, two = float("inf"), float("inf")
+    for _ in range(5):
+        one = min(one, best_of(1, lambda: (p.evaluate(X), p.evaluate(X))))
+        two = min(two, best_of(1, in_two_threads))
     # What two cores give right now, measured without Python threads (two std::threads): on a
     # machine whose second core is busy there is nothing to compare.
     cpp = best_of(3, lambda: p.evaluate(both, threads=2)) / best_of(3, lambda: p.evaluate(both))
