@@ -27,13 +27,22 @@ namespace quadtune {
 
 // Lanes whose closed-loop state has diverged: a state not finite, or |phi| or |theta| beyond the
 // divergence angle (has_diverged, lane by lane).
+// v - v is +0 for a finite v and NaN for an infinite or NaN one, so the sum of v - v over the
+// state is +0 exactly when every value is finite, and it cannot overflow: one comparison then
+// replaces one isfinite test (and its mask merge) per value, the same lanes either way. Two
+// partial sums keep the additions' chain short.
 template <class State>
 auto diverged_lanes(const State& y, double divergence_angle) {
   using Batch = typename State::value_type;
-  auto diverged =
-      (abs(y[kPhi]) > Batch(divergence_angle)) | (abs(y[kTheta]) > Batch(divergence_angle));
-  for (const Batch& v : y) diverged = diverged | !isfinite(v);
-  return diverged;
+  Batch even(0.0), odd(0.0);
+  std::size_t i = 0;
+  for (; i + 1 < y.size(); i += 2) {
+    even = even + (y[i] - y[i]);
+    odd = odd + (y[i + 1] - y[i + 1]);
+  }
+  if (i < y.size()) even = even + (y[i] - y[i]);
+  return (abs(y[kPhi]) > Batch(divergence_angle)) | (abs(y[kTheta]) > Batch(divergence_angle)) |
+         !(even + odd == Batch(0.0));
 }
 
 // run_simulation (along the shared table) for `count` candidates through the Batch::size lanes of

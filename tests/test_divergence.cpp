@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "quadtune/plant/batch_simulator.h"
 #include "quadtune/problems/fitness.h"
 #include "quadtune/problems/problem_registry.h"
 #include "quadtune/problems/quadrotor_simulation.h"
@@ -178,6 +179,49 @@ TEST(Divergence, HasDivergedFlags) {
   EXPECT_FALSE(has_diverged(far, angle));
   far[kPhi] = 0.5;
   EXPECT_TRUE(has_diverged(far, 0.4));  // the angle is a setting
+}
+
+// The batched drivers' test (diverged_lanes) flags exactly the lanes whose own state has_diverged
+// flags: each lane holds one state of a mixed set, NaN, infinities, the largest doubles and angles
+// at and beyond the limit among them, for the loop's 18 states and an odd count (its last value
+// summed alone).
+template <std::size_t N>
+void expect_lanes_match(double angle) {
+  using Batch = xsimd::batch<double>;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  constexpr double big = std::numeric_limits<double>::max();
+  const double values[] = {0.0, std::numeric_limits<double>::quiet_NaN(), inf, -inf, big, -big,
+                           1e300, angle, -angle, std::nextafter(angle, 2.0), 3.0};
+  std::vector<std::array<double, N>> states;
+  for (std::size_t i = 0; i < N; ++i)
+    for (double v : values) {
+      std::array<double, N> y{};
+      y[i] = v;
+      states.push_back(y);
+    }
+  std::array<double, N> every_big;
+  every_big.fill(big);
+  every_big[kPhi] = every_big[kTheta] = 0.0;
+  states.push_back(every_big);  // the sum of v - v cannot overflow
+  for (std::size_t first = 0; first < states.size(); first += Batch::size) {
+    std::array<Batch, N> y;
+    for (std::size_t i = 0; i < N; ++i) {
+      alignas(64) std::array<double, Batch::size> lanes{};
+      for (std::size_t lane = 0; lane < Batch::size; ++lane)
+        lanes[lane] = states[std::min(first + lane, states.size() - 1)][i];
+      y[i] = Batch::load_aligned(lanes.data());
+    }
+    const auto flagged = diverged_lanes(y, angle);
+    for (std::size_t lane = 0; lane < Batch::size; ++lane) {
+      const auto& state = states[std::min(first + lane, states.size() - 1)];
+      EXPECT_EQ(flagged.get(lane), has_diverged(state, angle)) << "state " << first + lane;
+    }
+  }
+}
+
+TEST(Divergence, LanesFlaggedAsEachLaneAlone) {
+  expect_lanes_match<QuadrotorLoop<double>::kStateSize>(1.5);
+  expect_lanes_match<kPlantStateSize + 5>(0.4);
 }
 
 // The divergence angle is the setting `divergence_angle`: with paper gains on `step`, the peak
