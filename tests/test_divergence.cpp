@@ -190,8 +190,12 @@ void expect_lanes_match(double angle) {
   using Batch = xsimd::batch<double>;
   constexpr double inf = std::numeric_limits<double>::infinity();
   constexpr double big = std::numeric_limits<double>::max();
-  const double values[] = {0.0, std::numeric_limits<double>::quiet_NaN(), inf, -inf, big, -big,
-                           1e300, angle, -angle, std::nextafter(angle, 2.0), 3.0};
+  const double values[] = {0.0,    std::numeric_limits<double>::quiet_NaN(),
+                           inf,    -inf,
+                           big,    -big,
+                           1e300,  angle,
+                           -angle, std::nextafter(angle, 2.0),
+                           3.0};
   std::vector<std::array<double, N>> states;
   for (std::size_t i = 0; i < N; ++i)
     for (double v : values) {
