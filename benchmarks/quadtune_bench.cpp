@@ -33,6 +33,7 @@
 #include "quadtune/problems/held_out.h"
 #include "quadtune/problems/problem_registry.h"
 #ifdef QUADTUNE_HAVE_CERES
+#include "quadtune/problems/quadrotor_batch.h"
 #include "quadtune/problems/quadrotor_derivatives.h"
 #endif
 #include "quadtune/problems/quadrotor_simulation.h"
@@ -176,6 +177,29 @@ void BM_StepBatch(benchmark::State& state) {
   batch_evaluations(state, make_quadrotor_problem("step"));
 }
 BENCHMARK(BM_StepBatch)->Arg(8)->Arg(16)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
+// The same points' residuals (ceres's path: the lanes' samples recorded into each point's
+// residual vector, problems/lane_residuals.h), strided as a Jacobian's columns are: the recorder's
+// cost is this over BM_StepBatch at the same width.
+void BM_StepResidualBatch(benchmark::State& state) {
+  const QuadrotorTuningProblem problem = make_quadrotor_problem("step");
+  const std::size_t width = static_cast<std::size_t>(state.range(0));
+  const std::vector<double> points = scaled_paper_points(problem, width);
+  const std::size_t m = problem.residual_count();
+  std::vector<double> residuals(m * width);
+  std::vector<ResidualTarget> targets;
+  for (std::size_t i = 0; i < width; ++i) targets.push_back({residuals.data() + i, width});
+  std::vector<ResidualOutcome> outcomes(width);
+  for (auto _ : state) {
+    evaluate_quadrotor_residual_batch(problem, PointSet{points, problem.dimension()}, targets,
+                                      outcomes);
+    benchmark::DoNotOptimize(residuals.data());
+  }
+  for (const ResidualOutcome& o : outcomes)
+    if (!o.valid) state.SkipWithError("a candidate diverged");
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(width));
+  state.counters["s_per_eval"] = seconds_per(static_cast<double>(width));
+}
+BENCHMARK(BM_StepResidualBatch)->Arg(8)->Unit(benchmark::kMillisecond);
 // The same under every section-9 setting: target at most 1.5x BM_StepBatch at the same width.
 void BM_StepBatchRealism(benchmark::State& state) {
   batch_evaluations(state, make_quadrotor_problem("step", realism_settings()));

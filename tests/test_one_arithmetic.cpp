@@ -261,24 +261,31 @@ void expect_residuals_one_arithmetic(const std::string& name, const ModelSetting
   EXPECT_GE(invalid, 1u) << name;
   EXPECT_LT(invalid, count) << name;
 
-  // Point order[k] at position k; interleaved: residual r of position k at r * count + k.
-  auto check = [&](const std::vector<std::size_t>& order, bool interleaved, const char* how) {
+  // Point order[k] at position k; interleaved: residual r of position k at r * count + k; mixed:
+  // the even positions' residuals contiguous, the odd ones' interleaved in a buffer of their own
+  // (a trial point beside a Jacobian's columns).
+  enum class Targets { kContiguous, kInterleaved, kMixed };
+  auto check = [&](const std::vector<std::size_t>& order, Targets layout, const char* how) {
     const std::size_t points = order.size();
     std::vector<double> moved;
     for (std::size_t i : order)
       moved.insert(moved.end(), coordinates.begin() + static_cast<std::ptrdiff_t>(i * n),
                    coordinates.begin() + static_cast<std::ptrdiff_t>((i + 1) * n));
-    std::vector<double> out(points * m, kUntouched);
+    std::vector<double> out(points * m, kUntouched), columns(points * m, kUntouched);
+    auto interleaved = [&](std::size_t k) {
+      return layout == Targets::kInterleaved || (layout == Targets::kMixed && k % 2 == 1);
+    };
     std::vector<ResidualTarget> targets;
     for (std::size_t k = 0; k < points; ++k)
-      targets.push_back(interleaved ? ResidualTarget{out.data() + k, points}
-                                    : ResidualTarget{out.data() + k * m, 1});
+      targets.push_back(interleaved(k) ? ResidualTarget{columns.data() + k, points}
+                                       : ResidualTarget{out.data() + k * m, 1});
     std::vector<ResidualOutcome> outcomes(points);
     problem.batch_residuals(PointSet{moved, n}, targets, outcomes);
     std::vector<double> own(m);
     for (std::size_t k = 0; k < points; ++k) {
       const std::size_t i = order[k];
-      for (std::size_t r = 0; r < m; ++r) own[r] = out[interleaved ? r * points + k : k * m + r];
+      for (std::size_t r = 0; r < m; ++r)
+        own[r] = interleaved(k) ? columns[r * points + k] : out[k * m + r];
       EXPECT_EQ(outcomes[k].valid, scalar_outcomes[i].valid) << name << " point " << i << how;
       EXPECT_EQ(bits(outcomes[k].objective), bits(scalar_outcomes[i].objective))
           << name << " point " << i << how;
@@ -291,11 +298,13 @@ void expect_residuals_one_arithmetic(const std::string& name, const ModelSetting
     in_order[i] = i;
     reversed[i] = count - 1 - (i + 2) % count;
   }
-  check(in_order, false, " in order");
-  check(reversed, true, " reversed and interleaved");
-  check({count - 1}, false, " alone");
-  check({1, 0, 2}, true, " with two companions");
-  check({5, 4, 3, 2, 1, 0}, false, " six together");  // a robust problem: one pass per flight
+  check(in_order, Targets::kContiguous, " in order");
+  check(reversed, Targets::kInterleaved, " reversed and interleaved");
+  check(in_order, Targets::kMixed, " in order, contiguous and interleaved mixed");
+  check({count - 1}, Targets::kContiguous, " alone");
+  check({1, 0, 2}, Targets::kInterleaved, " with two companions");
+  // A robust problem: one pass per flight.
+  check({5, 4, 3, 2, 1, 0}, Targets::kContiguous, " six together");
 }
 
 class ResidualProblems : public ::testing::TestWithParam<std::string> {};
