@@ -13,6 +13,7 @@
 #include <functional>
 #include <span>
 #include <type_traits>
+#include <utility>
 
 namespace quadtune {
 
@@ -23,6 +24,18 @@ constexpr std::size_t lane_count() {
     return 1;
   else
     return P::size;
+}
+
+// The batch whose lane i is value_of(i), put together in registers. Lanes stored one by one and
+// loaded back as one vector would stall the load: it cannot be forwarded from eight narrower
+// stores, and waits until they reach the cache (44% of a variant batch's control instants went
+// to that wait).
+template <class Batch, class ValueOf>
+Batch batch_of_lanes(ValueOf&& value_of) {
+  return [&]<std::size_t... Lane>(std::index_sequence<Lane...>) {
+    return Batch{static_cast<double>(value_of(Lane))...};
+  }
+  (std::make_index_sequence<Batch::size>());
 }
 
 // field(sources[i]) in lane i; lanes past the sources repeat the last one. For a double, the
@@ -50,19 +63,16 @@ struct LaneTables {
     if constexpr (std::is_floating_point_v<P>) {
       return tables[0][index];
     } else {
-      std::array<double, P::size> values;
-      for (std::size_t lane = 0; lane < P::size; ++lane) values[lane] = tables[lane][index];
-      return P::load_unaligned(values.data());
+      return batch_of_lanes<P>([&](std::size_t lane) { return tables[lane][index]; });
     }
   }
   // Lane i of the batch T from table i (the only one for a double P) at index[i]: the lanes of a
   // refilled batch, each at its own step.
   template <class T, std::size_t kLanes>
   T at_lanes(const std::array<long, kLanes>& index) const {
-    std::array<double, kLanes> values;
-    for (std::size_t lane = 0; lane < kLanes; ++lane)
-      values[lane] = tables[std::min(lane, tables.size() - 1)][index[lane]];
-    return T::load_unaligned(values.data());
+    static_assert(kLanes == T::size);
+    return batch_of_lanes<T>(
+        [&](std::size_t lane) { return tables[std::min(lane, tables.size() - 1)][index[lane]]; });
   }
 };
 

@@ -14,6 +14,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "quadtune/plant/lanes.h"
+
 #include "quadtune/plant/prefilter.h"
 #include "quadtune/plant/prefilter_integration.h"
 #include "quadtune/plant/trajectory.h"
@@ -69,20 +71,17 @@ struct LaneReference {
 template <class Batch, std::size_t kLanes>
 LaneReference<Batch> lane_reference(const ReferenceTable& table,
                                     const std::array<long, kLanes>& step, int stage) {
-  double value[kReferenceChannels][kLanes], rate[kReferenceChannels][kLanes];
+  static_assert(kLanes == Batch::size);
+  std::array<const FilteredReference*, kLanes> at;
   for (std::size_t lane = 0; lane < kLanes; ++lane) {
     if (step[lane] < 0 || step[lane] > table.steps() || (step[lane] == table.steps() && stage != 0))
       throw std::logic_error("a lane's step lies outside the reference table");
-    const FilteredReference& r = table.at(step[lane], stage);
-    for (int c = 0; c < kReferenceChannels; ++c) {
-      value[c][lane] = r.value[c];
-      rate[c][lane] = r.rate[c];
-    }
+    at[lane] = &table.at(step[lane], stage);
   }
   LaneReference<Batch> out;
   for (int c = 0; c < kReferenceChannels; ++c) {
-    out.value[c] = Batch::load_unaligned(value[c]);
-    out.rate[c] = Batch::load_unaligned(rate[c]);
+    out.value[c] = batch_of_lanes<Batch>([&](std::size_t lane) { return at[lane]->value[c]; });
+    out.rate[c] = batch_of_lanes<Batch>([&](std::size_t lane) { return at[lane]->rate[c]; });
   }
   return out;
 }
