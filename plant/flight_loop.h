@@ -611,10 +611,13 @@ class FlightStepper {
       const Command& c = pending_[(pending_head_ + j) % pending_.size()];
       const long age = n - c.instant;
       if (age < min_delay_ || age > max_delay_) continue;
-      if constexpr (std::is_floating_point_v<P>)
+      if constexpr (std::is_floating_point_v<P>) {
         active_ = c;  // one delay: age is it
-      else
-        blend(delays_ == P(static_cast<double>(age)), c, active_);
+      } else {
+        // No lane may have this delay (delays of whole control periods skip the ages between).
+        const auto taking = delays_ == P(static_cast<double>(age));
+        if (any(taking)) blend(taking, c, active_);
+      }
     }
     while (pending_count_ > 0 && n - pending_[pending_head_].instant >= max_delay_) {
       pending_head_ = (pending_head_ + 1) % pending_.size();
