@@ -48,6 +48,7 @@ struct SharedEvaluator::Pending {
 struct SharedEvaluator::Group {
   Problem problem;
   std::deque<Pending> pending;
+  bool deferred = false;  // share_deferred
 };
 
 // Points taken for one run of the batch objective, or of the batch residuals when one of them
@@ -179,11 +180,20 @@ void SharedEvaluator::run_on_core(const std::function<void()>& compute) {
 }
 
 Problem SharedEvaluator::share(const std::string& key, const Problem& problem) {
+  return share_group(key, problem, false);
+}
+
+Problem SharedEvaluator::share_deferred(const std::string& key, const Problem& problem) {
+  return share_group(key, problem, true);
+}
+
+Problem SharedEvaluator::share_group(const std::string& key, const Problem& problem,
+                                     bool deferred) {
   Group* group = nullptr;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     std::unique_ptr<Group>& slot = groups_[key];
-    if (!slot) slot = std::make_unique<Group>(Group{problem, {}});
+    if (!slot) slot = std::make_unique<Group>(Group{problem, {}, deferred});
     group = slot.get();
   }
   Problem shared = problem;
@@ -320,23 +330,37 @@ void SharedEvaluator::work() {
       work_changed_.wait(lock);
       continue;
     }
-    // Points are pending but may not run yet: look again when the oldest runs out of patience.
-    auto oldest = std::chrono::steady_clock::time_point::max();
+    // Points are pending but may not run yet: look again when the first runs out of patience.
+    auto first_overdue = std::chrono::steady_clock::time_point::max();
     for (const auto& [key, group] : groups_)
-      if (!group->pending.empty()) oldest = std::min(oldest, group->pending.front().since);
-    work_changed_.wait_until(lock, oldest + patience_);
+      if (!group->pending.empty()) first_overdue = std::min(first_overdue, overdue_at(*group));
+    work_changed_.wait_until(lock, first_overdue);
   }
+}
+
+std::chrono::steady_clock::time_point SharedEvaluator::overdue_at(const Group& group) const {
+  return group.pending.front().since + (group.deferred ? kDeferredPatience : 1) * patience_;
+}
+
+bool SharedEvaluator::partial_may_run(const Group& group,
+                                      std::chrono::steady_clock::time_point now) const {
+  if (now >= overdue_at(group)) return true;
+  if (waiting_cells_ != active_cells_) return false;  // more points may come
+  if (!group.deferred) return true;
+  // Deferred points: only if the cores would idle otherwise.
+  if (running_batches_ > 0) return false;
+  for (const auto& [key, other] : groups_)
+    if (!other->deferred && !other->pending.empty()) return false;
+  return true;
 }
 
 std::size_t SharedEvaluator::batches_ready(std::chrono::steady_clock::time_point now) const {
   if (pending_points_ == 0) return 0;
-  const bool everyone_waits = waiting_cells_ == active_cells_;
   std::size_t ready = 0;
   for (const auto& [key, group] : groups_) {
     if (group->pending.empty()) continue;
-    const bool partial_may_run = everyone_waits || now - group->pending.front().since >= patience_;
-    ready += partial_may_run ? (group->pending.size() + lanes_ - 1) / lanes_
-                             : group->pending.size() / lanes_;
+    ready += partial_may_run(*group, now) ? (group->pending.size() + lanes_ - 1) / lanes_
+                                          : group->pending.size() / lanes_;
   }
   return ready;
 }
@@ -344,14 +368,13 @@ std::size_t SharedEvaluator::batches_ready(std::chrono::steady_clock::time_point
 bool SharedEvaluator::take_batch(Batch& batch, std::chrono::steady_clock::time_point now) {
   // Of the groups with a batch ready, the one whose oldest point came first, among those out of
   // patience first, then among full ones.
-  const bool everyone_waits = waiting_cells_ == active_cells_;
   Group* chosen = nullptr;
   int chosen_rank = 0;
   for (const auto& [key, group] : groups_) {
     if (group->pending.empty()) continue;
-    const bool overdue = now - group->pending.front().since >= patience_;
+    const bool overdue = now >= overdue_at(*group);
     const bool full = group->pending.size() >= lanes_;
-    if (!overdue && !full && !everyone_waits) continue;
+    if (!overdue && !full && !partial_may_run(*group, now)) continue;
     const int rank = overdue ? 2 : full ? 1 : 0;
     if (!chosen || rank > chosen_rank ||
         (rank == chosen_rank &&
@@ -375,6 +398,7 @@ bool SharedEvaluator::take_batch(Batch& batch, std::chrono::steady_clock::time_p
     batch.residuals = batch.residuals || residuals;
   }
   pending_points_ -= count;
+  ++running_batches_;
   batch.values.assign(count, 0.0);
   batch.outcomes.assign(count, ResidualOutcome{});
   statistics_.batches += 1;
@@ -438,6 +462,7 @@ void SharedEvaluator::finish(Batch& batch) {
     if (!batch.errors.empty() && batch.errors[i] && !request.error) request.error = batch.errors[i];
     if (--request.remaining == 0) complete(request);
   }
+  --running_batches_;
   release_core();
   // A core is back, and cells may have gone on: another batch may be ready.
   work_changed_.notify_all();

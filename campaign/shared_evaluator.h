@@ -118,6 +118,12 @@ class SharedEvaluator {
   // under a core token. From a Cell's thread they share; from any other
   // thread they evaluate directly.
   Problem share(const std::string& key, const Problem& problem);
+  // The same for points whose cells can wait (a record's extra flights, one point per cell): a
+  // partial batch of them runs only when nothing else could (every active cell waits, no batch is
+  // running and no other points are pending) or after kDeferredPatience patiences, so that they
+  // fill the lanes. A generalisation flight of 70 s alone in 8 lanes costs as much as 8 of them.
+  Problem share_deferred(const std::string& key, const Problem& problem);
+  static constexpr int kDeferredPatience = 20;
 
   // Runs `compute` under a core token, from a thread that has no Cell: for a cell whose problem
   // is not shared (campaign/tuning_run.h, shares_lanes), so that it still counts against `cores`
@@ -148,6 +154,11 @@ class SharedEvaluator {
   void work();
   std::size_t batches_ready(std::chrono::steady_clock::time_point now) const;
   bool take_batch(Batch& batch, std::chrono::steady_clock::time_point now);
+  // Whether `group`'s pending points may run in a partial batch now, and when they may at the
+  // latest (their patience out).
+  bool partial_may_run(const Group& group, std::chrono::steady_clock::time_point now) const;
+  std::chrono::steady_clock::time_point overdue_at(const Group& group) const;
+  Problem share_group(const std::string& key, const Problem& problem, bool deferred);
   static void run(Batch& batch);  // without mutex_
   void finish(Batch& batch);
   void complete(Request& request);
@@ -166,6 +177,7 @@ class SharedEvaluator {
   std::size_t waiting_cells_ = 0;  // active cells with points not yet done
   std::size_t pending_points_ = 0;
   std::size_t seeking_workers_ = 0;  // workers waiting for a token to run a batch
+  std::size_t running_batches_ = 0;  // taken and not yet finished
   std::uint64_t next_sequence_ = 0;
   std::map<std::string, std::unique_ptr<Group>> groups_;
   bool stopped_ = false;

@@ -44,8 +44,8 @@ std::vector<std::pair<std::string, double>> generalisation_in_lanes(
     const std::string key =
         flight.name + " " + std::to_string(gains.size()) + " " + to_json(problem.settings()).dump();
     const Problem shared =
-        lanes.share(key, as_generic_problem(std::make_shared<const QuadrotorTuningProblem>(
-                             std::move(flight), problem.settings())));
+        lanes.share_deferred(key, as_generic_problem(std::make_shared<const QuadrotorTuningProblem>(
+                                      std::move(flight), problem.settings())));
     out.emplace_back(scenario, shared.objective(gains));
   }
   return out;

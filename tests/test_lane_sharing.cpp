@@ -170,6 +170,35 @@ TEST(SharedEvaluator, ConcurrentCellsFillTheLanes) {
   for (std::size_t size : log->sizes) EXPECT_EQ(size, kLanes);
 }
 
+// Cells that end their own points at different times, then each ask for one deferred point (a
+// record's generalisation flight): the deferred points wait, while the other points keep the core
+// busy, until they fill the lanes; a deferred point alone still runs when nothing else can.
+TEST(SharedEvaluator, DeferredPointsWaitForTheLanesToFill) {
+  auto log = std::make_shared<BatchLog>(), deferred_log = std::make_shared<BatchLog>();
+  finishes_within(std::chrono::seconds(60), [&] {
+    SharedEvaluator evaluator(1, kLanes, std::chrono::hours(1));
+    const Problem shared = evaluator.share("shifted", logged_problem(log));
+    const Problem deferred = evaluator.share_deferred("later", logged_problem(deferred_log));
+    std::barrier all_active(kLanes);
+    run_cells_on_threads(evaluator, kLanes, [&](std::size_t c, SharedEvaluator::Cell&) {
+      all_active.arrive_and_wait();
+      for (std::size_t step = 0; step <= c; ++step) {
+        const std::vector<double> x = point(c, step);
+        EXPECT_EQ(shared.objective(x), shifted(x));
+      }
+      const std::vector<double> x = point(c, 9);
+      EXPECT_EQ(deferred.objective(x), shifted(x));
+    });
+    EXPECT_EQ(deferred_log->sizes, (std::vector<std::size_t>{kLanes}));
+    // One cell alone: its deferred point runs once nothing else is pending or running.
+    run_cells_on_threads(evaluator, 1, [&](std::size_t, SharedEvaluator::Cell&) {
+      const std::vector<double> x = point(3, 4);
+      EXPECT_EQ(deferred.objective(x), shifted(x));
+    });
+  });
+  EXPECT_EQ(deferred_log->sizes, (std::vector<std::size_t>{kLanes, 1}));
+}
+
 TEST(SharedEvaluator, CellsEndingAtDifferentTimesAllComplete) {
   auto log = std::make_shared<BatchLog>();
   finishes_within(std::chrono::seconds(120), [&] {
