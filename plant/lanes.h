@@ -45,10 +45,9 @@ P per_lane(std::span<const Source> sources, Field&& field) {
   if constexpr (std::is_floating_point_v<P>) {
     return std::invoke(field, sources[0]);
   } else {
-    std::array<double, P::size> values;
-    for (std::size_t lane = 0; lane < P::size; ++lane)
-      values[lane] = std::invoke(field, sources[std::min(lane, sources.size() - 1)]);
-    return P::load_unaligned(values.data());
+    return batch_of_lanes<P>([&](std::size_t lane) {
+      return std::invoke(field, sources[std::min(lane, sources.size() - 1)]);
+    });
   }
 }
 

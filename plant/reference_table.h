@@ -15,7 +15,6 @@
 #include <vector>
 
 #include "quadtune/plant/lanes.h"
-
 #include "quadtune/plant/prefilter.h"
 #include "quadtune/plant/prefilter_integration.h"
 #include "quadtune/plant/trajectory.h"

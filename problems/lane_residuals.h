@@ -45,8 +45,8 @@ class LaneResidualRecorder {
       }
     if (!shared) return;
     const std::span<const int> loops = shared->loops();
-    alignas(64) std::array<std::array<double, kLanes>, kLoopCount> errors;  // raw, then scaled
-    alignas(64) std::array<std::array<double, kLanes>, kLoopCount> scaled;
+    // The samples as they are (for a lane with a layout of its own), and scaled by the shared one.
+    alignas(64) std::array<std::array<double, kLanes>, kLoopCount> errors, scaled;
     for (std::size_t g = 0; g < loops.size(); ++g) {
       const auto& e = sample.control.error[loops[g]];
       e.store_aligned(errors[g].data());
