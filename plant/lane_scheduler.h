@@ -9,17 +9,16 @@
 #include <cstddef>
 #include <type_traits>
 
+#include "quadtune/plant/lanes.h"
+
 namespace quadtune {
 
 // only(lane): the mask that is true in lane `lane` alone.
 template <class Batch>
 class LaneMask {
  public:
-  LaneMask() {
-    double numbers[Batch::size];
-    for (std::size_t lane = 0; lane < Batch::size; ++lane)
-      numbers[lane] = static_cast<double>(lane);
-    number_ = Batch::load_unaligned(numbers);
+  LaneMask()
+      : number_(batch_of_lanes<Batch>([](std::size_t lane) { return static_cast<double>(lane); })) {
   }
   auto operator()(std::size_t lane) const { return number_ == Batch(static_cast<double>(lane)); }
 
